@@ -1,3 +1,438 @@
+//! Generates the Rust side of the FMU's variables from `modelDescription/modelDescription.xml`,
+//! the one source of truth: value references, start values, get/set dispatch, enumeration
+//! conversions, the GUID (a name-based UUID of the description's content) and the final
+//! `modelDescription.xml` with that GUID filled in.
+//!
+//! The build fails when the XML and the model disagree: start values are written as exhaustive
+//! struct literals and the outputs as an exhaustive struct pattern, so a variable with no model
+//! field, or a model field with no variable, is a compile error.
+
+use quick_xml::events::Event;
+use quick_xml::Reader;
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::{env, fs, path::PathBuf};
+
+const SOURCE: &str = "modelDescription/modelDescription.xml";
+const PLACEHOLDER_GUID: &str = "{00000000-0000-0000-0000-000000000000}";
+
+/// Rust struct type of each group of structured names, per root.
+const PARAMETER_GROUPS: &[(&str, &str)] = &[
+    ("", "Parameters"),
+    ("charge", "Charge"),
+    ("piston", "Piston"),
+    ("displacer", "Displacer"),
+    ("crank", "Crank"),
+    ("dead_volume", "DeadVolume"),
+    ("regenerator", "Regenerator"),
+    ("cooler", "Tubes"),
+    ("freezer", "Tubes"),
+    ("passage", "Tubes"),
+    ("conduction", "Conduction"),
+    ("friction", "Friction"),
+    ("pump", "Pump"),
+    ("exergy", "Exergy"),
+    ("options", "Options"),
+    ("losses", "LossSwitches"),
+];
+const INPUT_GROUPS: &[(&str, &str)] = &[("", "Inputs")];
+const OUTPUT_GROUPS: &[(&str, &str)] = &[
+    ("", "Outputs"),
+    ("loss", "LossSet"),
+    ("cycle", "CycleAverages"),
+    ("cycle.loss", "LossSet"),
+    ("cycle.exergy_loss", "LossSet"),
+    ("energy", "EnergyTotals"),
+];
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Base {
+    Real,
+    Integer,
+    Boolean,
+    Enumeration,
+}
+
+#[derive(Clone, Debug)]
+struct Variable {
+    name: String,
+    vr: u32,
+    causality: String,
+    variability: String,
+    base: Base,
+    declared_type: Option<String>,
+    start: Option<String>,
+    min: Option<String>,
+    max: Option<String>,
+}
+
 fn main() {
-    println!("cargo:rerun-if-changed=modelDescription/modelDescription.xml");
+    println!("cargo:rerun-if-changed={SOURCE}");
+    println!("cargo:rerun-if-changed=build.rs");
+    let xml = fs::read_to_string(SOURCE).unwrap_or_else(|e| panic!("{SOURCE}: {e}"));
+    let (enums, variables) = parse(&xml);
+    check(&variables);
+    let guid = guid_of(&xml);
+    let out = PathBuf::from(env::var("OUT_DIR").expect("OUT_DIR"));
+    fs::write(
+        out.join("modelDescription.xml"),
+        xml.replacen(PLACEHOLDER_GUID, &guid, 1),
+    )
+    .expect("write modelDescription.xml");
+    let code = generate(&guid, &enums, &variables);
+    fs::write(out.join("variables.rs"), code).expect("write variables.rs");
+}
+
+/// A name-based (v5-style, SHA-1) UUID of the description with the GUID placeholder in place:
+/// any change to the description changes the GUID.
+fn guid_of(xml: &str) -> String {
+    assert!(
+        xml.contains(&format!("guid=\"{PLACEHOLDER_GUID}\"")),
+        "{SOURCE}: the guid attribute must be the placeholder {PLACEHOLDER_GUID}; build.rs fills it in"
+    );
+    let id = uuid::Uuid::new_v5(&uuid::Uuid::NAMESPACE_URL, xml.as_bytes());
+    format!("{{{id}}}")
+}
+
+fn attributes(e: &quick_xml::events::BytesStart) -> BTreeMap<String, String> {
+    e.attributes()
+        .map(|a| {
+            let a = a.expect("attribute");
+            let key = String::from_utf8(a.key.as_ref().to_vec()).expect("utf-8 key");
+            let value = a.unescape_value().expect("attribute value").into_owned();
+            (key, value)
+        })
+        .collect()
+}
+
+type Enums = BTreeMap<String, Vec<(String, i32)>>;
+
+fn parse(xml: &str) -> (Enums, Vec<Variable>) {
+    let mut reader = Reader::from_str(xml);
+    let mut enums: Enums = BTreeMap::new();
+    let mut variables = Vec::new();
+    let mut simple_type: Option<String> = None;
+    let mut current: Option<BTreeMap<String, String>> = None;
+    loop {
+        match reader.read_event().expect("well-formed XML") {
+            Event::Eof => break,
+            Event::Start(e) | Event::Empty(e) => {
+                let a = attributes(&e);
+                match e.name().as_ref() {
+                    b"SimpleType" => simple_type = a.get("name").cloned(),
+                    b"Item" => {
+                        let t = simple_type.clone().expect("Item inside a SimpleType");
+                        let value: i32 = a["value"].parse().expect("integer item value");
+                        enums.entry(t).or_default().push((a["name"].clone(), value));
+                    }
+                    b"ScalarVariable" => current = Some(a),
+                    tag @ (b"Real" | b"Integer" | b"Boolean" | b"Enumeration") => {
+                        if let Some(sv) = current.take() {
+                            let base = match tag {
+                                b"Real" => Base::Real,
+                                b"Integer" => Base::Integer,
+                                b"Boolean" => Base::Boolean,
+                                _ => Base::Enumeration,
+                            };
+                            variables.push(Variable {
+                                name: sv["name"].clone(),
+                                vr: sv["valueReference"].parse().expect("valueReference"),
+                                causality: sv.get("causality").cloned().unwrap_or("local".into()),
+                                variability: sv
+                                    .get("variability")
+                                    .cloned()
+                                    .unwrap_or("continuous".into()),
+                                base,
+                                declared_type: a.get("declaredType").cloned(),
+                                start: a.get("start").cloned(),
+                                min: a.get("min").cloned(),
+                                max: a.get("max").cloned(),
+                            });
+                        }
+                    }
+                    _ => {}
+                }
+            }
+            Event::End(e) if e.name().as_ref() == b"SimpleType" => simple_type = None,
+            _ => {}
+        }
+    }
+    (enums, variables)
+}
+
+fn check(variables: &[Variable]) {
+    let mut seen = BTreeMap::new();
+    for v in variables {
+        let key = match v.base {
+            Base::Enumeration | Base::Integer => "Integer",
+            Base::Real => "Real",
+            Base::Boolean => "Boolean",
+        };
+        if let Some(other) = seen.insert((key, v.vr), v.name.clone()) {
+            panic!("{SOURCE}: {} and {other} share the {key} value reference {}", v.name, v.vr);
+        }
+        let is_settable = matches!(v.causality.as_str(), "parameter" | "input");
+        assert!(
+            !is_settable || v.start.is_some(),
+            "{SOURCE}: {} needs a start value",
+            v.name
+        );
+    }
+}
+
+fn camel(item: &str) -> String {
+    item.split('_')
+        .map(|w| {
+            let mut c = w.chars();
+            c.next()
+                .map(|f| f.to_ascii_uppercase().to_string() + c.as_str())
+                .unwrap_or_default()
+        })
+        .collect()
+}
+
+fn float_literal(s: &str) -> String {
+    let x: f64 = s.parse().unwrap_or_else(|_| panic!("not a number: {s}"));
+    assert!(x.is_finite(), "non-finite value {s}");
+    format!("{x:?}_f64")
+}
+
+/// The start value of a variable as a Rust expression.
+fn start_expr(v: &Variable, enums: &Enums) -> String {
+    let s = v.start.as_deref().expect("start value");
+    match v.base {
+        Base::Real => float_literal(s),
+        Base::Integer => format!("{}_i32", s.parse::<i32>().expect("integer start")),
+        Base::Boolean => match s {
+            "true" | "1" => "true".into(),
+            "false" | "0" => "false".into(),
+            _ => panic!("{}: Boolean start {s}", v.name),
+        },
+        Base::Enumeration => {
+            let t = v.declared_type.as_deref().expect("declaredType");
+            let value: i32 = s.parse().expect("enumeration start");
+            let item = enums[t]
+                .iter()
+                .find(|(_, x)| *x == value)
+                .unwrap_or_else(|| panic!("{}: no item {value} in {t}", v.name));
+            format!("{t}::{}", camel(&item.0))
+        }
+    }
+}
+
+/// A tree of structured names: leaves carry an expression.
+#[derive(Default)]
+struct Node {
+    children: BTreeMap<String, Node>,
+    leaf: Option<String>,
+}
+
+fn insert(root: &mut Node, name: &str, expr: String) {
+    let mut node = root;
+    for part in name.split('.') {
+        node = node.children.entry(part.to_string()).or_default();
+    }
+    node.leaf = Some(expr);
+}
+
+fn group_type<'a>(groups: &'a [(&str, &str)], path: &str) -> &'a str {
+    groups
+        .iter()
+        .find(|(g, _)| *g == path)
+        .map(|(_, t)| *t)
+        .unwrap_or_else(|| panic!("build.rs: no Rust type for the group '{path}'"))
+}
+
+/// `Type { a: …, b: Sub { … } }`, used both as a literal and (with `_` leaves) as a pattern.
+fn render(node: &Node, path: &str, groups: &[(&str, &str)], out: &mut String) {
+    let _ = write!(out, "{} {{ ", group_type(groups, path));
+    for (name, child) in &node.children {
+        let _ = write!(out, "{name}: ");
+        match &child.leaf {
+            Some(expr) => out.push_str(expr),
+            None => {
+                let sub = if path.is_empty() { name.clone() } else { format!("{path}.{name}") };
+                render(child, &sub, groups, out);
+            }
+        }
+        out.push_str(", ");
+    }
+    out.push('}');
+}
+
+fn tree<'a>(vars: impl Iterator<Item = &'a Variable>, leaf: impl Fn(&Variable) -> String) -> Node {
+    let mut root = Node::default();
+    for v in vars {
+        insert(&mut root, &v.name, leaf(v));
+    }
+    root
+}
+
+fn generate(guid: &str, enums: &Enums, variables: &[Variable]) -> String {
+    let mut o = String::new();
+    let _ = writeln!(o, "// @generated by build.rs from {SOURCE}. Do not edit.");
+    let _ = writeln!(o, "/// GUID of this build's model description.");
+    let _ = writeln!(o, "pub const GUID: &str = {guid:?};");
+    let parameters: Vec<_> = variables.iter().filter(|v| v.causality == "parameter").collect();
+    let inputs: Vec<_> = variables.iter().filter(|v| v.causality == "input").collect();
+    let outputs: Vec<_> = variables.iter().filter(|v| v.causality == "output").collect();
+
+    for (t, items) in enums {
+        generate_enum(&mut o, t, items);
+    }
+    generate_table(&mut o, variables);
+
+    // Start values: exhaustive struct literals (a missing or unknown field fails the build).
+    let mut lit = String::new();
+    render(
+        &tree(parameters.iter().copied(), |v| start_expr(v, enums)),
+        "",
+        PARAMETER_GROUPS,
+        &mut lit,
+    );
+    let _ = writeln!(o, "/// Start values of every parameter (the OMEGA preset).\npub fn start_parameters() -> Parameters {{ {lit} }}");
+    let mut lit = String::new();
+    render(&tree(inputs.iter().copied(), |v| start_expr(v, enums)), "", INPUT_GROUPS, &mut lit);
+    let _ = writeln!(o, "/// Start values of the inputs.\npub fn start_inputs() -> Inputs {{ {lit} }}");
+    let mut pat = String::new();
+    render(&tree(outputs.iter().copied(), |_| "_".into()), "", OUTPUT_GROUPS, &mut pat);
+    let _ = writeln!(
+        o,
+        "/// Compile-time proof that every output field is a variable and every output variable a field.\n#[allow(dead_code)]\nfn outputs_match_description(o: &Outputs) {{ let {pat} = *o; }}"
+    );
+
+    generate_accessors(&mut o, variables);
+    generate_named_setters(&mut o, "Parameters", &parameters);
+    generate_named_setters(&mut o, "Inputs", &inputs);
+    o
+}
+
+fn generate_enum(o: &mut String, t: &str, items: &[(String, i32)]) {
+    let _ = writeln!(o, "impl {t} {{");
+    let _ = writeln!(o, "    /// Every item, in the description's order.\n    pub const ALL: &'static [{t}] = &[{}];",
+        items.iter().map(|(n, _)| format!("{t}::{}", camel(n))).collect::<Vec<_>>().join(", "));
+    let _ = writeln!(o, "    /// The item of an FMI enumeration value.\n    pub fn from_fmi(value: i32) -> Option<{t}> {{ match value {{");
+    for (n, v) in items {
+        let _ = writeln!(o, "        {v} => Some({t}::{}),", camel(n));
+    }
+    let _ = writeln!(o, "        _ => None }} }}");
+    let _ = writeln!(o, "    /// The FMI enumeration value.\n    pub fn to_fmi(self) -> i32 {{ match self {{");
+    for (n, v) in items {
+        let _ = writeln!(o, "        {t}::{} => {v},", camel(n));
+    }
+    let _ = writeln!(o, "    }} }}");
+    let _ = writeln!(o, "    /// The item of a name in the description.\n    pub fn from_name(name: &str) -> Option<{t}> {{ match name {{");
+    for (n, _) in items {
+        let _ = writeln!(o, "        {n:?} => Some({t}::{}),", camel(n));
+    }
+    let _ = writeln!(o, "        _ => None }} }}");
+    let _ = writeln!(o, "    /// The item's name in the description.\n    pub fn name(self) -> &'static str {{ match self {{");
+    for (n, _) in items {
+        let _ = writeln!(o, "        {t}::{} => {n:?},", camel(n));
+    }
+    let _ = writeln!(o, "    }} }}\n}}");
+    let _ = writeln!(
+        o,
+        "impl ::std::fmt::Display for {t} {{ fn fmt(&self, f: &mut ::std::fmt::Formatter<'_>) -> ::std::fmt::Result {{ f.write_str(self.name()) }} }}"
+    );
+}
+
+fn opt_f64(s: &Option<String>) -> String {
+    match s {
+        Some(x) => format!("Some({})", float_literal(x)),
+        None => "None".into(),
+    }
+}
+
+fn generate_table(o: &mut String, variables: &[Variable]) {
+    let _ = writeln!(o, "/// Every variable of the description, in its order.\npub static VARIABLES: &[VariableInfo] = &[");
+    for v in variables {
+        let base = match v.base {
+            Base::Real => "Real",
+            Base::Integer => "Integer",
+            Base::Boolean => "Boolean",
+            Base::Enumeration => "Enumeration",
+        };
+        let causality = camel(&v.causality);
+        let variability = camel(&v.variability);
+        let _ = writeln!(
+            o,
+            "    VariableInfo {{ name: {:?}, value_reference: {}, base: BaseType::{base}, causality: Causality::{causality}, variability: Variability::{variability}, min: {}, max: {} }},",
+            v.name, v.vr, opt_f64(&v.min), opt_f64(&v.max)
+        );
+    }
+    let _ = writeln!(o, "];");
+}
+
+/// The Rust place of a variable: `p.regenerator.porosity`, `i.T_cold`, `o.cycle.COP`.
+fn place(v: &Variable) -> String {
+    let root = match v.causality.as_str() {
+        "parameter" => "p",
+        "input" => "i",
+        "output" => "o",
+        other => panic!("{}: unsupported causality {other}", v.name),
+    };
+    format!("{root}.{}", v.name)
+}
+
+fn generate_accessors(o: &mut String, variables: &[Variable]) {
+    let vars = |b: &'static [Base]| variables.iter().filter(move |v| b.contains(&v.base));
+    // Reals
+    let _ = writeln!(o, "/// The value of a Real variable, None for an unknown value reference.\n#[allow(unused_variables)]\npub fn get_real(vr: u32, p: &Parameters, i: &Inputs, o: &Outputs, time: f64) -> Option<f64> {{ Some(match vr {{");
+    for v in vars(&[Base::Real]) {
+        let expr = if v.causality == "independent" { "time".into() } else { place(v) };
+        let _ = writeln!(o, "    {} => {expr},", v.vr);
+    }
+    let _ = writeln!(o, "    _ => return None }}) }}");
+    let _ = writeln!(o, "/// Sets a Real parameter or input; None for an unknown or read-only value reference.\npub fn set_real(vr: u32, p: &mut Parameters, i: &mut Inputs, value: f64) -> Option<()> {{ match vr {{");
+    for v in vars(&[Base::Real]).filter(|v| matches!(v.causality.as_str(), "parameter" | "input")) {
+        let _ = writeln!(o, "    {} => {} = value,", v.vr, place(v));
+    }
+    let _ = writeln!(o, "    _ => return None }} Some(()) }}");
+    // Integers and enumerations
+    let _ = writeln!(o, "/// The value of an Integer or Enumeration variable.\npub fn get_integer(vr: u32, p: &Parameters) -> Option<i32> {{ Some(match vr {{");
+    for v in vars(&[Base::Integer, Base::Enumeration]) {
+        let suffix = if v.base == Base::Enumeration { ".to_fmi()" } else { "" };
+        let _ = writeln!(o, "    {} => {}{suffix},", v.vr, place(v));
+    }
+    let _ = writeln!(o, "    _ => return None }}) }}");
+    let _ = writeln!(o, "/// Sets an Integer or Enumeration parameter.\npub fn set_integer(vr: u32, p: &mut Parameters, value: i32) -> Result<(), SetError> {{ match vr {{");
+    for v in vars(&[Base::Integer, Base::Enumeration]) {
+        match (&v.base, &v.declared_type) {
+            (Base::Enumeration, Some(t)) => {
+                let _ = writeln!(o, "    {} => {} = {t}::from_fmi(value).ok_or(SetError::NoSuchItem {{ type_name: {t:?}, allowed: {t}::ALL.iter().map(|x| x.to_fmi()).collect() }})?,", v.vr, place(v));
+            }
+            _ => {
+                let _ = writeln!(o, "    {} => {} = value,", v.vr, place(v));
+            }
+        }
+    }
+    let _ = writeln!(o, "    _ => return Err(SetError::Unknown) }} Ok(()) }}");
+    // Booleans
+    let _ = writeln!(o, "/// The value of a Boolean variable.\npub fn get_boolean(vr: u32, p: &Parameters) -> Option<bool> {{ Some(match vr {{");
+    for v in vars(&[Base::Boolean]) {
+        let _ = writeln!(o, "    {} => {},", v.vr, place(v));
+    }
+    let _ = writeln!(o, "    _ => return None }}) }}");
+    let _ = writeln!(o, "/// Sets a Boolean parameter.\npub fn set_boolean(vr: u32, p: &mut Parameters, value: bool) -> Option<()> {{ match vr {{");
+    for v in vars(&[Base::Boolean]) {
+        let _ = writeln!(o, "    {} => {} = value,", v.vr, place(v));
+    }
+    let _ = writeln!(o, "    _ => return None }} Some(()) }}");
+}
+
+fn generate_named_setters(o: &mut String, ty: &str, vars: &[&Variable]) {
+    let root = if ty == "Parameters" { "p" } else { "i" };
+    let _ = writeln!(o, "impl {ty} {{\n    /// Sets a variable by its name in the description (presets, scripts).\n    pub fn set_named(&mut self, name: &str, value: &NamedValue) -> Result<(), String> {{\n        let {root} = self;\n        match name {{");
+    for v in vars {
+        let conv = match (&v.base, &v.declared_type) {
+            (Base::Real, _) => "value.real()?".to_string(),
+            (Base::Integer, _) => "value.integer()?".to_string(),
+            (Base::Boolean, _) => "value.boolean()?".to_string(),
+            (Base::Enumeration, Some(t)) => format!("value.item({t:?}, {t}::from_name)?"),
+            (Base::Enumeration, None) => panic!("{}: Enumeration without declaredType", v.name),
+        };
+        let _ = writeln!(o, "            {:?} => {} = {conv},", v.name, place(v));
+    }
+    let _ = writeln!(o, "            _ => return Err(format!(\"no {ty} variable named '{{name}}'\")),\n        }}\n        Ok(())\n    }}\n}}");
 }

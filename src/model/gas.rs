@@ -3,7 +3,8 @@
 //! Transport properties follow spec §1: `ln y0 = c3 x³ + c2 x² + c1 x + c0` with `x = ln(T / 100 K)`
 //! for the dilute gas, times a density factor `1 + a1 ρ + a2 ρ²`. The specific heat is written in
 //! the same form, `cp / r = d0 + d1 x + d2 x² + d3 x³` (constant for the monatomic helium).
-//! All coefficients were fitted to CoolProp (see `scripts/fit-gas` and `tests/gas_coolprop.rs`).
+//! All coefficients were fitted to CoolProp (see `scripts/gas-tables --fit`); `tests/gas_coolprop.rs`
+//! checks them against the CoolProp tables in `tests/data/gas/`.
 
 use serde::{Deserialize, Serialize};
 
@@ -142,42 +143,80 @@ const HELIUM: Gas = Gas {
     },
 };
 
-/// Normal hydrogen. PLACEHOLDER coefficients until fitted to CoolProp (scripts/fit-gas).
+/// Normal hydrogen (CoolProp fluid "Hydrogen": Leachman EOS, Muzny 2013 viscosity, Assael 2011
+/// conductivity), fitted to CoolProp 8.0 over 60–350 K and 0.1–3 MPa (viscosity within 1.4 %,
+/// conductivity within 2.9 %, cp within 0.5 %). Hydrogen is supercritical there (Tc = 33.1 K), but
+/// below about 60 K this form cannot follow CoolProp: the conductivity bends with the onset of
+/// rotational heat capacity and the gas is dense at 3 MPa (Z = 0.49 at 40 K).
 const HYDROGEN: Gas = Gas {
     species: Species::Hydrogen,
     molar_mass: 2.015_88e-3,
-    cp_over_r: [3.5, 0.0, 0.0, 0.0],
+    cp_over_r: [
+        2.719_948_47,
+        7.022_799_74e-1,
+        4.237_895_00e-1,
+        -3.980_382_41e-1,
+    ],
     viscosity: TransportFit {
-        c: [-1.29e1, 0.68, 0.0, 0.0],
-        a: [0.0, 0.0],
+        c: [
+            -1.239_839_47e1,
+            7.254_112_22e-1,
+            -3.153_265_28e-2,
+            9.945_419_50e-3,
+        ],
+        a: [1.021_434_76e-3, 9.508_046_61e-4],
     },
     conductivity: TransportFit {
-        c: [-2.6, 0.8, 0.0, 0.0],
-        a: [0.0, 0.0],
+        c: [
+            -2.680_399_63,
+            9.176_074_34e-1,
+            1.274_636_79e-1,
+            -1.215_490_54e-1,
+        ],
+        a: [1.066_636_06e-2, 9.744_541_24e-4],
     },
     range: ValidityRange {
-        temperature_min: 40.0,
+        temperature_min: 60.0,
         temperature_max: 350.0,
         pressure_min: 1.0e5,
         pressure_max: 3.0e6,
     },
 };
 
-/// Nitrogen. PLACEHOLDER coefficients until fitted to CoolProp (scripts/fit-gas).
+/// Nitrogen (CoolProp fluid "Nitrogen": Span EOS, Lemmon & Jacobsen 2004 transport), fitted to
+/// CoolProp 8.0 over 160–350 K and 0.1–3 MPa (viscosity within 1.2 %, conductivity within 2.4 %,
+/// cp within 0.02 %). The lower bound keeps clear of the critical point (126.2 K, 3.40 MPa) and of
+/// the saturation line (123.6 K at 3 MPa): at 160 K, T/Tc = 1.27 and Z ≥ 0.85, whereas at 130 K and
+/// 3 MPa the ideal-gas form is 13 % off in conductivity.
 const NITROGEN: Gas = Gas {
     species: Species::Nitrogen,
-    molar_mass: 28.013_4e-3,
-    cp_over_r: [3.5, 0.0, 0.0, 0.0],
+    molar_mass: 2.801_348e-2,
+    cp_over_r: [
+        3.485_333_65,
+        6.609_889_95e-2,
+        -9.303_769_38e-2,
+        4.342_871_66e-2,
+    ],
     viscosity: TransportFit {
-        c: [-1.11e1, 0.8, 0.0, 0.0],
-        a: [0.0, 0.0],
+        c: [
+            -1.184_310_47e1,
+            8.640_333_27e-1,
+            -1.156_055_82e-2,
+            -1.890_268_14e-2,
+        ],
+        a: [4.727_132_41e-4, 1.671_035_30e-5],
     },
     conductivity: TransportFit {
-        c: [-4.0, 0.9, 0.0, 0.0],
-        a: [0.0, 0.0],
+        c: [
+            -4.606_881_79,
+            8.601_462_28e-1,
+            4.867_990_01e-2,
+            -3.778_466_20e-2,
+        ],
+        a: [7.495_867_43e-4, 3.383_068_53e-5],
     },
     range: ValidityRange {
-        temperature_min: 150.0,
+        temperature_min: 160.0,
         temperature_max: 350.0,
         pressure_min: 1.0e5,
         pressure_max: 3.0e6,

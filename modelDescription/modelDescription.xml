@@ -1,0 +1,811 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- The one source of the FMU's variables. build.rs generates the Rust side from this file and
+     replaces the guid placeholder with a name-based UUID of this content. -->
+<fmiModelDescription
+  fmiVersion="2.0"
+  modelName="StirlingCryocooler"
+  guid="{00000000-0000-0000-0000-000000000000}"
+  description="Isothermal (second-order) Stirling cryocooler model with losses of Li and Grosu, Int. J. Refrigeration 2017, validated on the OMEGA (Mars Express) cooler and the Philips PPG-102"
+  author="stirling-fmu contributors"
+  version="0.1.0"
+  license="MIT OR Apache-2.0"
+  generationTool="stirling-fmu"
+  variableNamingConvention="structured">
+  <CoSimulation
+    modelIdentifier="StirlingCryocooler"
+    needsExecutionTool="false"
+    canHandleVariableCommunicationStepSize="true"
+    canInterpolateInputs="false"
+    maxOutputDerivativeOrder="0"
+    canRunAsynchronuously="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000"/>
+      <DisplayUnit name="um" factor="1000000.0"/>
+    </Unit>
+    <Unit name="m2">
+      <BaseUnit m="2"/>
+      <DisplayUnit name="mm2" factor="1000000.0"/>
+    </Unit>
+    <Unit name="m3">
+      <BaseUnit m="3"/>
+      <DisplayUnit name="mm3" factor="1000000000.0"/>
+      <DisplayUnit name="cm3" factor="1000000.0"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="bar" factor="1e-05"/>
+      <DisplayUnit name="MPa" factor="1e-06"/>
+    </Unit>
+    <Unit name="K">
+      <BaseUnit K="1"/>
+      <DisplayUnit name="degC" factor="1" offset="-273.15"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit rad="1" s="-1"/>
+      <DisplayUnit name="rpm" factor="9.549296585513721"/>
+    </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
+      <DisplayUnit name="mW" factor="1000"/>
+      <DisplayUnit name="kW" factor="0.001"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="mJ" factor="1000"/>
+      <DisplayUnit name="kJ" factor="0.001"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+      <DisplayUnit name="mg" factor="1000000.0"/>
+      <DisplayUnit name="g" factor="1000.0"/>
+    </Unit>
+    <Unit name="kg/s">
+      <BaseUnit kg="1" s="-1"/>
+      <DisplayUnit name="mg/s" factor="1000000.0"/>
+      <DisplayUnit name="g/s" factor="1000.0"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="mN.m" factor="1000"/>
+    </Unit>
+    <Unit name="W/(m.K)">
+      <BaseUnit kg="1" m="1" s="-3" K="-1"/>
+    </Unit>
+    <Unit name="1/m">
+      <BaseUnit m="-1"/>
+      <DisplayUnit name="1/cm" factor="0.01"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="Species">
+      <Enumeration>
+        <Item name="helium" value="1" description="Helium-4"/>
+        <Item name="hydrogen" value="2" description="Normal hydrogen"/>
+        <Item name="nitrogen" value="3" description="Nitrogen"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="Kinematics">
+      <Enumeration>
+        <Item name="gamma_sin" value="1" description="Gamma machine, sinusoidal motion (OMEGA)"/>
+        <Item name="alpha_sin" value="2" description="Alpha machine, sinusoidal motion"/>
+        <Item name="beta_sin" value="3" description="Beta machine (one bore), sinusoidal motion"/>
+        <Item name="beta_crank" value="4" description="Beta machine, crank and connecting rod (PPG-102)"/>
+        <Item name="alpha_crank" value="5" description="Alpha machine, crank and connecting rod"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="ChargeMode">
+      <Enumeration>
+        <Item name="mean_pressure" value="1" description="Gas mass set so that the cycle-mean pressure equals mean_pressure"/>
+        <Item name="fixed_mass" value="2" description="Gas charged at charge.fill_pressure and charge.fill_temperature, then kept"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="MeanPressureDefinition">
+      <Enumeration>
+        <Item name="arithmetic" value="1" description="Cycle average of p"/>
+        <Item name="geometric" value="2" description="sqrt(p_max p_min)"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="RegeneratorFlowMode">
+      <Enumeration>
+        <Item name="max" value="1" description="Half of the maximum pressure drop times the maximum velocity (spec 8.1 default)"/>
+        <Item name="instant" value="2" description="Time-resolved pressure drop times velocity"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="FiniteSpeedMode">
+      <Enumeration>
+        <Item name="instant" value="1" description="Time-resolved p a w_p^2 A_p / c"/>
+        <Item name="mean" value="2" description="2 dp_fs V_c0 with mean values"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="HysteresisFunction">
+      <Enumeration>
+        <Item name="lee" value="1" description="Lee conduction-limited slab solution"/>
+        <Item name="kornhauser" value="2" description="Kornhauser and Smith Nu = 0.56 Pe^0.69"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="HysteresisVolume">
+      <Enumeration>
+        <Item name="compression" value="1" description="Mean compression-space volume"/>
+        <Item name="working" value="2" description="Mean volume of the whole working gas"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="HysteresisHydraulicDiameter">
+      <Enumeration>
+        <Item name="compression" value="1" description="4V/(2A_p + 4V/D_p), a cylinder of the piston bore"/>
+        <Item name="piston_faces" value="2" description="4V/(2A_p), the piston faces only"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="FrictionMode">
+      <Enumeration>
+        <Item name="correlation" value="1" description="CAFS mean-pressure-loss correlation, eqs. 24-25"/>
+        <Item name="efficiency" value="2" description="(1/eta_m - 1) times the other input terms, eq. 25'"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="FrictionVolume">
+      <Enumeration>
+        <Item name="piston" value="1" description="Piston swept volume"/>
+        <Item name="piston_and_displacer" value="2" description="Piston plus displacer swept volume"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="ExergyReference">
+      <Enumeration>
+        <Item name="hot_end" value="1" description="T0 = T_hot"/>
+        <Item name="fixed" value="2" description="T0 = exergy.reference_temperature"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="CrankAngleSource">
+      <Enumeration>
+        <Item name="input" value="1" description="The crank_angle input at the start of each step"/>
+        <Item name="integrated" value="2" description="Integrated from speed, from the start value of crank_angle"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="Warnings: an operating point outside a correlation's range"/>
+    <Category name="logStatusError" description="Errors: refused calls and invalid values"/>
+    <Category name="logStatusFatal" description="Fatal errors: a caught panic"/>
+    <Category name="logFmiCalls" description="Every FMI function call"/>
+    <Category name="logAll" description="All of the above"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="1" stepSize="0.01"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="time" valueReference="0" description="Simulation time" causality="independent">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="crank_angle" valueReference="1" description="Unwrapped shaft angle theta, 0 with the displacer at top dead centre; over a step the shaft turns as theta(t) + speed (tau - t)" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="speed" valueReference="2" description="Shaft speed omega (0: at rest)" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="rpm" min="0" start="188.49555921538757"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="T_cold" valueReference="3" description="Expansion-space (cold-end) temperature T_c" causality="input" variability="continuous">
+      <Real unit="K" min="0" start="77.0"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="T_hot" valueReference="4" description="Compression-space (hot-end) temperature T_h" causality="input" variability="continuous">
+      <Real unit="K" min="0" start="290.0"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="gas" valueReference="0" description="Working gas" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Species" start="1"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="kinematics" valueReference="1" description="Volume laws of the piston and displacer (spec 2)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Kinematics" start="1"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="phase_shift" valueReference="5" description="Phase by which the displacer (expansion volume) leads the piston" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="1.5707963267948966"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="mean_pressure" valueReference="6" description="Cycle-mean working-gas pressure (charge.mode = mean_pressure)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0" start="600000.0"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="charge.mode" valueReference="2" description="How the gas mass is set" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="ChargeMode" start="1"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="charge.fill_pressure" valueReference="7" description="Fill pressure of the whole machine at charge.fill_temperature (charge.mode = fixed_mass)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0" start="910000.0"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="charge.fill_temperature" valueReference="8" description="Uniform machine temperature at filling (charge.mode = fixed_mass)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" min="0" start="290.0"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="piston.diameter" valueReference="9" description="Piston bore D_p" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" start="0.014"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="piston.stroke" valueReference="10" description="Full piston stroke Z_p (twice the crank radius for crank kinematics)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" start="0.002"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="displacer.diameter" valueReference="11" description="Displacer diameter D_d" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" start="0.006"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="displacer.stroke" valueReference="12" description="Full displacer stroke Z_d" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" start="0.002"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="displacer.length" valueReference="13" description="Displacer length L_d (the gap length)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" start="0.0476"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="displacer.gap" valueReference="14" description="Radial displacer-cylinder gap (clearance) g_d" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" start="0.00016"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="displacer.rod_diameter" valueReference="15" description="Displacer rod diameter (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="crank.rod_length" valueReference="16" description="Connecting-rod length (crank kinematics only)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" start="0.01"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="dead_volume.compression" valueReference="17" description="Compression-space dead volume V_dc" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" displayUnit="mm3" min="0" start="6.41e-08"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="dead_volume.expansion" valueReference="18" description="Expansion-space dead volume V_de" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" displayUnit="mm3" min="0" start="1.13e-08"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="dead_volume.cooler" valueReference="19" description="Cooler void volume V_k, at T_hot (0: no cooler)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" displayUnit="mm3" min="0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="dead_volume.freezer" valueReference="20" description="Freezer void volume V_f, at T_cold (0: no freezer)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" displayUnit="mm3" min="0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="regenerator.outer_diameter" valueReference="21" description="Outer diameter of the regenerator matrix" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" start="0.0031"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="regenerator.inner_diameter" valueReference="22" description="Inner diameter of the regenerator matrix annulus (0: full cylinder)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="regenerator.length" valueReference="23" description="Regenerator length L_r" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" start="0.0418"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="regenerator.porosity" valueReference="24" description="Matrix porosity epsilon; the regenerator void volume is epsilon x frontal area x length" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.668034111"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="regenerator.wire_diameter" valueReference="25" description="Screen wire diameter d_w" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" start="3.6e-05"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="regenerator.specific_area" valueReference="26" description="Wetted area per matrix volume a_v (0: screens, 4(1 - epsilon)/d_w)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m" min="0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="cooler.count" valueReference="3" description="Cooler (at T_hot): number of parallel tubes (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="cooler.diameter" valueReference="27" description="Cooler (at T_hot): tube inner diameter" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="cooler.length" valueReference="28" description="Cooler (at T_hot): tube length" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="freezer.count" valueReference="4" description="Freezer (at T_cold): number of parallel tubes (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="freezer.diameter" valueReference="29" description="Freezer (at T_cold): tube inner diameter" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="freezer.length" valueReference="30" description="Freezer (at T_cold): tube length" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="passage.count" valueReference="5" description="Compression-space-to-regenerator passage (at T_hot): number of parallel tubes (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" start="1"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="passage.diameter" valueReference="31" description="Compression-space-to-regenerator passage (at T_hot): tube inner diameter" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" start="0.0012"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="passage.length" valueReference="32" description="Compression-space-to-regenerator passage (at T_hot): tube length" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" start="0.01"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="conduction.conductivity" valueReference="33" description="Mean thermal conductivity of the conducting wall between T_cold and T_hot" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="W/(m.K)" min="0" start="10.0"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="conduction.outer_diameter" valueReference="34" description="Outer diameter of the conducting cylinder wall" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" start="0.0064"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="conduction.inner_diameter" valueReference="35" description="Inner diameter of the conducting cylinder wall" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" start="0.006"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="conduction.length" valueReference="36" description="Length of the conduction path" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" start="0.0476"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="friction.mode" valueReference="6" description="Mechanical friction model" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="FrictionMode" start="1"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="friction.multiplier" valueReference="37" description="Multiplier C_fric of the CAFS friction correlation" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="1.83"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="friction.volume" valueReference="7" description="Swept volume the friction pressure acts on" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="FrictionVolume" start="1"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="friction.mechanical_efficiency" valueReference="38" description="Mechanical efficiency eta_m (friction.mode = efficiency)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.7"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="pump.gap_nusselt" valueReference="39" description="Nusselt number of the displacer-gap flow (8.23: laminar, parallel plates)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="8.23"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="pump.mass_flow_factor" valueReference="40" description="Gap mass flow = factor x n V_gap p_a / (r T_m)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="2.0"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="exergy.reference" valueReference="8" description="Exergy reference (dead-state) temperature" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="ExergyReference" start="1"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="exergy.reference_temperature" valueReference="41" description="Fixed exergy reference temperature T0 (exergy.reference = fixed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" min="0" start="290.0"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="options.mean_pressure_definition" valueReference="9" description="Definition of the mean pressure that sets the gas mass" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="MeanPressureDefinition" start="1"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="options.regenerator_flow_mode" valueReference="10" description="Regenerator flow-loss evaluation" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="RegeneratorFlowMode" start="2"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="options.regenerator_loss_half" valueReference="0" description="Regenerator imperfection loss with the factor 1/2 (false: as the paper)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="options.finite_speed_mode" valueReference="11" description="Piston finite-speed loss evaluation" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="FiniteSpeedMode" start="1"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="options.hysteresis_function" valueReference="12" description="Gas-spring hysteresis function F(Pe)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="HysteresisFunction" start="1"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="options.hysteresis_volume" valueReference="13" description="Gas-spring volume of the hysteresis loss" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="HysteresisVolume" start="1"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="options.hysteresis_hydraulic_diameter" valueReference="14" description="Hydraulic diameter of the hysteresis loss" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="HysteresisHydraulicDiameter" start="1"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="options.include_gap_volume" valueReference="1" description="Count the displacer gap volume (at the regenerator temperature) in the pressure" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="losses.regenerator_flow" valueReference="2" description="Include the regenerator flow friction loss" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="losses.cooler_flow" valueReference="3" description="Include the cooler flow friction loss" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="losses.freezer_flow" valueReference="4" description="Include the freezer flow friction loss" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="losses.passage_flow" valueReference="5" description="Include the passage flow friction loss" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="losses.finite_speed" valueReference="6" description="Include the piston finite speed loss" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="losses.hysteresis" valueReference="7" description="Include the gas-spring hysteresis loss" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="losses.mechanical_friction" valueReference="8" description="Include the mechanical friction loss" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="losses.regenerator_thermal" valueReference="9" description="Include the regenerator imperfection loss" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="losses.shuttle" valueReference="10" description="Include the displacer shuttle heat loss" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="losses.pump" valueReference="11" description="Include the clearance (appendix-gap) pump heat loss" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="losses.conduction" valueReference="12" description="Include the solid conduction loss" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="substeps" valueReference="15" description="Substeps per revolution of the internal crank-angle integration" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="4" max="1000000" start="360"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="crank_angle_source" valueReference="16" description="Where the crank angle comes from" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="CrankAngleSource" start="1"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="pressure" valueReference="42" description="Uniform working-gas pressure p (eq. 4)" causality="output" variability="continuous">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="pressure_compression" valueReference="43" description="Compression-space pressure: p plus the flow pressure drops up to mid-regenerator" causality="output" variability="continuous">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="pressure_expansion" valueReference="44" description="Expansion-space pressure: p minus the flow pressure drops from mid-regenerator" causality="output" variability="continuous">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="volume_compression" valueReference="45" description="Compression-space volume V_c" causality="output" variability="continuous">
+      <Real unit="m3" displayUnit="mm3"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="volume_expansion" valueReference="46" description="Expansion-space volume V_e" causality="output" variability="continuous">
+      <Real unit="m3" displayUnit="mm3"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="mass_flow_regenerator" valueReference="47" description="Regenerator mass flow, positive towards the cold end" causality="output" variability="continuous">
+      <Real unit="kg/s" displayUnit="mg/s"/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="heat_flow_expansion" valueReference="48" description="Heat absorbed by the expansion space, p dV_e/dt" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="heat_flow_compression" valueReference="49" description="Heat absorbed by the compression space, p dV_c/dt (negative: rejected)" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="shaft_torque" valueReference="50" description="Torque the drive applies to the shaft: gas torque against the buffer at the cycle-mean pressure plus the losses" causality="output" variability="continuous">
+      <Real unit="N.m" displayUnit="mN.m"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="loss.regenerator_flow" valueReference="51" description="Instantaneous regenerator flow friction loss rate" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="loss.cooler_flow" valueReference="52" description="Instantaneous cooler flow friction loss rate" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="loss.freezer_flow" valueReference="53" description="Instantaneous freezer flow friction loss rate" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 85 -->
+    <ScalarVariable name="loss.passage_flow" valueReference="54" description="Instantaneous passage flow friction loss rate" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 86 -->
+    <ScalarVariable name="loss.finite_speed" valueReference="55" description="Instantaneous piston finite speed loss rate" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 87 -->
+    <ScalarVariable name="loss.hysteresis" valueReference="56" description="Instantaneous gas-spring hysteresis loss rate" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable name="loss.mechanical_friction" valueReference="57" description="Instantaneous mechanical friction loss rate" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="loss.regenerator_thermal" valueReference="58" description="Instantaneous regenerator imperfection loss rate" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="loss.shuttle" valueReference="59" description="Instantaneous displacer shuttle heat loss rate" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="loss.pump" valueReference="60" description="Instantaneous clearance (appendix-gap) pump heat loss rate" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="loss.conduction" valueReference="61" description="Instantaneous solid conduction loss rate" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="cycle.input_power" valueReference="62" description="Shaft input power P_in over the last completed revolution (eq. 10)" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="cycle.net_cooling_power" valueReference="63" description="Net cooling power Q_net over the last completed revolution (eq. 11)" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="cycle.indicated_power" valueReference="64" description="Indicated power over the last completed revolution (eq. 9)" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="cycle.indicated_cooling_power" valueReference="65" description="Indicated cooling power over the last completed revolution (eq. 7)" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="cycle.heat_rejected" valueReference="66" description="Heat rejected at the hot end, P_in + Q_net, over the last completed revolution" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable name="cycle.mean_pressure" valueReference="67" description="Mean working-gas pressure over the last completed revolution" causality="output" variability="continuous">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable name="cycle.COP" valueReference="68" description="Coefficient of performance Q_net / P_in" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable name="cycle.carnot_fraction" valueReference="69" description="COP / Carnot COP T_c/(T_h - T_c)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 101 -->
+    <ScalarVariable name="cycle.exergy_efficiency" valueReference="70" description="Cooling exergy / input exergy" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 102 -->
+    <ScalarVariable name="cycle.loss.regenerator_flow" valueReference="71" description="Mean regenerator flow friction loss over the last completed revolution" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 103 -->
+    <ScalarVariable name="cycle.loss.cooler_flow" valueReference="72" description="Mean cooler flow friction loss over the last completed revolution" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 104 -->
+    <ScalarVariable name="cycle.loss.freezer_flow" valueReference="73" description="Mean freezer flow friction loss over the last completed revolution" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 105 -->
+    <ScalarVariable name="cycle.loss.passage_flow" valueReference="74" description="Mean passage flow friction loss over the last completed revolution" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 106 -->
+    <ScalarVariable name="cycle.loss.finite_speed" valueReference="75" description="Mean piston finite speed loss over the last completed revolution" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 107 -->
+    <ScalarVariable name="cycle.loss.hysteresis" valueReference="76" description="Mean gas-spring hysteresis loss over the last completed revolution" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 108 -->
+    <ScalarVariable name="cycle.loss.mechanical_friction" valueReference="77" description="Mean mechanical friction loss over the last completed revolution" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 109 -->
+    <ScalarVariable name="cycle.loss.regenerator_thermal" valueReference="78" description="Mean regenerator imperfection loss over the last completed revolution" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 110 -->
+    <ScalarVariable name="cycle.loss.shuttle" valueReference="79" description="Mean displacer shuttle heat loss over the last completed revolution" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 111 -->
+    <ScalarVariable name="cycle.loss.pump" valueReference="80" description="Mean clearance (appendix-gap) pump heat loss over the last completed revolution" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable name="cycle.loss.conduction" valueReference="81" description="Mean solid conduction loss over the last completed revolution" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 113 -->
+    <ScalarVariable name="cycle.exergy_loss.regenerator_flow" valueReference="82" description="Exergy destroyed by the regenerator flow friction loss over the last completed revolution" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 114 -->
+    <ScalarVariable name="cycle.exergy_loss.cooler_flow" valueReference="83" description="Exergy destroyed by the cooler flow friction loss over the last completed revolution" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 115 -->
+    <ScalarVariable name="cycle.exergy_loss.freezer_flow" valueReference="84" description="Exergy destroyed by the freezer flow friction loss over the last completed revolution" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 116 -->
+    <ScalarVariable name="cycle.exergy_loss.passage_flow" valueReference="85" description="Exergy destroyed by the passage flow friction loss over the last completed revolution" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 117 -->
+    <ScalarVariable name="cycle.exergy_loss.finite_speed" valueReference="86" description="Exergy destroyed by the piston finite speed loss over the last completed revolution" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 118 -->
+    <ScalarVariable name="cycle.exergy_loss.hysteresis" valueReference="87" description="Exergy destroyed by the gas-spring hysteresis loss over the last completed revolution" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 119 -->
+    <ScalarVariable name="cycle.exergy_loss.mechanical_friction" valueReference="88" description="Exergy destroyed by the mechanical friction loss over the last completed revolution" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 120 -->
+    <ScalarVariable name="cycle.exergy_loss.regenerator_thermal" valueReference="89" description="Exergy destroyed by the regenerator imperfection loss over the last completed revolution" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 121 -->
+    <ScalarVariable name="cycle.exergy_loss.shuttle" valueReference="90" description="Exergy destroyed by the displacer shuttle heat loss over the last completed revolution" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 122 -->
+    <ScalarVariable name="cycle.exergy_loss.pump" valueReference="91" description="Exergy destroyed by the clearance (appendix-gap) pump heat loss over the last completed revolution" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 123 -->
+    <ScalarVariable name="cycle.exergy_loss.conduction" valueReference="92" description="Exergy destroyed by the solid conduction loss over the last completed revolution" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 124 -->
+    <ScalarVariable name="energy.input" valueReference="93" description="Shaft work put in since the start" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 125 -->
+    <ScalarVariable name="energy.net_cooling" valueReference="94" description="Net heat taken from the cold end since the start" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 126 -->
+    <ScalarVariable name="revolutions" valueReference="95" description="Shaft revolutions since the start" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 127 -->
+    <ScalarVariable name="gas_mass" valueReference="96" description="Working-gas mass m_t" causality="output" variability="continuous">
+      <Real unit="kg" displayUnit="mg"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,607 @@
+//! Model parameters (SI), the model alternatives of the spec, and their validation.
+//!
+//! Field paths mirror the FMU's structured variable names: `regenerator.porosity` here is the
+//! FMU parameter `regenerator.porosity`.
+
+pub use super::gas::Species;
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+use std::fmt;
+
+/// Volume laws of spec §2.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Kinematics {
+    /// Gamma machine, sinusoidal motion (OMEGA, spec §2a).
+    GammaSin,
+    /// Alpha machine, sinusoidal motion: no displacer term in the compression space.
+    AlphaSin,
+    /// Beta machine (piston and displacer in one bore), sinusoidal motion.
+    BetaSin,
+    /// Beta machine with crank–connecting-rod motion (PPG-102, spec §2b).
+    BetaCrank,
+    /// Alpha machine with crank–connecting-rod motion.
+    AlphaCrank,
+}
+
+/// How `mean_pressure` fixes the gas charge (spec §4).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum MeanPressureDefinition {
+    /// Cycle average of p(θ) (default).
+    Arithmetic,
+    /// sqrt(p_max p_min).
+    Geometric,
+}
+
+/// How the gas mass is set (issue #6).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum ChargeMode {
+    /// The mass makes the cycle-mean pressure equal `mean_pressure` at the current temperatures.
+    MeanPressure,
+    /// Gas charged at `charge.fill_pressure` and `charge.fill_temperature`, then kept.
+    FixedMass,
+}
+
+/// Regenerator flow-loss evaluation (spec §8.1).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum RegeneratorFlowMode {
+    /// ½ Δp_max u_max A0 with the engine-average density (default).
+    Max,
+    /// Time-resolved ⟨Δp u A0⟩ with the local density.
+    Instant,
+}
+
+/// Piston finite-speed loss evaluation (spec §8.4).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum FiniteSpeedMode {
+    /// ∮ p (a|w_p|/c) A_p |w_p| dt (default).
+    Instant,
+    /// 2 Δp_fs V_c0 with mean pressure and mean piston speed.
+    Mean,
+}
+
+/// Gas-spring hysteresis function F(Pe_ω) (spec §8.5).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum HysteresisFunction {
+    /// Lee's conduction-limited slab solution (default).
+    Lee,
+    /// Kornhauser & Smith: Nu = 0.56 Pe^0.69, F = Nu/Pe.
+    Kornhauser,
+}
+
+/// Which volume is the gas spring (spec §8.5).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum HysteresisVolume {
+    /// Mean compression-space volume (default).
+    Compression,
+    /// Mean volume of the whole working gas.
+    Working,
+}
+
+/// Hydraulic diameter of the gas spring (spec §8.5).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum HysteresisHydraulicDiameter {
+    /// 4V / (2 A_p + 4V/D_p): a cylinder of the piston bore (default).
+    Compression,
+    /// 4V / (2 A_p): the piston faces only.
+    PistonFaces,
+}
+
+/// Mechanical friction model (spec §8.6).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum FrictionMode {
+    /// CAFS mean-pressure-loss correlation, eq. (24)–(25) (default).
+    Correlation,
+    /// (1/η_m − 1) × the other input terms, eq. (25').
+    Efficiency,
+}
+
+/// Swept volume the friction pressure loss acts on (spec §8.6).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum FrictionVolume {
+    /// Piston swept volume V_c0 (default).
+    Piston,
+    /// V_c0 + V_e0.
+    PistonAndDisplacer,
+}
+
+/// Exergy reference (dead-state) temperature (spec §9).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum ExergyReference {
+    /// T0 = T_hot (default).
+    HotEnd,
+    /// T0 = `exergy.reference_temperature`.
+    Fixed,
+}
+
+/// Piston of the compressor.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Piston {
+    /// Bore [m].
+    pub diameter: f64,
+    /// Full stroke [m] (twice the crank radius for crank kinematics).
+    pub stroke: f64,
+}
+
+/// Displacer and its radial gap.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Displacer {
+    /// Diameter [m].
+    pub diameter: f64,
+    /// Full stroke [m].
+    pub stroke: f64,
+    /// Length, over which the gap spans the temperature difference [m].
+    pub length: f64,
+    /// Radial displacer–cylinder gap (clearance) g_d [m].
+    pub gap: f64,
+    /// Rod diameter [m] (0: no rod).
+    pub rod_diameter: f64,
+}
+
+/// Crank mechanism (crank kinematics only).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Crank {
+    /// Connecting-rod length [m]; must exceed half of each stroke.
+    pub rod_length: f64,
+}
+
+/// Dead (clearance) volumes of the two variable spaces.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct DeadVolume {
+    /// Compression-space dead volume V_dc [m³].
+    pub compression: f64,
+    /// Expansion-space dead volume V_de [m³].
+    pub expansion: f64,
+    /// Cooler void volume V_k, at T_hot [m³] (0: no cooler).
+    pub cooler: f64,
+    /// Freezer void volume V_f, at T_cold [m³] (0: no freezer).
+    pub freezer: f64,
+}
+
+/// Wire-mesh regenerator.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Regenerator {
+    /// Outer diameter of the matrix annulus [m].
+    pub outer_diameter: f64,
+    /// Inner diameter of the matrix annulus [m] (0: a full cylinder).
+    pub inner_diameter: f64,
+    /// Length [m].
+    pub length: f64,
+    /// Porosity ε [1]; the void (dead) volume is ε × frontal area × length.
+    pub porosity: f64,
+    /// Screen wire diameter d_w [m].
+    pub wire_diameter: f64,
+    /// Wetted area per matrix volume a_v [1/m]; 0 means screens, a_v = 4(1 − ε)/d_w.
+    pub specific_area: f64,
+}
+
+/// A bundle of parallel smooth tubes (cooler, freezer or passage).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Tubes {
+    /// Number of tubes [1]; 0: no such component.
+    pub count: i32,
+    /// Inner diameter [m].
+    pub diameter: f64,
+    /// Length [m].
+    pub length: f64,
+}
+
+/// Solid conduction path between the two ends (spec §8.9): a cylinder wall.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Conduction {
+    /// Mean thermal conductivity of the wall between T_cold and T_hot [W/(m K)].
+    pub conductivity: f64,
+    /// Outer diameter of the wall [m].
+    pub outer_diameter: f64,
+    /// Inner diameter of the wall [m].
+    pub inner_diameter: f64,
+    /// Length of the path [m].
+    pub length: f64,
+}
+
+/// Gas charge (issue #6).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Charge {
+    /// How the gas mass is set.
+    pub mode: ChargeMode,
+    /// Fill pressure [Pa] (fixed-mass mode).
+    pub fill_pressure: f64,
+    /// Fill temperature [K] of the whole machine (fixed-mass mode).
+    pub fill_temperature: f64,
+}
+
+/// Mechanical friction (spec §8.6).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Friction {
+    /// Correlation or mechanical efficiency.
+    pub mode: FrictionMode,
+    /// CAFS multiplier C_fric [1] (correlation mode).
+    pub multiplier: f64,
+    /// Swept volume the friction pressure acts on (correlation mode).
+    pub volume: FrictionVolume,
+    /// Mechanical efficiency η_m [1] (efficiency mode).
+    pub mechanical_efficiency: f64,
+}
+
+/// Model alternatives of the spec, each with the spec's default.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Options {
+    /// Mean-pressure definition (§4).
+    pub mean_pressure_definition: MeanPressureDefinition,
+    /// Regenerator flow loss (§8.1).
+    pub regenerator_flow_mode: RegeneratorFlowMode,
+    /// Factor ½ in the regenerator thermal loss (§8.2); false by default.
+    pub regenerator_loss_half: bool,
+    /// Finite-speed loss (§8.4).
+    pub finite_speed_mode: FiniteSpeedMode,
+    /// Hysteresis function (§8.5).
+    pub hysteresis_function: HysteresisFunction,
+    /// Hysteresis volume (§8.5).
+    pub hysteresis_volume: HysteresisVolume,
+    /// Hysteresis hydraulic diameter (§8.5).
+    pub hysteresis_hydraulic_diameter: HysteresisHydraulicDiameter,
+    /// Count the displacer gap volume (at T_r) in the pressure (§4); false by default.
+    pub include_gap_volume: bool,
+}
+
+/// Which losses are included (true = included).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct LossSwitches {
+    pub regenerator_flow: bool,
+    pub cooler_flow: bool,
+    pub freezer_flow: bool,
+    pub passage_flow: bool,
+    pub finite_speed: bool,
+    pub hysteresis: bool,
+    pub mechanical_friction: bool,
+    pub regenerator_thermal: bool,
+    pub shuttle: bool,
+    pub pump: bool,
+    pub conduction: bool,
+}
+
+impl LossSwitches {
+    /// Every loss included.
+    pub const ALL: LossSwitches = LossSwitches {
+        regenerator_flow: true,
+        cooler_flow: true,
+        freezer_flow: true,
+        passage_flow: true,
+        finite_speed: true,
+        hysteresis: true,
+        mechanical_friction: true,
+        regenerator_thermal: true,
+        shuttle: true,
+        pump: true,
+        conduction: true,
+    };
+    /// Every loss excluded: the ideal isothermal cycle.
+    pub const NONE: LossSwitches = LossSwitches {
+        regenerator_flow: false,
+        cooler_flow: false,
+        freezer_flow: false,
+        passage_flow: false,
+        finite_speed: false,
+        hysteresis: false,
+        mechanical_friction: false,
+        regenerator_thermal: false,
+        shuttle: false,
+        pump: false,
+        conduction: false,
+    };
+}
+
+/// Clearance pump loss constants (spec §8.8).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Pump {
+    /// Nusselt number of the gap flow [1] (8.23: laminar, parallel plates, both walls).
+    pub gap_nusselt: f64,
+    /// ṁ_gap = factor × n V_gap p_a/(r T_m) [1] (2 by default).
+    pub mass_flow_factor: f64,
+}
+
+/// Exergy reference.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Exergy {
+    /// Hot end or a fixed temperature.
+    pub reference: ExergyReference,
+    /// Fixed reference temperature T0 [K].
+    pub reference_temperature: f64,
+}
+
+/// Where the crank angle comes from (FMU parameter `crank_angle_source`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum CrankAngleSource {
+    /// The `crank_angle` input at the start of each step.
+    Input,
+    /// Integrated from `speed`, starting at the `crank_angle` input's start value.
+    Integrated,
+}
+
+/// Every parameter of the model. Temperatures and speed are operating-point inputs
+/// ([`OperatingPoint`]), not parameters.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Parameters {
+    pub gas: Species,
+    pub kinematics: Kinematics,
+    /// Phase by which the displacer leads the piston φ [rad].
+    pub phase_shift: f64,
+    /// Cycle-mean pressure [Pa] (mean-pressure charge mode).
+    pub mean_pressure: f64,
+    pub charge: Charge,
+    pub piston: Piston,
+    pub displacer: Displacer,
+    pub crank: Crank,
+    pub dead_volume: DeadVolume,
+    pub regenerator: Regenerator,
+    pub cooler: Tubes,
+    pub freezer: Tubes,
+    pub passage: Tubes,
+    pub conduction: Conduction,
+    pub friction: Friction,
+    pub pump: Pump,
+    pub exergy: Exergy,
+    pub options: Options,
+    pub losses: LossSwitches,
+    /// Substeps per revolution of the crank-angle integration (grid of the cycle constants) [1].
+    pub substeps: i32,
+    /// Where the crank angle comes from.
+    pub crank_angle_source: CrankAngleSource,
+}
+
+/// Where the machine runs: the inputs of the FMU.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct OperatingPoint {
+    /// Expansion-space (cold-end) temperature T_c [K].
+    pub t_cold: f64,
+    /// Compression-space (hot-end) temperature T_h [K].
+    pub t_hot: f64,
+    /// Shaft speed ω [rad/s].
+    pub speed: f64,
+}
+
+/// The inputs of the FMU, named as its variables.
+#[allow(non_snake_case)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Inputs {
+    /// Unwrapped shaft angle θ [rad], 0 with the displacer at top dead centre.
+    pub crank_angle: f64,
+    /// Shaft speed ω [rad/s].
+    pub speed: f64,
+    /// Expansion-space (cold-end) temperature [K].
+    pub T_cold: f64,
+    /// Compression-space (hot-end) temperature [K].
+    pub T_hot: f64,
+}
+
+impl Inputs {
+    /// The operating point these inputs set.
+    pub fn operating_point(&self) -> OperatingPoint {
+        OperatingPoint {
+            t_cold: self.T_cold,
+            t_hot: self.T_hot,
+            speed: self.speed,
+        }
+    }
+}
+
+/// A parameter outside its allowed range.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParameterError {
+    /// Structured name of the parameter (the FMU variable name).
+    pub name: &'static str,
+    /// The refused value.
+    pub value: f64,
+    /// The allowed range, in words.
+    pub allowed: String,
+}
+
+impl fmt::Display for ParameterError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "{} = {} is invalid: allowed {}",
+            self.name, self.value, self.allowed
+        )
+    }
+}
+
+impl std::error::Error for ParameterError {}
+
+fn positive(name: &'static str, value: f64) -> Result<(), ParameterError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(())
+    } else {
+        Err(ParameterError {
+            name,
+            value,
+            allowed: "a finite value > 0".into(),
+        })
+    }
+}
+
+fn non_negative(name: &'static str, value: f64) -> Result<(), ParameterError> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(())
+    } else {
+        Err(ParameterError {
+            name,
+            value,
+            allowed: "a finite value >= 0".into(),
+        })
+    }
+}
+
+fn open_interval(name: &'static str, value: f64, lo: f64, hi: f64) -> Result<(), ParameterError> {
+    if value > lo && value < hi {
+        Ok(())
+    } else {
+        Err(ParameterError {
+            name,
+            value,
+            allowed: format!("({lo}, {hi})"),
+        })
+    }
+}
+
+fn below(name: &'static str, value: f64, limit: f64, what: &str) -> Result<(), ParameterError> {
+    if value < limit {
+        Ok(())
+    } else {
+        Err(ParameterError {
+            name,
+            value,
+            allowed: format!("< {limit} ({what})"),
+        })
+    }
+}
+
+fn check_tubes(
+    names: [&'static str; 3],
+    tubes: &Tubes,
+) -> Result<(), ParameterError> {
+    if tubes.count < 0 {
+        return Err(ParameterError {
+            name: names[0],
+            value: tubes.count as f64,
+            allowed: "an integer >= 0 (0: no such component)".into(),
+        });
+    }
+    if tubes.count > 0 {
+        positive(names[1], tubes.diameter)?;
+        positive(names[2], tubes.length)?;
+    }
+    Ok(())
+}
+
+impl Parameters {
+    /// Checks every parameter; the first invalid one is returned with its allowed range.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        open_interval("phase_shift", self.phase_shift, -PI, PI)?;
+        positive("mean_pressure", self.mean_pressure)?;
+        positive("charge.fill_pressure", self.charge.fill_pressure)?;
+        positive("charge.fill_temperature", self.charge.fill_temperature)?;
+        positive("piston.diameter", self.piston.diameter)?;
+        positive("piston.stroke", self.piston.stroke)?;
+        positive("displacer.diameter", self.displacer.diameter)?;
+        positive("displacer.stroke", self.displacer.stroke)?;
+        positive("displacer.length", self.displacer.length)?;
+        positive("displacer.gap", self.displacer.gap)?;
+        non_negative("displacer.rod_diameter", self.displacer.rod_diameter)?;
+        below(
+            "displacer.rod_diameter",
+            self.displacer.rod_diameter,
+            self.displacer.diameter,
+            "the displacer diameter",
+        )?;
+        non_negative("dead_volume.compression", self.dead_volume.compression)?;
+        non_negative("dead_volume.expansion", self.dead_volume.expansion)?;
+        non_negative("dead_volume.cooler", self.dead_volume.cooler)?;
+        non_negative("dead_volume.freezer", self.dead_volume.freezer)?;
+        if self.dead_volume.compression + self.dead_volume.expansion <= 0.0 {
+            return Err(ParameterError {
+                name: "dead_volume.compression",
+                value: self.dead_volume.compression,
+                allowed: "> 0 when dead_volume.expansion is 0 (the pressure must stay finite)"
+                    .into(),
+            });
+        }
+        self.check_kinematics()?;
+        let r = &self.regenerator;
+        positive("regenerator.outer_diameter", r.outer_diameter)?;
+        non_negative("regenerator.inner_diameter", r.inner_diameter)?;
+        below(
+            "regenerator.inner_diameter",
+            r.inner_diameter,
+            r.outer_diameter,
+            "regenerator.outer_diameter",
+        )?;
+        positive("regenerator.length", r.length)?;
+        open_interval("regenerator.porosity", r.porosity, 0.0, 1.0)?;
+        positive("regenerator.wire_diameter", r.wire_diameter)?;
+        non_negative("regenerator.specific_area", r.specific_area)?;
+        check_tubes(["cooler.count", "cooler.diameter", "cooler.length"], &self.cooler)?;
+        check_tubes(["freezer.count", "freezer.diameter", "freezer.length"], &self.freezer)?;
+        check_tubes(["passage.count", "passage.diameter", "passage.length"], &self.passage)?;
+        let c = &self.conduction;
+        non_negative("conduction.conductivity", c.conductivity)?;
+        positive("conduction.outer_diameter", c.outer_diameter)?;
+        non_negative("conduction.inner_diameter", c.inner_diameter)?;
+        below(
+            "conduction.inner_diameter",
+            c.inner_diameter,
+            c.outer_diameter,
+            "conduction.outer_diameter",
+        )?;
+        positive("conduction.length", c.length)?;
+        non_negative("friction.multiplier", self.friction.multiplier)?;
+        if !(self.friction.mechanical_efficiency > 0.0 && self.friction.mechanical_efficiency <= 1.0)
+        {
+            return Err(ParameterError {
+                name: "friction.mechanical_efficiency",
+                value: self.friction.mechanical_efficiency,
+                allowed: "(0, 1]".into(),
+            });
+        }
+        positive("pump.gap_nusselt", self.pump.gap_nusselt)?;
+        non_negative("pump.mass_flow_factor", self.pump.mass_flow_factor)?;
+        positive("exergy.reference_temperature", self.exergy.reference_temperature)?;
+        if !(4..=1_000_000).contains(&self.substeps) {
+            return Err(ParameterError {
+                name: "substeps",
+                value: self.substeps as f64,
+                allowed: "an integer in [4, 1000000]".into(),
+            });
+        }
+        Ok(())
+    }
+
+    fn check_kinematics(&self) -> Result<(), ParameterError> {
+        let crank = matches!(self.kinematics, Kinematics::BetaCrank | Kinematics::AlphaCrank);
+        if crank {
+            let half = 0.5 * self.piston.stroke.max(self.displacer.stroke);
+            positive("crank.rod_length", self.crank.rod_length)?;
+            if self.crank.rod_length <= half {
+                return Err(ParameterError {
+                    name: "crank.rod_length",
+                    value: self.crank.rod_length,
+                    allowed: format!("> {half} m (half the longer stroke)"),
+                });
+            }
+        }
+        let beta = matches!(self.kinematics, Kinematics::BetaSin | Kinematics::BetaCrank);
+        if beta {
+            let (dp, dd) = (self.piston.diameter, self.displacer.diameter);
+            if (dp - dd).abs() > 1e-9 * dp {
+                return Err(ParameterError {
+                    name: "displacer.diameter",
+                    value: dd,
+                    allowed: format!("= piston.diameter ({dp} m) for a beta machine (one bore)"),
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
+impl OperatingPoint {
+    /// Checks the temperatures and the speed.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        positive("T_cold", self.t_cold)?;
+        positive("T_hot", self.t_hot)?;
+        if self.t_cold >= self.t_hot {
+            return Err(ParameterError {
+                name: "T_cold",
+                value: self.t_cold,
+                allowed: format!("< T_hot = {} K (a cooler pumps heat upwards)", self.t_hot),
+            });
+        }
+        if !(self.speed.is_finite() && self.speed >= 0.0) {
+            return Err(ParameterError {
+                name: "speed",
+                value: self.speed,
+                allowed: "a finite value >= 0 rad/s".into(),
+            });
+        }
+        Ok(())
+    }
+}
