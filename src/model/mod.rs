@@ -4,3 +4,5 @@ pub mod gas;
 pub mod kinematics;
 pub mod outputs;
 pub mod params;
+pub mod presets;
+pub mod simulation;
