@@ -1,10 +1,18 @@
 //! Time marching of the model for the FMU: the shaft turns along the actual crank-angle path of
-//! each step, the instantaneous quantities are integrated at the substep grid, and revolutions
-//! are closed into cycle averages.
+//! each step, the instantaneous quantities are integrated on the crank-angle grid (trapezoids
+//! between grid points and the step ends), and each revolution is closed into cycle averages.
+//!
+//! The library's cycle totals ([`steady_cycle`]) come out of the same integration, so at constant
+//! inputs the FMU's averages equal them to round-off.
 
-use super::outputs::Outputs;
-use super::params::{Inputs, ParameterError, Parameters};
+use super::balance::{self, Balance, Energies};
+use super::cycle::{CycleConstants, Instant, Model};
+use super::envelope;
+use super::outputs::{CycleAverages, EnergyTotals, Outputs};
+use super::params::{CrankAngleSource, Inputs, ParameterError, Parameters};
 use serde::{Deserialize, Serialize};
+use std::collections::BTreeSet;
+use std::f64::consts::PI;
 use std::fmt;
 
 /// Why the model refused.
@@ -33,51 +41,322 @@ impl From<ParameterError> for ModelError {
     }
 }
 
-/// A running simulation.
-#[derive(Clone, Debug, Serialize, Deserialize)]
-pub struct Simulation {
+/// A crank angle within this fraction of a substep of a grid point is that grid point: step
+/// ends computed as θ + ω h land on the grid up to round-off.
+const SNAP: f64 = 1e-9;
+
+/// Where a crank angle lies on the grid of `n` points a revolution.
+struct Grid {
+    substep: f64,
+}
+
+impl Grid {
+    fn new(n: usize) -> Grid {
+        Grid {
+            substep: 2.0 * PI / n as f64,
+        }
+    }
+
+    /// The grid index of θ when θ is (within [`SNAP`]) a grid point.
+    fn index_of(&self, theta: f64) -> Option<i64> {
+        let k = (theta / self.substep).round();
+        ((theta / self.substep - k).abs() < SNAP).then_some(k as i64)
+    }
+
+    fn angle(&self, k: i64) -> f64 {
+        k as f64 * self.substep
+    }
+}
+
+/// Integrates from `theta0` to `theta1` (> theta0) at speed `omega` > 0, calling `node` with each
+/// segment's end instant, its energies, and the grid index of the end when it is a grid point.
+/// Returns the final instant.
+fn march(
+    model: &Model,
+    c: &CycleConstants,
+    start: &Instant,
+    theta0: f64,
+    theta1: f64,
+    mut node: impl FnMut(&Instant, &Energies, Option<i64>),
+) -> Instant {
+    let grid = Grid::new(c.substeps);
+    let omega = c.operating_point.speed;
+    let first = match grid.index_of(theta0) {
+        Some(k) => k + 1,
+        None => (theta0 / grid.substep).ceil() as i64,
+    };
+    let end = grid.index_of(theta1);
+    let last = end.map(|k| k - 1).unwrap_or((theta1 / grid.substep).floor() as i64);
+    let mut a = *start;
+    let mut theta_a = theta0;
+    let mut segment = |theta_b: f64, k: Option<i64>, a: &mut Instant, theta_a: &mut f64| {
+        let b = model.instant(c, theta_b);
+        let mut e = Energies::default();
+        e.add_trapezoid(a, &b, (theta_b - *theta_a) / omega);
+        node(&b, &e, k);
+        *a = b;
+        *theta_a = theta_b;
+    };
+    for k in first..=last {
+        segment(grid.angle(k), Some(k), &mut a, &mut theta_a);
+    }
+    let theta_end = end.map(|k| grid.angle(k)).unwrap_or(theta1);
+    segment(theta_end, end, &mut a, &mut theta_a);
+    a
+}
+
+/// One revolution at constant inputs from θ = 0 on the grid: the library's cycle totals.
+pub fn steady_cycle(model: &Model, c: &CycleConstants) -> (Energies, CycleAverages, Balance) {
+    let mut total = Energies::default();
+    if c.operating_point.speed > 0.0 {
+        let start = model.instant(c, 0.0);
+        march(model, c, &start, 0.0, 2.0 * PI, |_, e, _| accumulate(&mut total, e));
+    } else {
+        // At rest nothing turns: the constant rates over one second.
+        let i = model.instant(c, 0.0);
+        total.add_trapezoid(&i, &i, 1.0);
+    }
+    let (averages, balance) = balance::averages(&total, &model.parameters, &c.operating_point);
+    (total, averages, balance)
+}
+
+fn accumulate(total: &mut Energies, e: &Energies) {
+    total.duration += e.duration;
+    total.indicated_work += e.indicated_work;
+    total.expansion_heat += e.expansion_heat;
+    total.compression_heat += e.compression_heat;
+    total.pressure_time += e.pressure_time;
+    total.loss.add_scaled(&e.loss, 1.0);
+}
+
+/// The state that a simulation is: everything else is derived from it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+struct State {
     parameters: Parameters,
     inputs: Inputs,
     time: f64,
+    /// Crank angle reached [rad].
+    theta: f64,
+    /// Energies of the revolution under way, and whether it began at a revolution boundary.
+    revolution: Energies,
+    revolution_complete_from_start: bool,
+    averages: CycleAverages,
+    totals: EnergyTotals,
+    /// Shaft angle turned since the start [rad].
+    turned: f64,
+    warned: BTreeSet<String>,
+    pending_warnings: Vec<String>,
+}
+
+/// A running simulation.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(into = "State", try_from = "State")]
+pub struct Simulation {
+    state: State,
+    model: Model,
+    constants: CycleConstants,
+    instant: Instant,
     outputs: Outputs,
 }
 
+impl From<Simulation> for State {
+    fn from(s: Simulation) -> State {
+        s.state
+    }
+}
+
+impl TryFrom<State> for Simulation {
+    type Error = ModelError;
+    fn try_from(state: State) -> Result<Simulation, ModelError> {
+        let model = Model::new(state.parameters)?;
+        let constants = model.cycle_constants(state.inputs.operating_point())?;
+        let instant = model.instant(&constants, state.theta);
+        let mut s = Simulation {
+            state,
+            model,
+            constants,
+            instant,
+            outputs: Outputs::default(),
+        };
+        s.refresh_outputs();
+        Ok(s)
+    }
+}
+
 impl Simulation {
-    /// Validates the parameters and inputs and starts at `start_time` [s].
+    /// Validates the parameters and inputs and starts at `start_time` [s]. Until a revolution
+    /// completes, the cycle averages are those of the steady cycle at the current inputs.
     pub fn new(
         parameters: Parameters,
         inputs: Inputs,
         start_time: f64,
     ) -> Result<Simulation, ModelError> {
-        let _ = (parameters, inputs, start_time);
-        todo!("being written")
+        let finite = |name: &'static str, v: f64| {
+            if v.is_finite() {
+                Ok(())
+            } else {
+                Err(ParameterError {
+                    name,
+                    value: v,
+                    allowed: "a finite value".into(),
+                })
+            }
+        };
+        finite("time", start_time)?;
+        finite("crank_angle", inputs.crank_angle)?;
+        let model = Model::new(parameters)?;
+        let constants = model.cycle_constants(inputs.operating_point())?;
+        let (_, averages, _) = steady_cycle(&model, &constants);
+        let state = State {
+            parameters,
+            inputs,
+            time: start_time,
+            theta: inputs.crank_angle,
+            revolution: Energies::default(),
+            revolution_complete_from_start: false,
+            averages,
+            totals: EnergyTotals::default(),
+            turned: 0.0,
+            warned: BTreeSet::new(),
+            pending_warnings: Vec::new(),
+        };
+        let instant = model.instant(&constants, state.theta);
+        let mut s = Simulation {
+            state,
+            model,
+            constants,
+            instant,
+            outputs: Outputs::default(),
+        };
+        s.state.revolution_complete_from_start = Grid::new(constants.substeps)
+            .index_of(s.state.theta)
+            .is_some_and(|k| k.rem_euclid(constants.substeps as i64) == 0);
+        s.check_envelope();
+        s.refresh_outputs();
+        Ok(s)
     }
 
     /// The parameters.
     pub fn parameters(&self) -> &Parameters {
-        &self.parameters
+        &self.state.parameters
+    }
+
+    /// The model.
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    /// The cycle constants at the inputs in force.
+    pub fn constants(&self) -> &CycleConstants {
+        &self.constants
     }
 
     /// The inputs in force.
     pub fn inputs(&self) -> &Inputs {
-        &self.inputs
+        &self.state.inputs
     }
 
     /// Sets the inputs for the next step; refused (and nothing changed) when invalid.
     pub fn set_inputs(&mut self, inputs: Inputs) -> Result<(), ModelError> {
-        let _ = inputs;
-        todo!("being written")
+        if !inputs.crank_angle.is_finite() {
+            return Err(ModelError::Parameter(ParameterError {
+                name: "crank_angle",
+                value: inputs.crank_angle,
+                allowed: "a finite value".into(),
+            }));
+        }
+        let op = inputs.operating_point();
+        if op != self.state.inputs.operating_point() {
+            self.constants = self.model.cycle_constants(op)?;
+        }
+        self.state.inputs = inputs;
+        self.check_envelope();
+        let theta = self.step_start_angle();
+        self.instant = self.model.instant(&self.constants, theta);
+        self.refresh_outputs();
+        Ok(())
+    }
+
+    fn step_start_angle(&self) -> f64 {
+        match self.state.parameters.crank_angle_source {
+            CrankAngleSource::Input => self.state.inputs.crank_angle,
+            CrankAngleSource::Integrated => self.state.theta,
+        }
     }
 
     /// Advances by `h` [s] (> 0) with the inputs in force.
     pub fn step(&mut self, h: f64) -> Result<(), ModelError> {
-        let _ = h;
-        todo!("being written")
+        if !(h.is_finite() && h > 0.0) {
+            return Err(ModelError::Step(format!(
+                "step size {h} s is invalid: allowed a finite value > 0"
+            )));
+        }
+        let theta0 = self.step_start_angle();
+        let tolerance = 1e-6 * Grid::new(self.constants.substeps).substep;
+        if (theta0 - self.state.theta).abs() > tolerance {
+            // The driven angle jumped: the revolution under way is not a whole one.
+            self.state.revolution = Energies::default();
+            self.state.revolution_complete_from_start = false;
+        }
+        let omega = self.state.inputs.speed;
+        let start = self.model.instant(&self.constants, theta0);
+        if omega > 0.0 {
+            self.turn(&start, theta0, theta0 + omega * h);
+        } else {
+            self.rest(&start, h);
+        }
+        self.state.time += h;
+        self.refresh_outputs();
+        Ok(())
+    }
+
+    /// The shaft turns from θ0 to θ1.
+    fn turn(&mut self, start: &Instant, theta0: f64, theta1: f64) {
+        let n = self.constants.substeps as i64;
+        let state = &mut self.state;
+        let (model, c) = (&self.model, &self.constants);
+        let end = march(model, c, start, theta0, theta1, |_, e, k| {
+            accumulate(&mut state.revolution, e);
+            state.totals.input += e.input();
+            state.totals.net_cooling += e.net_cooling();
+            if k.is_some_and(|k| k.rem_euclid(n) == 0) {
+                if state.revolution_complete_from_start {
+                    let op = state.inputs.operating_point();
+                    state.averages =
+                        balance::averages(&state.revolution, &state.parameters, &op).0;
+                }
+                state.revolution = Energies::default();
+                state.revolution_complete_from_start = true;
+            }
+        });
+        let grid = Grid::new(c.substeps);
+        let theta_end = grid.index_of(theta1).map(|k| grid.angle(k)).unwrap_or(theta1);
+        self.state.turned += theta_end - theta0;
+        self.state.theta = theta_end;
+        self.instant = end;
+    }
+
+    /// The shaft stands still for `h`: the constant (parasitic) rates, reported as the averages.
+    fn rest(&mut self, start: &Instant, h: f64) {
+        let mut e = Energies::default();
+        e.add_trapezoid(start, start, h);
+        let state = &mut self.state;
+        state.totals.input += e.input();
+        state.totals.net_cooling += e.net_cooling();
+        state.averages = balance::averages(&e, &state.parameters, &state.inputs.operating_point()).0;
+        state.revolution = Energies::default();
+        state.revolution_complete_from_start = false;
+        self.instant = *start;
     }
 
     /// Current time [s].
     pub fn time(&self) -> f64 {
-        self.time
+        self.state.time
+    }
+
+    /// Crank angle reached [rad].
+    pub fn crank_angle(&self) -> f64 {
+        self.state.theta
     }
 
     /// The outputs at the current time.
@@ -88,6 +367,34 @@ impl Simulation {
     /// Warnings raised since the last call (an operating point outside a correlation's range);
     /// each reason is raised once per simulation.
     pub fn take_warnings(&mut self) -> Vec<String> {
-        Vec::new()
+        std::mem::take(&mut self.state.pending_warnings)
+    }
+
+    fn check_envelope(&mut self) {
+        for w in envelope::check(&self.model, &self.constants) {
+            if self.state.warned.insert(w.key.to_string()) {
+                self.state.pending_warnings.push(w.message);
+            }
+        }
+    }
+
+    fn refresh_outputs(&mut self) {
+        let i = &self.instant;
+        self.outputs = Outputs {
+            pressure: i.pressure,
+            pressure_compression: i.pressure_compression,
+            pressure_expansion: i.pressure_expansion,
+            volume_compression: i.volumes.compression,
+            volume_expansion: i.volumes.expansion,
+            mass_flow_regenerator: i.flow_regenerator,
+            heat_flow_expansion: i.heat_flow_expansion,
+            heat_flow_compression: i.heat_flow_compression,
+            shaft_torque: i.shaft_torque,
+            loss: i.loss,
+            cycle: self.state.averages,
+            energy: self.state.totals,
+            revolutions: self.state.turned / (2.0 * PI),
+            gas_mass: self.constants.gas_mass,
+        };
     }
 }

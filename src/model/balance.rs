@@ -1,0 +1,138 @@
+//! Energy and exergy balances (eqs. 10–11, spec §9) of energies integrated over a time span.
+
+use super::cycle::Instant;
+use super::outputs::{CycleAverages, LossSet};
+use super::params::{ExergyReference, OperatingPoint, Parameters};
+use serde::{Deserialize, Serialize};
+
+/// Time integrals over a span (a revolution, a step) [J, s].
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Energies {
+    /// Length of the span [s].
+    pub duration: f64,
+    /// ∫ −p d(V_c + V_e) [J].
+    pub indicated_work: f64,
+    /// ∫ p dV_e, heat absorbed by the expansion space [J].
+    pub expansion_heat: f64,
+    /// ∫ p dV_c, heat absorbed by the compression space (negative) [J].
+    pub compression_heat: f64,
+    /// ∫ p dt [Pa s].
+    pub pressure_time: f64,
+    /// ∫ loss rate dt [J].
+    pub loss: LossSet,
+}
+
+impl Energies {
+    /// Adds the trapezoid between two instants `dt` [s] apart.
+    #[inline]
+    pub fn add_trapezoid(&mut self, a: &Instant, b: &Instant, dt: f64) {
+        let w = 0.5 * dt;
+        self.duration += dt;
+        self.indicated_work += w * (a.indicated_power + b.indicated_power);
+        self.expansion_heat += w * (a.heat_flow_expansion + b.heat_flow_expansion);
+        self.compression_heat += w * (a.heat_flow_compression + b.heat_flow_compression);
+        self.pressure_time += w * (a.pressure + b.pressure);
+        self.loss.add_scaled(&a.loss, w);
+        self.loss.add_scaled(&b.loss, w);
+    }
+
+    /// Shaft work put in, eq. (10) [J].
+    pub fn input(&self) -> f64 {
+        self.indicated_work + self.loss.work()
+    }
+
+    /// Net heat taken from the cold end, eq. (11) [J].
+    pub fn net_cooling(&self) -> f64 {
+        self.expansion_heat - self.loss.heat()
+    }
+}
+
+/// The two balances of a span, each with its residual.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Balance {
+    /// P_in + Q_net − (heat rejected at the hot end) [W]; the hot-end heat is counted from the
+    /// compression-space heat and the losses: −Q̇_c + ΣẆ_loss − ΣQ̇_leak.
+    pub energy_residual: f64,
+    /// Carnot factor of the cold heat T0/T_c − 1 [1].
+    pub carnot_factor: f64,
+    /// Exergy not delivered by the cycle itself: Ẇ_i − Q̇_i θ_c [W] (0 for T0 = T_h).
+    pub rejection_exergy: f64,
+    /// Ex_in − (Ex_cooling + Σ X_j + X_rejection) [W].
+    pub exergy_residual: f64,
+}
+
+/// Exergy reference temperature T0 [K] at an operating point.
+pub fn reference_temperature(p: &Parameters, op: &OperatingPoint) -> f64 {
+    match p.exergy.reference {
+        ExergyReference::HotEnd => op.t_hot,
+        ExergyReference::Fixed => p.exergy.reference_temperature,
+    }
+}
+
+/// Averages [W] of the energies of a span, with the exergy split of spec §9, and the balances.
+pub fn averages(e: &Energies, p: &Parameters, op: &OperatingPoint) -> (CycleAverages, Balance) {
+    if e.duration <= 0.0 {
+        return (CycleAverages::default(), Balance::default_closed());
+    }
+    let per_s = 1.0 / e.duration;
+    let loss = e.loss.map(|x| x * per_s);
+    let indicated_power = e.indicated_work * per_s;
+    let indicated_cooling_power = e.expansion_heat * per_s;
+    let compression_heat = e.compression_heat * per_s;
+    let input_power = indicated_power + loss.work();
+    let net_cooling_power = indicated_cooling_power - loss.heat();
+    let heat_rejected = -compression_heat + loss.work() - loss.heat();
+
+    let t0 = reference_temperature(p, op);
+    let carnot_factor = t0 / op.t_cold - 1.0;
+    let mut exergy_loss = loss;
+    for x in [
+        &mut exergy_loss.regenerator_thermal,
+        &mut exergy_loss.shuttle,
+        &mut exergy_loss.pump,
+        &mut exergy_loss.conduction,
+    ] {
+        *x *= carnot_factor;
+    }
+    let cooling_exergy = net_cooling_power * carnot_factor;
+    let rejection_exergy = indicated_power - indicated_cooling_power * carnot_factor;
+    let exergy_residual = input_power
+        - (cooling_exergy
+            + exergy_loss.work()
+            + exergy_loss.heat()
+            + rejection_exergy);
+    let ratio = |num: f64, den: f64| if den > 0.0 { num / den } else { 0.0 };
+    let cop = ratio(net_cooling_power, input_power);
+    let carnot_cop = op.t_cold / (op.t_hot - op.t_cold);
+    let averages = CycleAverages {
+        input_power,
+        net_cooling_power,
+        indicated_power,
+        indicated_cooling_power,
+        heat_rejected,
+        mean_pressure: e.pressure_time * per_s,
+        COP: cop,
+        carnot_fraction: cop / carnot_cop,
+        exergy_efficiency: ratio(cooling_exergy, input_power),
+        loss,
+        exergy_loss,
+    };
+    let balance = Balance {
+        energy_residual: input_power + net_cooling_power - heat_rejected,
+        carnot_factor,
+        rejection_exergy,
+        exergy_residual,
+    };
+    (averages, balance)
+}
+
+impl Balance {
+    fn default_closed() -> Balance {
+        Balance {
+            energy_residual: 0.0,
+            carnot_factor: 0.0,
+            rejection_exergy: 0.0,
+            exergy_residual: 0.0,
+        }
+    }
+}

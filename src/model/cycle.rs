@@ -1,0 +1,557 @@
+//! The isothermal cycle (spec §3–§7, §11): total mass, pressure, mass distribution and interface
+//! mass flows at any crank angle, the cycle constants evaluated once on the crank-angle grid, and
+//! every instantaneous heat flow and loss rate.
+
+use super::gas::Gas;
+use super::kinematics::{Mechanism, Volumes};
+use super::losses::{
+    conduction, finite_speed, hysteresis, mechanical_friction, pump, regenerator_flow,
+    regenerator_thermal, shuttle, tube_flow::TubeBundle,
+};
+use super::outputs::LossSet;
+use super::params::*;
+use std::f64::consts::PI;
+
+/// Geometry derived once from the parameters.
+#[derive(Clone, Copy, Debug)]
+pub struct Geometry {
+    /// Piston swept volume V_c0 [m³].
+    pub piston_swept_volume: f64,
+    /// Displacer swept volume V_e0 [m³].
+    pub displacer_swept_volume: f64,
+    /// Regenerator void volume V_r = ε A_front L_r [m³].
+    pub regenerator_volume: f64,
+    /// Regenerator free-flow area A0 = ε A_front [m²].
+    pub regenerator_flow_area: f64,
+    /// Regenerator hydraulic diameter d_h = 4ε/a_v [m].
+    pub regenerator_hydraulic_diameter: f64,
+    /// Regenerator wetted area a_v A_front L_r [m²].
+    pub regenerator_wetted_area: f64,
+    /// Displacer gap volume π D_d g_d L_d [m³].
+    pub gap_volume: f64,
+    pub cooler: TubeBundle,
+    pub freezer: TubeBundle,
+    pub passage: TubeBundle,
+}
+
+impl Geometry {
+    fn new(p: &Parameters, mechanism: &Mechanism) -> Geometry {
+        let r = &p.regenerator;
+        let frontal_area = PI * (r.outer_diameter.powi(2) - r.inner_diameter.powi(2)) / 4.0;
+        let specific_area = if r.specific_area > 0.0 {
+            r.specific_area
+        } else {
+            4.0 * (1.0 - r.porosity) / r.wire_diameter
+        };
+        Geometry {
+            piston_swept_volume: mechanism.piston_swept_volume(p.piston.stroke),
+            displacer_swept_volume: mechanism.displacer_swept_volume(),
+            regenerator_volume: r.porosity * frontal_area * r.length,
+            regenerator_flow_area: r.porosity * frontal_area,
+            regenerator_hydraulic_diameter: 4.0 * r.porosity / specific_area,
+            regenerator_wetted_area: specific_area * frontal_area * r.length,
+            gap_volume: PI * p.displacer.diameter * p.displacer.gap * p.displacer.length,
+            cooler: TubeBundle::new(p.cooler.count, p.cooler.diameter, p.cooler.length),
+            freezer: TubeBundle::new(p.freezer.count, p.freezer.diameter, p.freezer.length),
+            passage: TubeBundle::new(p.passage.count, p.passage.diameter, p.passage.length),
+        }
+    }
+}
+
+/// A validated machine: parameters, gas, mechanism and derived geometry.
+#[derive(Clone, Debug)]
+pub struct Model {
+    pub parameters: Parameters,
+    pub gas: Gas,
+    pub mechanism: Mechanism,
+    pub geometry: Geometry,
+}
+
+/// Gas properties of one space, at its temperature and the cycle-mean pressure.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct SpaceProperties {
+    /// Temperature [K].
+    pub temperature: f64,
+    /// Viscosity [Pa s].
+    pub viscosity: f64,
+    /// Conductivity [W/(m K)].
+    pub conductivity: f64,
+    /// Isobaric specific heat [J/(kg K)].
+    pub cp: f64,
+}
+
+/// Quantities the equations define over a whole cycle (spec §11), computed on the crank-angle
+/// grid for one operating point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CycleConstants {
+    pub operating_point: OperatingPoint,
+    /// Crank-angle grid points per revolution [1].
+    pub substeps: usize,
+    /// Log-mean regenerator temperature, eq. (3) [K].
+    pub regenerator_temperature: f64,
+    /// Total gas mass m_t [kg].
+    pub gas_mass: f64,
+    /// Cycle-mean pressure ⟨p⟩ [Pa] (also the buffer pressure).
+    pub mean_pressure: f64,
+    /// Largest and smallest pressure on the grid [Pa].
+    pub max_pressure: f64,
+    pub min_pressure: f64,
+    /// Mean volume of the whole working gas [m³].
+    pub mean_total_volume: f64,
+    /// Mean compression-space volume [m³].
+    pub mean_compression_volume: f64,
+    /// Largest |ṁ_reg| on the grid [kg/s].
+    pub max_regenerator_flow: f64,
+    /// ⟨|ṁ_reg|⟩ [kg/s].
+    pub mean_regenerator_flow: f64,
+    /// Regenerator Reynolds numbers at the maximum and the mean flow [1].
+    pub regenerator_reynolds_max: f64,
+    pub regenerator_reynolds_mean: f64,
+    /// Regenerator thermal effectiveness ε_reg [1].
+    pub regenerator_effectiveness: f64,
+    /// Oscillation Peclet number of the gas spring [1].
+    pub hysteresis_peclet: f64,
+    pub hot: SpaceProperties,
+    pub regenerator: SpaceProperties,
+    pub cold: SpaceProperties,
+    /// At (T_h + T_c)/2: the gap gas.
+    pub gap: SpaceProperties,
+    /// γ at T_h [1].
+    pub gamma_hot: f64,
+    /// a/c of the finite-speed loss [s/m].
+    pub finite_speed_a_over_c: f64,
+    /// (1 − ε_reg) c_p ΔT (× ½ by option): regenerator loss per unit |ṁ_reg| [J/kg].
+    pub regenerator_loss_per_mass: f64,
+    /// Loss rates that are constant over a cycle [W] (zero for the time-resolved ones).
+    pub constant_loss: LossSet,
+}
+
+/// Everything at one crank angle.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Instant {
+    pub volumes: Volumes,
+    /// Uniform pressure p [Pa].
+    pub pressure: f64,
+    /// Compression-space and expansion-space pressures with the flow drops [Pa].
+    pub pressure_compression: f64,
+    pub pressure_expansion: f64,
+    /// Interface mass flows, positive towards the cold end [kg/s]:
+    /// compression→cooler, cooler→regenerator, regenerator→freezer, freezer→expansion.
+    pub flow_ck: f64,
+    pub flow_kr: f64,
+    pub flow_rf: f64,
+    pub flow_fe: f64,
+    /// Representative regenerator flow (ṁ_kr + ṁ_rf)/2 [kg/s].
+    pub flow_regenerator: f64,
+    /// p dV_e/dt and p dV_c/dt [W].
+    pub heat_flow_expansion: f64,
+    pub heat_flow_compression: f64,
+    /// −p d(V_c + V_e)/dt [W].
+    pub indicated_power: f64,
+    /// Loss rates [W].
+    pub loss: LossSet,
+    /// Drive torque [N m].
+    pub shaft_torque: f64,
+}
+
+fn switch(on: bool, value: f64) -> f64 {
+    if on {
+        value
+    } else {
+        0.0
+    }
+}
+
+impl Model {
+    /// Validates the parameters and derives the geometry.
+    pub fn new(parameters: Parameters) -> Result<Model, ParameterError> {
+        parameters.validate()?;
+        let mechanism = Mechanism::new(&parameters);
+        Ok(Model {
+            gas: Gas::new(parameters.gas),
+            geometry: Geometry::new(&parameters, &mechanism),
+            mechanism,
+            parameters,
+        })
+    }
+
+    /// Σ V_i/T_i and its θ-derivative at one crank angle [m³/K, m³/(K rad)].
+    #[inline]
+    fn reduced_volume(&self, v: &Volumes, t_hot: f64, t_regen: f64, t_cold: f64) -> (f64, f64) {
+        let p = &self.parameters;
+        let mut regen = self.geometry.regenerator_volume;
+        if p.options.include_gap_volume {
+            regen += self.geometry.gap_volume;
+        }
+        let s = (v.compression + p.dead_volume.cooler) / t_hot
+            + regen / t_regen
+            + (v.expansion + p.dead_volume.freezer) / t_cold;
+        let ds = v.d_compression / t_hot + v.d_expansion / t_cold;
+        (s, ds)
+    }
+
+    /// Total working-gas volume at one crank angle [m³].
+    fn total_volume(&self, v: &Volumes) -> f64 {
+        let p = &self.parameters;
+        let gap = switch(p.options.include_gap_volume, self.geometry.gap_volume);
+        v.compression
+            + p.dead_volume.cooler
+            + self.geometry.regenerator_volume
+            + gap
+            + p.dead_volume.freezer
+            + v.expansion
+    }
+
+    /// The cycle constants at an operating point on a grid of `parameters.substeps` points.
+    pub fn cycle_constants(&self, op: OperatingPoint) -> Result<CycleConstants, ParameterError> {
+        op.validate()?;
+        let p = &self.parameters;
+        let n = p.substeps as usize;
+        let (t_h, t_c) = (op.t_hot, op.t_cold);
+        let t_r = (t_h - t_c) / (t_h / t_c).ln();
+        let r = self.gas.gas_constant();
+        let grid: Vec<Volumes> = (0..n)
+            .map(|k| self.mechanism.at(2.0 * PI * k as f64 / n as f64))
+            .collect();
+        let reduced: Vec<f64> = grid
+            .iter()
+            .map(|v| self.reduced_volume(v, t_h, t_r, t_c).0)
+            .collect();
+        let mean_inverse = reduced.iter().map(|s| 1.0 / s).sum::<f64>() / n as f64;
+        let gas_mass = match p.charge.mode {
+            ChargeMode::FixedMass => {
+                let t_fill = p.charge.fill_temperature;
+                let mean_inverse_fill = grid
+                    .iter()
+                    .map(|v| t_fill / self.total_volume(v))
+                    .sum::<f64>()
+                    / n as f64;
+                p.charge.fill_pressure / (r * mean_inverse_fill)
+            }
+            ChargeMode::MeanPressure => match p.options.mean_pressure_definition {
+                MeanPressureDefinition::Arithmetic => p.mean_pressure / (r * mean_inverse),
+                MeanPressureDefinition::Geometric => {
+                    let s_min = reduced.iter().copied().fold(f64::INFINITY, f64::min);
+                    let s_max = reduced.iter().copied().fold(0.0, f64::max);
+                    p.mean_pressure * (s_min * s_max).sqrt() / r
+                }
+            },
+        };
+        let mut c = CycleConstants {
+            operating_point: op,
+            substeps: n,
+            regenerator_temperature: t_r,
+            gas_mass,
+            mean_pressure: gas_mass * r * mean_inverse,
+            max_pressure: gas_mass * r / reduced.iter().copied().fold(f64::INFINITY, f64::min),
+            min_pressure: gas_mass * r / reduced.iter().copied().fold(0.0, f64::max),
+            mean_total_volume: grid.iter().map(|v| self.total_volume(v)).sum::<f64>() / n as f64,
+            mean_compression_volume: grid.iter().map(|v| v.compression).sum::<f64>() / n as f64,
+            max_regenerator_flow: 0.0,
+            mean_regenerator_flow: 0.0,
+            regenerator_reynolds_max: 0.0,
+            regenerator_reynolds_mean: 0.0,
+            regenerator_effectiveness: 1.0,
+            hysteresis_peclet: 0.0,
+            hot: SpaceProperties::default(),
+            regenerator: SpaceProperties::default(),
+            cold: SpaceProperties::default(),
+            gap: SpaceProperties::default(),
+            gamma_hot: self.gas.gamma(t_h),
+            finite_speed_a_over_c: finite_speed::a_over_c(self.gas.gamma(t_h), r, t_h),
+            regenerator_loss_per_mass: 0.0,
+            constant_loss: LossSet::default(),
+        };
+        let properties = |t: f64| {
+            let rho = self.gas.density(c.mean_pressure, t);
+            SpaceProperties {
+                temperature: t,
+                viscosity: self.gas.viscosity(t, rho),
+                conductivity: self.gas.conductivity(t, rho),
+                cp: self.gas.cp(t),
+            }
+        };
+        c.hot = properties(t_h);
+        c.regenerator = properties(t_r);
+        c.cold = properties(t_c);
+        c.gap = properties(0.5 * (t_h + t_c));
+        let flows: Vec<f64> = grid
+            .iter()
+            .map(|v| self.flows(&c, v).3.abs())
+            .collect();
+        c.max_regenerator_flow = flows.iter().copied().fold(0.0, f64::max);
+        c.mean_regenerator_flow = flows.iter().sum::<f64>() / n as f64;
+        self.set_constant_losses(&mut c);
+        if p.friction.mode == FrictionMode::Efficiency && p.losses.mechanical_friction {
+            // Eq. (25'): (1/η_m − 1) × the cycle average of every other input term.
+            let other = grid
+                .iter()
+                .map(|v| {
+                    let i = self.instant_at(&c, v);
+                    i.indicated_power + i.loss.work()
+                })
+                .sum::<f64>()
+                / n as f64;
+            c.constant_loss.mechanical_friction =
+                mechanical_friction::efficiency_power(p.friction.mechanical_efficiency, other);
+        }
+        Ok(c)
+    }
+
+    /// The cycle-constant loss rates of spec §8.10.
+    fn set_constant_losses(&self, c: &mut CycleConstants) {
+        let p = &self.parameters;
+        let g = &self.geometry;
+        let op = c.operating_point;
+        let frequency = op.speed / (2.0 * PI);
+        let delta_t = op.t_hot - op.t_cold;
+        let on = &p.losses;
+        let area = g.regenerator_flow_area;
+        let d_h = g.regenerator_hydraulic_diameter;
+        let mu_r = c.regenerator.viscosity;
+        c.regenerator_reynolds_max = c.max_regenerator_flow * d_h / (area * mu_r);
+        c.regenerator_reynolds_mean = c.mean_regenerator_flow * d_h / (area * mu_r);
+        let loss = &mut c.constant_loss;
+
+        if p.options.regenerator_flow_mode == RegeneratorFlowMode::Max {
+            let mean_density = c.gas_mass / c.mean_total_volume;
+            loss.regenerator_flow = switch(
+                on.regenerator_flow,
+                regenerator_flow::max_mode_power(
+                    c.max_regenerator_flow,
+                    mean_density,
+                    mu_r,
+                    area,
+                    p.regenerator.length,
+                    d_h,
+                ),
+            );
+        }
+
+        c.regenerator_effectiveness = regenerator_thermal::effectiveness(
+            c.mean_regenerator_flow,
+            area,
+            d_h,
+            g.regenerator_wetted_area,
+            mu_r,
+            c.regenerator.conductivity,
+            c.regenerator.cp,
+        );
+        let half = if p.options.regenerator_loss_half { 0.5 } else { 1.0 };
+        c.regenerator_loss_per_mass = switch(
+            on.regenerator_thermal,
+            half * (1.0 - c.regenerator_effectiveness) * c.regenerator.cp * delta_t,
+        );
+
+        if p.options.finite_speed_mode == FiniteSpeedMode::Mean {
+            loss.finite_speed = switch(
+                on.finite_speed,
+                finite_speed::mean_power(
+                    c.mean_pressure,
+                    c.finite_speed_a_over_c,
+                    p.piston.stroke,
+                    g.piston_swept_volume,
+                    frequency,
+                ),
+            );
+        }
+
+        let (hys_work, peclet) = self.hysteresis_work(c);
+        c.hysteresis_peclet = peclet;
+        let loss = &mut c.constant_loss;
+        loss.hysteresis = switch(on.hysteresis, hys_work * frequency);
+
+        if p.friction.mode == FrictionMode::Correlation {
+            let volume = match p.friction.volume {
+                FrictionVolume::Piston => g.piston_swept_volume,
+                FrictionVolume::PistonAndDisplacer => {
+                    g.piston_swept_volume + g.displacer_swept_volume
+                }
+            };
+            loss.mechanical_friction = switch(
+                on.mechanical_friction,
+                mechanical_friction::correlation_power(
+                    p.friction.multiplier,
+                    p.piston.stroke,
+                    volume,
+                    frequency,
+                ),
+            );
+        }
+
+        let d = &p.displacer;
+        // The classic shuttle formula has no speed in it; a displacer at rest shuttles nothing.
+        loss.shuttle = switch(
+            on.shuttle && op.speed > 0.0,
+            shuttle::power(d.stroke, c.gap.conductivity, d.diameter, delta_t, d.gap, d.length),
+        );
+        let gap = pump::Gap {
+            diameter: d.diameter,
+            gap: d.gap,
+            length: d.length,
+            nusselt: p.pump.gap_nusselt,
+            mass_flow_factor: p.pump.mass_flow_factor,
+        };
+        let p_amplitude = 0.5 * (c.max_pressure - c.min_pressure);
+        loss.pump = switch(
+            on.pump,
+            gap.power(
+                frequency,
+                p_amplitude,
+                self.gas.gas_constant(),
+                c.gap.temperature,
+                c.gap.conductivity,
+                c.gap.cp,
+                delta_t,
+            ),
+        );
+        let k = &p.conduction;
+        loss.conduction = switch(
+            on.conduction,
+            conduction::power(k.conductivity, k.outer_diameter, k.inner_diameter, k.length, delta_t),
+        );
+    }
+
+    /// Hysteresis work per cycle [J] and the Peclet number, eqs. (22)–(23).
+    fn hysteresis_work(&self, c: &CycleConstants) -> (f64, f64) {
+        let p = &self.parameters;
+        let op = c.operating_point;
+        let volume = match p.options.hysteresis_volume {
+            HysteresisVolume::Compression => c.mean_compression_volume,
+            HysteresisVolume::Working => c.mean_total_volume,
+        };
+        let a_p = self.mechanism.piston_area;
+        let hydraulic_diameter = match p.options.hysteresis_hydraulic_diameter {
+            HysteresisHydraulicDiameter::Compression => {
+                4.0 * volume / (2.0 * a_p + 4.0 * volume / p.piston.diameter)
+            }
+            HysteresisHydraulicDiameter::PistonFaces => 4.0 * volume / (2.0 * a_p),
+        };
+        let density = self.gas.density(c.mean_pressure, op.t_hot);
+        let diffusivity = c.hot.conductivity / (density * c.hot.cp);
+        let peclet = hysteresis::peclet(op.speed, hydraulic_diameter, diffusivity);
+        let f = match p.options.hysteresis_function {
+            HysteresisFunction::Lee => hysteresis::lee(peclet),
+            HysteresisFunction::Kornhauser => hysteresis::kornhauser(peclet),
+        };
+        let p_amplitude = 0.5 * (c.max_pressure - c.min_pressure);
+        let work = hysteresis::work_per_cycle(c.gamma_hot, c.mean_pressure, volume, p_amplitude, f);
+        (work, peclet)
+    }
+
+    /// Pressure, dp/dθ and the interface flows (ck, kr, rf, fe, regenerator) at one angle.
+    #[inline]
+    fn flows(&self, c: &CycleConstants, v: &Volumes) -> (f64, f64, [f64; 4], f64, f64) {
+        let op = &c.operating_point;
+        let (t_h, t_r, t_c) = (op.t_hot, c.regenerator_temperature, op.t_cold);
+        let p = &self.parameters;
+        let r = self.gas.gas_constant();
+        let (s, ds) = self.reduced_volume(v, t_h, t_r, t_c);
+        let pressure = c.gas_mass * r / s;
+        let dp = -pressure * ds / s;
+        // dm_i/dt = ω (p' V_i + p V_i')/(r T_i); flows follow from the compression side.
+        let w = op.speed / r;
+        let dm_c = w * (dp * v.compression + pressure * v.d_compression) / t_h;
+        let dm_k = w * dp * p.dead_volume.cooler / t_h;
+        let mut regen = self.geometry.regenerator_volume;
+        if p.options.include_gap_volume {
+            regen += self.geometry.gap_volume;
+        }
+        let dm_r = w * dp * regen / t_r;
+        let dm_f = w * dp * p.dead_volume.freezer / t_c;
+        let ck = -dm_c;
+        let kr = ck - dm_k;
+        let rf = kr - dm_r;
+        let fe = rf - dm_f;
+        (pressure, dp, [ck, kr, rf, fe], 0.5 * (kr + rf), s)
+    }
+
+    /// Everything at crank angle `theta` [rad] for the cycle constants `c`.
+    #[inline]
+    pub fn instant(&self, c: &CycleConstants, theta: f64) -> Instant {
+        self.instant_at(c, &self.mechanism.at(theta))
+    }
+
+    /// Everything at one set of volumes.
+    pub fn instant_at(&self, c: &CycleConstants, v: &Volumes) -> Instant {
+        let p = &self.parameters;
+        let g = &self.geometry;
+        let on = &p.losses;
+        let op = &c.operating_point;
+        let omega = op.speed;
+        let r = self.gas.gas_constant();
+        let (pressure, _dp, [ck, kr, rf, fe], regen_flow, _s) = self.flows(c, v);
+
+        let mut loss = c.constant_loss;
+        // Regenerator: time-resolved pressure drop at the local density.
+        let rho_r = pressure / (r * c.regenerator_temperature);
+        let u_r = regen_flow / (rho_r * g.regenerator_flow_area);
+        let dp_regen = switch(
+            on.regenerator_flow,
+            regenerator_flow::pressure_drop(
+                u_r,
+                rho_r,
+                c.regenerator.viscosity,
+                p.regenerator.length,
+                g.regenerator_hydraulic_diameter,
+            ),
+        );
+        if p.options.regenerator_flow_mode == RegeneratorFlowMode::Instant {
+            loss.regenerator_flow = dp_regen * regen_flow / rho_r;
+        }
+        loss.regenerator_thermal = c.regenerator_loss_per_mass * regen_flow.abs();
+
+        let rho_h = pressure / (r * op.t_hot);
+        let rho_c = pressure / (r * op.t_cold);
+        let tube = |bundle: &TubeBundle, included: bool, flow: f64, rho: f64, mu: f64| {
+            if included && bundle.flow_area > 0.0 {
+                (bundle.pressure_drop(flow, rho, mu), bundle.power(flow, rho, mu))
+            } else {
+                (0.0, 0.0)
+            }
+        };
+        let (dp_pass, w_pass) = tube(&g.passage, on.passage_flow, ck, rho_h, c.hot.viscosity);
+        let cooler_flow = 0.5 * (ck + kr);
+        let (dp_cool, w_cool) = tube(&g.cooler, on.cooler_flow, cooler_flow, rho_h, c.hot.viscosity);
+        let freezer_flow = 0.5 * (rf + fe);
+        let (dp_frz, w_frz) =
+            tube(&g.freezer, on.freezer_flow, freezer_flow, rho_c, c.cold.viscosity);
+        loss.passage_flow = w_pass;
+        loss.cooler_flow = w_cool;
+        loss.freezer_flow = w_frz;
+
+        if p.options.finite_speed_mode == FiniteSpeedMode::Instant {
+            let piston_speed = omega * v.d_piston;
+            loss.finite_speed = switch(
+                on.finite_speed,
+                finite_speed::instant_power(
+                    pressure,
+                    c.finite_speed_a_over_c,
+                    piston_speed,
+                    self.mechanism.piston_area,
+                ),
+            );
+        }
+
+        let heat_flow_expansion = omega * pressure * v.d_expansion;
+        let heat_flow_compression = omega * pressure * v.d_compression;
+        let gas_torque = -(pressure - c.mean_pressure) * (v.d_compression + v.d_expansion);
+        let loss_torque = if omega > 0.0 { loss.work() / omega } else { 0.0 };
+        Instant {
+            volumes: *v,
+            pressure,
+            pressure_compression: pressure + dp_pass + dp_cool + 0.5 * dp_regen,
+            pressure_expansion: pressure - 0.5 * dp_regen - dp_frz,
+            flow_ck: ck,
+            flow_kr: kr,
+            flow_rf: rf,
+            flow_fe: fe,
+            flow_regenerator: regen_flow,
+            heat_flow_expansion,
+            heat_flow_compression,
+            indicated_power: -(heat_flow_expansion + heat_flow_compression),
+            loss,
+            shaft_torque: gas_torque + loss_torque,
+        }
+    }
+}

@@ -1,0 +1,92 @@
+//! The validity envelope: where an operating point leaves the range a correlation or the gas data
+//! were made for. The model still evaluates there; the caller is told once.
+
+use super::cycle::{CycleConstants, Model};
+use super::params::HysteresisFunction;
+
+/// Regenerator Reynolds numbers of Tanaka et al.'s oscillating-flow wire-mesh data (about 10 to
+/// 2000, based on the hydraulic diameter), within which eqs. (12) and (16) were fitted.
+pub const REGENERATOR_REYNOLDS: (f64, f64) = (10.0, 2000.0);
+/// Blasius' friction factor holds up to about this Reynolds number.
+pub const BLASIUS_MAX_REYNOLDS: f64 = 1.0e5;
+/// Kornhauser & Smith fitted their Nusselt correlation for Pe_ω above this.
+pub const KORNHAUSER_MIN_PECLET: f64 = 100.0;
+
+/// One reason to warn.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Warning {
+    /// What is out of range (warned once per simulation).
+    pub key: &'static str,
+    /// The full reason.
+    pub message: String,
+}
+
+/// Every envelope violation at these cycle constants.
+pub fn check(model: &Model, c: &CycleConstants) -> Vec<Warning> {
+    let mut out = Vec::new();
+    let gas = model.gas.validity();
+    let op = c.operating_point;
+    let species = format!("{:?}", model.gas.species).to_lowercase();
+    for (key, name, t) in [("T_cold", "T_cold", op.t_cold), ("T_hot", "T_hot", op.t_hot)] {
+        if t < gas.temperature_min || t > gas.temperature_max {
+            out.push(Warning {
+                key,
+                message: format!(
+                    "{name} = {t} K is outside the {species} property fits' range {}..{} K",
+                    gas.temperature_min, gas.temperature_max
+                ),
+            });
+        }
+    }
+    if c.min_pressure < gas.pressure_min || c.max_pressure > gas.pressure_max {
+        out.push(Warning {
+            key: "pressure",
+            message: format!(
+                "the pressure swing {:.4e}..{:.4e} Pa leaves the {species} property fits' range {:.1e}..{:.1e} Pa",
+                c.min_pressure, c.max_pressure, gas.pressure_min, gas.pressure_max
+            ),
+        });
+    }
+    let (lo, hi) = REGENERATOR_REYNOLDS;
+    let re = c.regenerator_reynolds_max;
+    if op.speed > 0.0 && (re < lo || re > hi) {
+        out.push(Warning {
+            key: "regenerator_reynolds",
+            message: format!(
+                "the regenerator Reynolds number (at the largest flow) {re:.3} is outside {lo}..{hi}, the range of Tanaka's wire-mesh correlations"
+            ),
+        });
+    }
+    let p = &model.parameters;
+    if p.options.hysteresis_function == HysteresisFunction::Kornhauser
+        && op.speed > 0.0
+        && c.hysteresis_peclet < KORNHAUSER_MIN_PECLET
+    {
+        out.push(Warning {
+            key: "hysteresis_peclet",
+            message: format!(
+                "the gas-spring Peclet number {:.3} is below {KORNHAUSER_MIN_PECLET}, where Kornhauser & Smith's fit was made",
+                c.hysteresis_peclet
+            ),
+        });
+    }
+    for (key, name, bundle, viscosity) in [
+        ("cooler_reynolds", "cooler", &model.geometry.cooler, c.hot.viscosity),
+        ("freezer_reynolds", "freezer", &model.geometry.freezer, c.cold.viscosity),
+        ("passage_reynolds", "passage", &model.geometry.passage, c.hot.viscosity),
+    ] {
+        if bundle.flow_area <= 0.0 {
+            continue;
+        }
+        let re = bundle.reynolds(c.max_regenerator_flow, viscosity);
+        if re > BLASIUS_MAX_REYNOLDS {
+            out.push(Warning {
+                key,
+                message: format!(
+                    "the {name} Reynolds number {re:.4e} exceeds {BLASIUS_MAX_REYNOLDS:e}, the range of the Blasius friction factor"
+                ),
+            });
+        }
+    }
+    out
+}
