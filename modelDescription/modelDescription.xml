@@ -225,7 +225,7 @@
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="charge.fill_pressure" valueReference="7" description="Fill pressure of the whole machine at charge.fill_temperature (charge.mode = fixed_mass)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" min="0" start="910000.0"/>
+      <Real unit="Pa" displayUnit="bar" min="0" start="960000.0"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable name="charge.fill_temperature" valueReference="8" description="Uniform machine temperature at filling (charge.mode = fixed_mass)" causality="parameter" variability="fixed" initial="exact">
@@ -297,7 +297,7 @@
     </ScalarVariable>
     <!-- index 29 -->
     <ScalarVariable name="regenerator.wire_diameter" valueReference="25" description="Screen wire diameter d_w" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="um" min="0" start="3.6e-05"/>
+      <Real unit="m" displayUnit="um" min="0" start="3.586e-05"/>
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable name="regenerator.specific_area" valueReference="26" description="Wetted area per matrix volume a_v (0: screens, 4(1 - epsilon)/d_w)" causality="parameter" variability="fixed" initial="exact">
@@ -361,7 +361,7 @@
     </ScalarVariable>
     <!-- index 45 -->
     <ScalarVariable name="friction.multiplier" valueReference="37" description="Multiplier C_fric of the CAFS friction correlation" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="1.83"/>
+      <Real min="0" start="1.829"/>
     </ScalarVariable>
     <!-- index 46 -->
     <ScalarVariable name="friction.volume" valueReference="7" description="Swept volume the friction pressure acts on" causality="parameter" variability="fixed" initial="exact">

@@ -117,7 +117,13 @@ pub fn by_name(name: &str) -> Option<&'static VariableInfo> {
     VARIABLES.iter().find(|v| v.name == name)
 }
 
-include!(concat!(env!("OUT_DIR"), "/variables.rs"));
+// Generated literals are the XML's decimal values, not named constants.
+#[allow(clippy::approx_constant)]
+mod generated {
+    use super::*;
+    include!(concat!(env!("OUT_DIR"), "/variables.rs"));
+}
+pub use generated::*;
 
 /// The final model description, with this build's GUID.
 pub const MODEL_DESCRIPTION: &str = include_str!(concat!(env!("OUT_DIR"), "/modelDescription.xml"));

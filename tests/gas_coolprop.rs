@@ -1,4 +1,5 @@
 //! The working-gas fits of `src/model/gas.rs` against CoolProp 8.0.
+#![allow(clippy::neg_cmp_op_on_partial_ord)] // `!(e <= limit)` also fails on NaN, on purpose.
 //!
 //! `tests/data/gas/{helium,hydrogen,nitrogen}.csv` are written by `scripts/gas-tables` from
 //! CoolProp over each gas's validity range (15 temperatures × 6 pressures). Every row is checked:

@@ -96,11 +96,8 @@ pub fn averages(e: &Energies, p: &Parameters, op: &OperatingPoint) -> (CycleAver
     }
     let cooling_exergy = net_cooling_power * carnot_factor;
     let rejection_exergy = indicated_power - indicated_cooling_power * carnot_factor;
-    let exergy_residual = input_power
-        - (cooling_exergy
-            + exergy_loss.work()
-            + exergy_loss.heat()
-            + rejection_exergy);
+    let exergy_residual =
+        input_power - (cooling_exergy + exergy_loss.work() + exergy_loss.heat() + rejection_exergy);
     let ratio = |num: f64, den: f64| if den > 0.0 { num / den } else { 0.0 };
     let cop = ratio(net_cooling_power, input_power);
     let carnot_cop = op.t_cold / (op.t_hot - op.t_cold);

@@ -275,10 +275,7 @@ impl Model {
         c.regenerator = properties(t_r);
         c.cold = properties(t_c);
         c.gap = properties(0.5 * (t_h + t_c));
-        let flows: Vec<f64> = grid
-            .iter()
-            .map(|v| self.flows(&c, v).3.abs())
-            .collect();
+        let flows: Vec<f64> = grid.iter().map(|v| self.flows(&c, v).3.abs()).collect();
         c.max_regenerator_flow = flows.iter().copied().fold(0.0, f64::max);
         c.mean_regenerator_flow = flows.iter().sum::<f64>() / n as f64;
         self.set_constant_losses(&mut c);
@@ -337,7 +334,11 @@ impl Model {
             c.regenerator.conductivity,
             c.regenerator.cp,
         );
-        let half = if p.options.regenerator_loss_half { 0.5 } else { 1.0 };
+        let half = if p.options.regenerator_loss_half {
+            0.5
+        } else {
+            1.0
+        };
         c.regenerator_loss_per_mass = switch(
             on.regenerator_thermal,
             half * (1.0 - c.regenerator_effectiveness) * c.regenerator.cp * delta_t,
@@ -383,7 +384,14 @@ impl Model {
         // The classic shuttle formula has no speed in it; a displacer at rest shuttles nothing.
         loss.shuttle = switch(
             on.shuttle && op.speed > 0.0,
-            shuttle::power(d.stroke, c.gap.conductivity, d.diameter, delta_t, d.gap, d.length),
+            shuttle::power(
+                d.stroke,
+                c.gap.conductivity,
+                d.diameter,
+                delta_t,
+                d.gap,
+                d.length,
+            ),
         );
         let gap = pump::Gap {
             diameter: d.diameter,
@@ -408,7 +416,13 @@ impl Model {
         let k = &p.conduction;
         loss.conduction = switch(
             on.conduction,
-            conduction::power(k.conductivity, k.outer_diameter, k.inner_diameter, k.length, delta_t),
+            conduction::power(
+                k.conductivity,
+                k.outer_diameter,
+                k.inner_diameter,
+                k.length,
+                delta_t,
+            ),
         );
     }
 
@@ -505,17 +519,31 @@ impl Model {
         let rho_c = pressure / (r * op.t_cold);
         let tube = |bundle: &TubeBundle, included: bool, flow: f64, rho: f64, mu: f64| {
             if included && bundle.flow_area > 0.0 {
-                (bundle.pressure_drop(flow, rho, mu), bundle.power(flow, rho, mu))
+                (
+                    bundle.pressure_drop(flow, rho, mu),
+                    bundle.power(flow, rho, mu),
+                )
             } else {
                 (0.0, 0.0)
             }
         };
         let (dp_pass, w_pass) = tube(&g.passage, on.passage_flow, ck, rho_h, c.hot.viscosity);
         let cooler_flow = 0.5 * (ck + kr);
-        let (dp_cool, w_cool) = tube(&g.cooler, on.cooler_flow, cooler_flow, rho_h, c.hot.viscosity);
+        let (dp_cool, w_cool) = tube(
+            &g.cooler,
+            on.cooler_flow,
+            cooler_flow,
+            rho_h,
+            c.hot.viscosity,
+        );
         let freezer_flow = 0.5 * (rf + fe);
-        let (dp_frz, w_frz) =
-            tube(&g.freezer, on.freezer_flow, freezer_flow, rho_c, c.cold.viscosity);
+        let (dp_frz, w_frz) = tube(
+            &g.freezer,
+            on.freezer_flow,
+            freezer_flow,
+            rho_c,
+            c.cold.viscosity,
+        );
         loss.passage_flow = w_pass;
         loss.cooler_flow = w_cool;
         loss.freezer_flow = w_frz;
@@ -536,7 +564,11 @@ impl Model {
         let heat_flow_expansion = omega * pressure * v.d_expansion;
         let heat_flow_compression = omega * pressure * v.d_compression;
         let gas_torque = -(pressure - c.mean_pressure) * (v.d_compression + v.d_expansion);
-        let loss_torque = if omega > 0.0 { loss.work() / omega } else { 0.0 };
+        let loss_torque = if omega > 0.0 {
+            loss.work() / omega
+        } else {
+            0.0
+        };
         Instant {
             volumes: *v,
             pressure,

@@ -27,7 +27,10 @@ pub fn check(model: &Model, c: &CycleConstants) -> Vec<Warning> {
     let gas = model.gas.validity();
     let op = c.operating_point;
     let species = format!("{:?}", model.gas.species).to_lowercase();
-    for (key, name, t) in [("T_cold", "T_cold", op.t_cold), ("T_hot", "T_hot", op.t_hot)] {
+    for (key, name, t) in [
+        ("T_cold", "T_cold", op.t_cold),
+        ("T_hot", "T_hot", op.t_hot),
+    ] {
         if t < gas.temperature_min || t > gas.temperature_max {
             out.push(Warning {
                 key,
@@ -71,9 +74,24 @@ pub fn check(model: &Model, c: &CycleConstants) -> Vec<Warning> {
         });
     }
     for (key, name, bundle, viscosity) in [
-        ("cooler_reynolds", "cooler", &model.geometry.cooler, c.hot.viscosity),
-        ("freezer_reynolds", "freezer", &model.geometry.freezer, c.cold.viscosity),
-        ("passage_reynolds", "passage", &model.geometry.passage, c.hot.viscosity),
+        (
+            "cooler_reynolds",
+            "cooler",
+            &model.geometry.cooler,
+            c.hot.viscosity,
+        ),
+        (
+            "freezer_reynolds",
+            "freezer",
+            &model.geometry.freezer,
+            c.cold.viscosity,
+        ),
+        (
+            "passage_reynolds",
+            "passage",
+            &model.geometry.passage,
+            c.hot.viscosity,
+        ),
     ] {
         if bundle.flow_area <= 0.0 {
             continue;

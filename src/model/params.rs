@@ -455,10 +455,7 @@ fn below(name: &'static str, value: f64, limit: f64, what: &str) -> Result<(), P
     }
 }
 
-fn check_tubes(
-    names: [&'static str; 3],
-    tubes: &Tubes,
-) -> Result<(), ParameterError> {
+fn check_tubes(names: [&'static str; 3], tubes: &Tubes) -> Result<(), ParameterError> {
     if tubes.count < 0 {
         return Err(ParameterError {
             name: names[0],
@@ -519,9 +516,18 @@ impl Parameters {
         open_interval("regenerator.porosity", r.porosity, 0.0, 1.0)?;
         positive("regenerator.wire_diameter", r.wire_diameter)?;
         non_negative("regenerator.specific_area", r.specific_area)?;
-        check_tubes(["cooler.count", "cooler.diameter", "cooler.length"], &self.cooler)?;
-        check_tubes(["freezer.count", "freezer.diameter", "freezer.length"], &self.freezer)?;
-        check_tubes(["passage.count", "passage.diameter", "passage.length"], &self.passage)?;
+        check_tubes(
+            ["cooler.count", "cooler.diameter", "cooler.length"],
+            &self.cooler,
+        )?;
+        check_tubes(
+            ["freezer.count", "freezer.diameter", "freezer.length"],
+            &self.freezer,
+        )?;
+        check_tubes(
+            ["passage.count", "passage.diameter", "passage.length"],
+            &self.passage,
+        )?;
         let c = &self.conduction;
         non_negative("conduction.conductivity", c.conductivity)?;
         positive("conduction.outer_diameter", c.outer_diameter)?;
@@ -534,7 +540,8 @@ impl Parameters {
         )?;
         positive("conduction.length", c.length)?;
         non_negative("friction.multiplier", self.friction.multiplier)?;
-        if !(self.friction.mechanical_efficiency > 0.0 && self.friction.mechanical_efficiency <= 1.0)
+        if !(self.friction.mechanical_efficiency > 0.0
+            && self.friction.mechanical_efficiency <= 1.0)
         {
             return Err(ParameterError {
                 name: "friction.mechanical_efficiency",
@@ -544,7 +551,10 @@ impl Parameters {
         }
         positive("pump.gap_nusselt", self.pump.gap_nusselt)?;
         non_negative("pump.mass_flow_factor", self.pump.mass_flow_factor)?;
-        positive("exergy.reference_temperature", self.exergy.reference_temperature)?;
+        positive(
+            "exergy.reference_temperature",
+            self.exergy.reference_temperature,
+        )?;
         if !(4..=1_000_000).contains(&self.substeps) {
             return Err(ParameterError {
                 name: "substeps",
@@ -556,7 +566,10 @@ impl Parameters {
     }
 
     fn check_kinematics(&self) -> Result<(), ParameterError> {
-        let crank = matches!(self.kinematics, Kinematics::BetaCrank | Kinematics::AlphaCrank);
+        let crank = matches!(
+            self.kinematics,
+            Kinematics::BetaCrank | Kinematics::AlphaCrank
+        );
         if crank {
             let half = 0.5 * self.piston.stroke.max(self.displacer.stroke);
             positive("crank.rod_length", self.crank.rod_length)?;

@@ -97,9 +97,10 @@ pub fn parse(ssv: &str) -> Result<Preset, String> {
 fn typed(kind: &[u8], text: &str) -> Result<NamedValue, String> {
     Ok(match kind {
         b"Real" => NamedValue::Real(text.parse().map_err(|_| format!("'{text}' is no Real"))?),
-        b"Integer" => {
-            NamedValue::Integer(text.parse().map_err(|_| format!("'{text}' is no Integer"))?)
-        }
+        b"Integer" => NamedValue::Integer(
+            text.parse()
+                .map_err(|_| format!("'{text}' is no Integer"))?,
+        ),
         b"Boolean" => NamedValue::Boolean(match text {
             "true" | "1" => true,
             "false" | "0" => false,

@@ -86,7 +86,9 @@ fn march(
         None => (theta0 / grid.substep).ceil() as i64,
     };
     let end = grid.index_of(theta1);
-    let last = end.map(|k| k - 1).unwrap_or((theta1 / grid.substep).floor() as i64);
+    let last = end
+        .map(|k| k - 1)
+        .unwrap_or((theta1 / grid.substep).floor() as i64);
     let mut a = *start;
     let mut theta_a = theta0;
     let mut segment = |theta_b: f64, k: Option<i64>, a: &mut Instant, theta_a: &mut f64| {
@@ -110,7 +112,9 @@ pub fn steady_cycle(model: &Model, c: &CycleConstants) -> (Energies, CycleAverag
     let mut total = Energies::default();
     if c.operating_point.speed > 0.0 {
         let start = model.instant(c, 0.0);
-        march(model, c, &start, 0.0, 2.0 * PI, |_, e, _| accumulate(&mut total, e));
+        march(model, c, &start, 0.0, 2.0 * PI, |_, e, _| {
+            accumulate(&mut total, e)
+        });
     } else {
         // At rest nothing turns: the constant rates over one second.
         let i = model.instant(c, 0.0);
@@ -322,15 +326,17 @@ impl Simulation {
             if k.is_some_and(|k| k.rem_euclid(n) == 0) {
                 if state.revolution_complete_from_start {
                     let op = state.inputs.operating_point();
-                    state.averages =
-                        balance::averages(&state.revolution, &state.parameters, &op).0;
+                    state.averages = balance::averages(&state.revolution, &state.parameters, &op).0;
                 }
                 state.revolution = Energies::default();
                 state.revolution_complete_from_start = true;
             }
         });
         let grid = Grid::new(c.substeps);
-        let theta_end = grid.index_of(theta1).map(|k| grid.angle(k)).unwrap_or(theta1);
+        let theta_end = grid
+            .index_of(theta1)
+            .map(|k| grid.angle(k))
+            .unwrap_or(theta1);
         self.state.turned += theta_end - theta0;
         self.state.theta = theta_end;
         self.instant = end;
@@ -343,7 +349,8 @@ impl Simulation {
         let state = &mut self.state;
         state.totals.input += e.input();
         state.totals.net_cooling += e.net_cooling();
-        state.averages = balance::averages(&e, &state.parameters, &state.inputs.operating_point()).0;
+        state.averages =
+            balance::averages(&e, &state.parameters, &state.inputs.operating_point()).0;
         state.revolution = Energies::default();
         state.revolution_complete_from_start = false;
         self.instant = *start;

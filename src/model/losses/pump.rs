@@ -36,7 +36,8 @@ impl Gap {
         cp: f64,
         delta_t: f64,
     ) -> f64 {
-        let mass_flow = self.mass_flow_factor * frequency * self.volume() * p_amplitude / (r * t_mean);
+        let mass_flow =
+            self.mass_flow_factor * frequency * self.volume() * p_amplitude / (r * t_mean);
         if mass_flow <= 0.0 {
             return 0.0;
         }

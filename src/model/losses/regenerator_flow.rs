@@ -58,7 +58,10 @@ mod tests {
         let re = rho * u * dh / mu;
         let expected = friction_factor(re) * l / dh * rho * u * u / 2.0;
         assert!((pressure_drop(u, rho, mu, l, dh) / expected - 1.0).abs() < 1e-14);
-        assert_eq!(pressure_drop(-u, rho, mu, l, dh), -pressure_drop(u, rho, mu, l, dh));
+        assert_eq!(
+            pressure_drop(-u, rho, mu, l, dh),
+            -pressure_drop(u, rho, mu, l, dh)
+        );
         assert_eq!(pressure_drop(0.0, rho, mu, l, dh), 0.0);
     }
 }

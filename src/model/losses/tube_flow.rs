@@ -68,7 +68,11 @@ mod tests {
         for mdot in [1e-4, 0.05] {
             let u = mdot / (rho * t.flow_area);
             let re = t.reynolds(mdot, mu);
-            let f = if re < 2000.0 { 64.0 / re } else { 0.3164 * re.powf(-0.25) };
+            let f = if re < 2000.0 {
+                64.0 / re
+            } else {
+                0.3164 * re.powf(-0.25)
+            };
             let expected = f * t.length / t.diameter * rho * u * u / 2.0;
             assert!((t.pressure_drop(mdot, rho, mu) / expected - 1.0).abs() < 1e-12);
             assert!(t.power(-mdot, rho, mu) > 0.0);
