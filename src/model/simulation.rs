@@ -288,6 +288,26 @@ impl Simulation {
         }
     }
 
+    /// The step's start angle on the unwrapped path: a driven angle that equals the reached one
+    /// modulo 2π continues it (wrapped angle signals work); any other jump restarts the revolution
+    /// under way and is warned about once.
+    fn continue_angle(&mut self, driven: f64) -> f64 {
+        let reached = self.state.theta;
+        let offset = (driven - reached + PI).rem_euclid(2.0 * PI) - PI;
+        let tolerance = 1e-6 * Grid::new(self.constants.substeps).substep;
+        if offset.abs() <= tolerance {
+            return reached + offset;
+        }
+        self.state.revolution = Energies::default();
+        self.state.revolution_complete_from_start = false;
+        if self.state.warned.insert("crank_angle_jump".into()) {
+            self.state.pending_warnings.push(format!(
+                "the crank_angle input ({driven} rad) does not continue the shaft path ({reached} rad, modulo 2 pi): the revolution under way restarts; drive crank_angle as theta(t) or set crank_angle_source = integrated"
+            ));
+        }
+        driven
+    }
+
     /// Advances by `h` [s] (> 0) with the inputs in force.
     pub fn step(&mut self, h: f64) -> Result<(), ModelError> {
         if !(h.is_finite() && h > 0.0) {
@@ -295,13 +315,7 @@ impl Simulation {
                 "step size {h} s is invalid: allowed a finite value > 0"
             )));
         }
-        let theta0 = self.step_start_angle();
-        let tolerance = 1e-6 * Grid::new(self.constants.substeps).substep;
-        if (theta0 - self.state.theta).abs() > tolerance {
-            // The driven angle jumped: the revolution under way is not a whole one.
-            self.state.revolution = Energies::default();
-            self.state.revolution_complete_from_start = false;
-        }
+        let theta0 = self.continue_angle(self.step_start_angle());
         let omega = self.state.inputs.speed;
         let start = self.model.instant(&self.constants, theta0);
         if omega > 0.0 {
