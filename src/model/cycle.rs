@@ -190,6 +190,11 @@ impl Model {
         (s, ds)
     }
 
+    /// The volumes at the `n` grid angles θ_k = 2πk/n.
+    fn grid(&self, n: usize) -> impl Iterator<Item = Volumes> + '_ {
+        (0..n).map(move |k| self.mechanism.at(2.0 * PI * k as f64 / n as f64))
+    }
+
     /// Total working-gas volume at one crank angle [m³].
     fn total_volume(&self, v: &Volumes) -> f64 {
         let p = &self.parameters;
@@ -210,31 +215,29 @@ impl Model {
         let (t_h, t_c) = (op.t_hot, op.t_cold);
         let t_r = (t_h - t_c) / (t_h / t_c).ln();
         let r = self.gas.gas_constant();
-        let grid: Vec<Volumes> = (0..n)
-            .map(|k| self.mechanism.at(2.0 * PI * k as f64 / n as f64))
-            .collect();
-        let reduced: Vec<f64> = grid
-            .iter()
-            .map(|v| self.reduced_volume(v, t_h, t_r, t_c).0)
-            .collect();
-        let mean_inverse = reduced.iter().map(|s| 1.0 / s).sum::<f64>() / n as f64;
+        // One pass over the grid for the geometric means (no allocation: the grid is recomputed
+        // in each pass, which is cheaper than storing it when the inputs change every step).
+        let (mut sum_inverse, mut s_min, mut s_max) = (0.0, f64::INFINITY, 0.0f64);
+        let (mut sum_total, mut sum_compression, mut sum_inverse_total) = (0.0, 0.0, 0.0);
+        for v in self.grid(n) {
+            let s = self.reduced_volume(&v, t_h, t_r, t_c).0;
+            sum_inverse += 1.0 / s;
+            s_min = s_min.min(s);
+            s_max = s_max.max(s);
+            let total = self.total_volume(&v);
+            sum_total += total;
+            sum_inverse_total += 1.0 / total;
+            sum_compression += v.compression;
+        }
+        let mean_inverse = sum_inverse / n as f64;
         let gas_mass = match p.charge.mode {
             ChargeMode::FixedMass => {
-                let t_fill = p.charge.fill_temperature;
-                let mean_inverse_fill = grid
-                    .iter()
-                    .map(|v| t_fill / self.total_volume(v))
-                    .sum::<f64>()
-                    / n as f64;
+                let mean_inverse_fill = p.charge.fill_temperature * sum_inverse_total / n as f64;
                 p.charge.fill_pressure / (r * mean_inverse_fill)
             }
             ChargeMode::MeanPressure => match p.options.mean_pressure_definition {
                 MeanPressureDefinition::Arithmetic => p.mean_pressure / (r * mean_inverse),
-                MeanPressureDefinition::Geometric => {
-                    let s_min = reduced.iter().copied().fold(f64::INFINITY, f64::min);
-                    let s_max = reduced.iter().copied().fold(0.0, f64::max);
-                    p.mean_pressure * (s_min * s_max).sqrt() / r
-                }
+                MeanPressureDefinition::Geometric => p.mean_pressure * (s_min * s_max).sqrt() / r,
             },
         };
         let mut c = CycleConstants {
@@ -243,10 +246,10 @@ impl Model {
             regenerator_temperature: t_r,
             gas_mass,
             mean_pressure: gas_mass * r * mean_inverse,
-            max_pressure: gas_mass * r / reduced.iter().copied().fold(f64::INFINITY, f64::min),
-            min_pressure: gas_mass * r / reduced.iter().copied().fold(0.0, f64::max),
-            mean_total_volume: grid.iter().map(|v| self.total_volume(v)).sum::<f64>() / n as f64,
-            mean_compression_volume: grid.iter().map(|v| v.compression).sum::<f64>() / n as f64,
+            max_pressure: gas_mass * r / s_min,
+            min_pressure: gas_mass * r / s_max,
+            mean_total_volume: sum_total / n as f64,
+            mean_compression_volume: sum_compression / n as f64,
             max_regenerator_flow: 0.0,
             mean_regenerator_flow: 0.0,
             regenerator_reynolds_max: 0.0,
@@ -275,16 +278,21 @@ impl Model {
         c.regenerator = properties(t_r);
         c.cold = properties(t_c);
         c.gap = properties(0.5 * (t_h + t_c));
-        let flows: Vec<f64> = grid.iter().map(|v| self.flows(&c, v).3.abs()).collect();
-        c.max_regenerator_flow = flows.iter().copied().fold(0.0, f64::max);
-        c.mean_regenerator_flow = flows.iter().sum::<f64>() / n as f64;
+        let (mut max_flow, mut sum_flow) = (0.0f64, 0.0);
+        for v in self.grid(n) {
+            let flow = self.flows(&c, &v).3.abs();
+            max_flow = max_flow.max(flow);
+            sum_flow += flow;
+        }
+        c.max_regenerator_flow = max_flow;
+        c.mean_regenerator_flow = sum_flow / n as f64;
         self.set_constant_losses(&mut c);
         if p.friction.mode == FrictionMode::Efficiency && p.losses.mechanical_friction {
             // Eq. (25'): (1/η_m − 1) × the cycle average of every other input term.
-            let other = grid
-                .iter()
+            let other = self
+                .grid(n)
                 .map(|v| {
-                    let i = self.instant_at(&c, v);
+                    let i = self.instant_at(&c, &v);
                     i.indicated_power + i.loss.work()
                 })
                 .sum::<f64>()

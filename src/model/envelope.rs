@@ -26,7 +26,7 @@ pub fn check(model: &Model, c: &CycleConstants) -> Vec<Warning> {
     let mut out = Vec::new();
     let gas = model.gas.validity();
     let op = c.operating_point;
-    let species = format!("{:?}", model.gas.species).to_lowercase();
+    let species = || format!("{:?}", model.gas.species).to_lowercase();
     for (key, name, t) in [
         ("T_cold", "T_cold", op.t_cold),
         ("T_hot", "T_hot", op.t_hot),
@@ -35,8 +35,10 @@ pub fn check(model: &Model, c: &CycleConstants) -> Vec<Warning> {
             out.push(Warning {
                 key,
                 message: format!(
-                    "{name} = {t} K is outside the {species} property fits' range {}..{} K",
-                    gas.temperature_min, gas.temperature_max
+                    "{name} = {t} K is outside the {} property fits' range {}..{} K",
+                    species(),
+                    gas.temperature_min,
+                    gas.temperature_max
                 ),
             });
         }
@@ -45,8 +47,12 @@ pub fn check(model: &Model, c: &CycleConstants) -> Vec<Warning> {
         out.push(Warning {
             key: "pressure",
             message: format!(
-                "the pressure swing {:.4e}..{:.4e} Pa leaves the {species} property fits' range {:.1e}..{:.1e} Pa",
-                c.min_pressure, c.max_pressure, gas.pressure_min, gas.pressure_max
+                "the pressure swing {:.4e}..{:.4e} Pa leaves the {} property fits' range {:.1e}..{:.1e} Pa",
+                c.min_pressure,
+                c.max_pressure,
+                species(),
+                gas.pressure_min,
+                gas.pressure_max
             ),
         });
     }

@@ -159,7 +159,9 @@ pub struct Simulation {
     state: State,
     model: Model,
     constants: CycleConstants,
+    /// The instant at `instant_theta` for `constants`: what the outputs show.
     instant: Instant,
+    instant_theta: f64,
     outputs: Outputs,
 }
 
@@ -176,6 +178,7 @@ impl TryFrom<State> for Simulation {
         let constants = model.cycle_constants(state.inputs.operating_point())?;
         let instant = model.instant(&constants, state.theta);
         let mut s = Simulation {
+            instant_theta: state.theta,
             state,
             model,
             constants,
@@ -226,6 +229,7 @@ impl Simulation {
         };
         let instant = model.instant(&constants, state.theta);
         let mut s = Simulation {
+            instant_theta: state.theta,
             state,
             model,
             constants,
@@ -269,14 +273,18 @@ impl Simulation {
                 allowed: "a finite value".into(),
             }));
         }
+        if inputs == self.state.inputs {
+            return Ok(());
+        }
         let op = inputs.operating_point();
         if op != self.state.inputs.operating_point() {
             self.constants = self.model.cycle_constants(op)?;
+            self.state.inputs = inputs;
+            self.check_envelope();
         }
         self.state.inputs = inputs;
-        self.check_envelope();
-        let theta = self.step_start_angle();
-        self.instant = self.model.instant(&self.constants, theta);
+        self.instant_theta = self.step_start_angle();
+        self.instant = self.model.instant(&self.constants, self.instant_theta);
         self.refresh_outputs();
         Ok(())
     }
@@ -317,11 +325,16 @@ impl Simulation {
         }
         let theta0 = self.continue_angle(self.step_start_angle());
         let omega = self.state.inputs.speed;
-        let start = self.model.instant(&self.constants, theta0);
+        // The instant at the step start is usually the one the last step ended on.
+        let start = if theta0.to_bits() == self.instant_theta.to_bits() {
+            self.instant
+        } else {
+            self.model.instant(&self.constants, theta0)
+        };
         if omega > 0.0 {
             self.turn(&start, theta0, theta0 + omega * h);
         } else {
-            self.rest(&start, h);
+            self.rest(&start, theta0, h);
         }
         self.state.time += h;
         self.refresh_outputs();
@@ -354,10 +367,11 @@ impl Simulation {
         self.state.turned += theta_end - theta0;
         self.state.theta = theta_end;
         self.instant = end;
+        self.instant_theta = theta_end;
     }
 
     /// The shaft stands still for `h`: the constant (parasitic) rates, reported as the averages.
-    fn rest(&mut self, start: &Instant, h: f64) {
+    fn rest(&mut self, start: &Instant, start_theta: f64, h: f64) {
         let mut e = Energies::default();
         e.add_trapezoid(start, start, h);
         let state = &mut self.state;
@@ -368,6 +382,7 @@ impl Simulation {
         state.revolution = Energies::default();
         state.revolution_complete_from_start = false;
         self.instant = *start;
+        self.instant_theta = start_theta;
     }
 
     /// Current time [s].
