@@ -1,0 +1,57 @@
+//! Costs of the model's hot paths (issue #7). `scripts/bench` reads the medians from
+//! `target/criterion/*/new/estimates.json` and prints them as `name: value` lines.
+
+use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use std::f64::consts::PI;
+use stirling_fmu::model::cycle::Model;
+use stirling_fmu::model::presets;
+use stirling_fmu::model::simulation::Simulation;
+
+fn omega() -> (Model, stirling_fmu::model::params::Inputs) {
+    let preset = presets::parse(presets::OMEGA_SSV).expect("omega");
+    (Model::new(preset.parameters).expect("valid"), preset.inputs)
+}
+
+/// One internal substep of the full model with every loss: the instant at a new angle.
+fn substep(c: &mut Criterion) {
+    let (model, inputs) = omega();
+    let constants = model.cycle_constants(inputs.operating_point()).unwrap();
+    let mut theta = 0.0;
+    let step = 2.0 * PI / 360.0;
+    c.bench_function("substep", |b| {
+        b.iter(|| {
+            theta += step;
+            black_box(model.instant(&constants, black_box(theta)))
+        })
+    });
+}
+
+/// One revolution at 360 substeps through the time marching the FMU uses.
+fn revolution(c: &mut Criterion) {
+    let (model, inputs) = omega();
+    let mut sim = Simulation::new(model.parameters, inputs, 0.0).unwrap();
+    let mut driven = inputs;
+    let period = 2.0 * PI / inputs.speed;
+    c.bench_function("revolution", |b| {
+        b.iter(|| {
+            sim.step(period).unwrap();
+            driven.crank_angle = sim.crank_angle();
+            sim.set_inputs(driven).unwrap();
+        })
+    });
+}
+
+/// The cycle constants at a new operating point (every step when the inputs change).
+fn cycle_constants(c: &mut Criterion) {
+    let (model, inputs) = omega();
+    let mut op = inputs.operating_point();
+    c.bench_function("cycle_constants", |b| {
+        b.iter(|| {
+            op.t_cold = if op.t_cold > 80.0 { 77.0 } else { op.t_cold + 0.01 };
+            black_box(model.cycle_constants(black_box(op)).unwrap())
+        })
+    });
+}
+
+criterion_group!(benches, substep, revolution, cycle_constants);
+criterion_main!(benches);
