@@ -170,7 +170,7 @@
     <SimpleType name="CrankAngleSource">
       <Enumeration>
         <Item name="input" value="1" description="The crank_angle input at the start of each step"/>
-        <Item name="integrated" value="2" description="Integrated from speed, from the start value of crank_angle"/>
+        <Item name="integrated" value="2" description="Integrated from speed, from the start value of crank_angle; later crank_angle values are ignored (with one warning)"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -468,8 +468,8 @@
       <Integer min="4" max="1000000" start="360"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="crank_angle_source" valueReference="16" description="Where the crank angle comes from" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="CrankAngleSource" start="1"/>
+    <ScalarVariable name="crank_angle_source" valueReference="16" description="Where the crank angle comes from: integrated from speed (default, for importers that drive only the speed) or the crank_angle input at each step start" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="CrankAngleSource" start="2"/>
     </ScalarVariable>
     <!-- index 73 -->
     <ScalarVariable name="pressure" valueReference="42" description="Uniform working-gas pressure p (eq. 4)" causality="output" variability="continuous">

@@ -12,7 +12,8 @@ fn period(i: &Inputs) -> f64 {
 }
 
 /// Runs `revolutions` turns in `steps_per_rev` equal steps, driving the crank angle as ω t.
-fn run(p: Parameters, i: Inputs, revolutions: usize, steps_per_rev: usize) -> Simulation {
+fn run(mut p: Parameters, i: Inputs, revolutions: usize, steps_per_rev: usize) -> Simulation {
+    p.crank_angle_source = CrankAngleSource::Input;
     let mut sim = Simulation::new(p, i, 0.0).unwrap();
     let h = period(&i) / steps_per_rev as f64;
     for k in 0..revolutions * steps_per_rev {
@@ -54,11 +55,12 @@ fn revolution_averages_equal_the_library_cycle() {
 /// One step a revolution vs 72, and an awkward 1/7.3 revolution: within 0.1 % (issue #3).
 #[test]
 fn averages_do_not_depend_on_the_step() {
-    let (p, i) = preset("omega");
+    let (mut p, i) = preset("omega");
     let one = run(p, i, 3, 1).outputs().cycle;
     let many = run(p, i, 3, 72).outputs().cycle;
     assert!(rel(one.input_power, many.input_power) < 1e-3);
     assert!(rel(one.net_cooling_power, many.net_cooling_power) < 1e-3);
+    p.crank_angle_source = CrankAngleSource::Input;
     let mut sim = Simulation::new(p, i, 0.0).unwrap();
     let h = period(&i) / 7.3;
     let mut inputs = i;
@@ -83,12 +85,20 @@ fn integrated_crank_angle_matches_the_driven_one() {
         sim.step(period(&i) / 10.0).unwrap();
     }
     assert!(rel(sim.outputs().cycle.input_power, driven.input_power) < 1e-9);
+    // A crank angle set anyway is ignored, with one warning.
+    let mut set = i;
+    set.crank_angle = 1.0;
+    sim.set_inputs(set).unwrap();
+    set.crank_angle = 2.0;
+    sim.set_inputs(set).unwrap();
+    assert_eq!(sim.take_warnings().len(), 1);
 }
 
 /// At rest the FMU reports exactly the conduction leak as negative net cooling (issue #6).
 #[test]
 fn at_rest_only_conduction_leaks() {
-    let (p, mut i) = preset("omega");
+    let (mut p, mut i) = preset("omega");
+    p.crank_angle_source = CrankAngleSource::Input;
     i.speed = 0.0;
     let mut sim = Simulation::new(p, i, 0.0).unwrap();
     sim.step(0.5).unwrap();

@@ -276,6 +276,15 @@ impl Simulation {
         if inputs == self.state.inputs {
             return Ok(());
         }
+        let integrated = self.state.parameters.crank_angle_source == CrankAngleSource::Integrated;
+        if integrated
+            && inputs.crank_angle.to_bits() != self.state.inputs.crank_angle.to_bits()
+            && self.state.warned.insert("crank_angle_ignored".into())
+        {
+            self.state.pending_warnings.push(
+                "the crank_angle input is ignored with crank_angle_source = integrated (the shaft turns with speed from the start angle); set crank_angle_source = input to drive it".into(),
+            );
+        }
         let op = inputs.operating_point();
         if op != self.state.inputs.operating_point() {
             self.constants = self.model.cycle_constants(op)?;

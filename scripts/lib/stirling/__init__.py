@@ -1,0 +1,1 @@
+"""Python side of stirling-fmu: drive StirlingCryocooler.fmu with fmpy (scripts/*)."""
