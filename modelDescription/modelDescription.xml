@@ -216,19 +216,19 @@
       <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="1.5707963267948966"/>
     </ScalarVariable>
     <!-- index 9 -->
-    <ScalarVariable name="mean_pressure" valueReference="6" description="Cycle-mean working-gas pressure (charge.mode = mean_pressure)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mean_pressure" valueReference="6" description="Cycle-mean working-gas pressure (charge_mode = mean_pressure)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" displayUnit="bar" min="0" start="600000.0"/>
     </ScalarVariable>
     <!-- index 10 -->
-    <ScalarVariable name="charge.mode" valueReference="2" description="How the gas mass is set" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="charge_mode" valueReference="2" description="How the gas mass is set" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="ChargeMode" start="1"/>
     </ScalarVariable>
     <!-- index 11 -->
-    <ScalarVariable name="charge.fill_pressure" valueReference="7" description="Fill pressure of the whole machine at charge.fill_temperature (charge.mode = fixed_mass)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="charge.fill_pressure" valueReference="7" description="Fill pressure of the whole machine at charge.fill_temperature (charge_mode = fixed_mass)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" displayUnit="bar" min="0" start="960000.0"/>
     </ScalarVariable>
     <!-- index 12 -->
-    <ScalarVariable name="charge.fill_temperature" valueReference="8" description="Uniform machine temperature at filling (charge.mode = fixed_mass)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="charge.fill_temperature" valueReference="8" description="Uniform machine temperature at filling (charge_mode = fixed_mass)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="K" min="0" start="290.0"/>
     </ScalarVariable>
     <!-- index 13 -->

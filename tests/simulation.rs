@@ -156,7 +156,7 @@ fn torque_times_speed_is_the_input_power() {
 #[test]
 fn fixed_mass_mean_pressure_follows_the_ideal_gas() {
     let (mut p, i) = preset("omega");
-    p.charge.mode = ChargeMode::FixedMass;
+    p.charge_mode = ChargeMode::FixedMass;
     let model = Model::new(p).unwrap();
     let mut last = f64::INFINITY;
     let mass = model.cycle_constants(i.operating_point()).unwrap().gas_mass;

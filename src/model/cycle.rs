@@ -230,7 +230,7 @@ impl Model {
             sum_compression += v.compression;
         }
         let mean_inverse = sum_inverse / n as f64;
-        let gas_mass = match p.charge.mode {
+        let gas_mass = match p.charge_mode {
             ChargeMode::FixedMass => {
                 let mean_inverse_fill = p.charge.fill_temperature * sum_inverse_total / n as f64;
                 p.charge.fill_pressure / (r * mean_inverse_fill)

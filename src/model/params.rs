@@ -198,11 +198,9 @@ pub struct Conduction {
     pub length: f64,
 }
 
-/// Gas charge (issue #6).
+/// Gas charge of the fixed-mass mode (issue #6).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Charge {
-    /// How the gas mass is set.
-    pub mode: ChargeMode,
     /// Fill pressure [Pa] (fixed-mass mode).
     pub fill_pressure: f64,
     /// Fill temperature [K] of the whole machine (fixed-mass mode).
@@ -327,6 +325,8 @@ pub struct Parameters {
     pub phase_shift: f64,
     /// Cycle-mean pressure [Pa] (mean-pressure charge mode).
     pub mean_pressure: f64,
+    /// How the gas mass is set (FMU parameter `charge_mode`, named by issue #6).
+    pub charge_mode: ChargeMode,
     pub charge: Charge,
     pub piston: Piston,
     pub displacer: Displacer,
