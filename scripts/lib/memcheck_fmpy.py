@@ -1,0 +1,57 @@
+"""An fmpy simulation of the FMU under valgrind memcheck (scripts/test): fails on any invalid
+access or definite leak whose stack passes through the FMU's library.
+
+CPython and numpy report errors of their own under valgrind (even with PYTHONMALLOC=malloc), so
+the check keeps the error records whose stack names StirlingCryocooler.so or the crate's symbols;
+the simulation asserts a plausible input power, so the library did run.
+
+Usage: memcheck_fmpy.py FMU   (run with the venv's python)
+"""
+
+import os
+import re
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+SIMULATION = """
+import sys, fmpy
+r = fmpy.simulate_fmu(sys.argv[1], stop_time=0.1, step_size=1/30/36,
+                      output=['cycle.input_power', 'shaft_torque', 'pressure'])
+assert r['cycle.input_power'][-1] > 1.0, r[-1]
+print('simulated', len(r), 'steps')
+"""
+
+
+def main() -> int:
+    fmu = sys.argv[1]
+    with tempfile.TemporaryDirectory() as tmp:
+        script = Path(tmp) / "simulate.py"
+        script.write_text(SIMULATION)
+        log = Path(tmp) / "memcheck.log"
+        env = dict(os.environ, PYTHONMALLOC="malloc")
+        run = subprocess.run(
+            ["valgrind", "--leak-check=full", "--show-leak-kinds=definite", "--num-callers=40",
+             "--trace-children=no", f"--log-file={log}", sys.executable, str(script), fmu],
+            env=env, capture_output=True, text=True)
+        text = log.read_text()
+    if run.returncode != 0:
+        print(run.stdout, run.stderr, sep="\n")
+        print(f"memcheck: the simulation under valgrind failed (exit {run.returncode})")
+        return 1
+    records = re.split(r"\n==\d+== \n", text)
+    # Frames of ours name the library file, or (with debug info) the crate's symbols.
+    ours = [r for r in records if re.search(r"StirlingCryocooler\.so|stirling_fmu::", r)
+            and re.search(r"Invalid (read|write|free)|uninitialised|definitely lost|Mismatched", r)]
+    summary = re.findall(r"ERROR SUMMARY: .*", text)
+    print(run.stdout.strip())
+    print(f"memcheck (fmpy): {summary[-1] if summary else 'no summary'} in all of the process;"
+          f" {len(ours)} in StirlingCryocooler.so")
+    for r in ours:
+        print(r)
+    return 1 if ours else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
