@@ -27,7 +27,7 @@
     <Unit name="m">
       <BaseUnit m="1"/>
       <DisplayUnit name="mm" factor="1000"/>
-      <DisplayUnit name="um" factor="1000000.0"/>
+      <DisplayUnit name="µm" factor="1000000.0"/>
     </Unit>
     <Unit name="m2">
       <BaseUnit m="2"/>
@@ -253,7 +253,7 @@
     </ScalarVariable>
     <!-- index 18 -->
     <ScalarVariable name="displacer.gap" valueReference="14" description="Radial displacer-cylinder gap (clearance) g_d" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="um" min="0" start="0.00016"/>
+      <Real unit="m" displayUnit="µm" min="0" start="0.00016"/>
     </ScalarVariable>
     <!-- index 19 -->
     <ScalarVariable name="displacer.rod_diameter" valueReference="15" description="Displacer rod diameter (0: none)" causality="parameter" variability="fixed" initial="exact">
@@ -297,7 +297,7 @@
     </ScalarVariable>
     <!-- index 29 -->
     <ScalarVariable name="regenerator.wire_diameter" valueReference="25" description="Screen wire diameter d_w" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="um" min="0" start="3.586e-05"/>
+      <Real unit="m" displayUnit="µm" min="0" start="3.586e-05"/>
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable name="regenerator.specific_area" valueReference="26" description="Wetted area per matrix volume a_v (0: screens, 4(1 - epsilon)/d_w)" causality="parameter" variability="fixed" initial="exact">
