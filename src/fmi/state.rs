@@ -86,7 +86,7 @@ impl ModelState {
             return Err("a state in the fatal phase".into());
         }
         let e = &self.experiment;
-        let finite = |x: Option<f64>| x.map_or(true, f64::is_finite);
+        let finite = |x: Option<f64>| x.is_none_or(f64::is_finite);
         if !e.start_time.is_finite() || !finite(e.stop_time) || !finite(e.tolerance) {
             return Err("a non-finite start time, stop time or tolerance".into());
         }
