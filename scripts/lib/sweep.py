@@ -1,0 +1,316 @@
+"""./scripts/sweep: any parameters or inputs of StirlingCryocooler.fmu over a range or a grid (one or
+two dimensions), from any preset, through fmpy on Dask; writes a CSV and a plot (lines for 1-D,
+performance maps and load lines for 2-D).
+
+Axes:   --x NAME[UNIT]=FROM:TO:N         N values evenly from FROM to TO (":log" after N: geometric)
+        --x NAME[UNIT]=V1,V2,...         a list (numbers, or enumeration items / true / false)
+Values are in UNIT, a display unit of the variable (speed[rpm], displacer.gap[um], phase_shift[deg],
+mean_pressure[bar] or [MPa], ...), or SI without one. Outputs likewise: --output cycle.COP
+cycle.net_cooling_power[W]; without a unit each shows in its display unit (net cooling in mW).
+
+Examples (quote the brackets for zsh):
+  scripts/sweep --x T_cold=40:120:17 --y 'speed[rpm]=1000:4000:7'           load lines and a map
+  scripts/sweep --x 'displacer.gap[um]=20:200:37' --output cycle.net_cooling_power cycle.loss.shuttle
+  scripts/sweep --preset ppg102 --x 'mean_pressure[MPa]=1:3:9' --set T_cold=80
+  scripts/sweep --x 'piston.diameter[mm]=8:20:13' --y options.hysteresis_volume=compression,working
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import re
+import sys
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+import numpy as np  # noqa: E402
+
+from stirling import figures, fmu, study, units  # noqa: E402
+from stirling.figures import plt  # noqa: E402
+
+
+class Axis:
+    """A swept variable: its name, unit, shown values and the start values they set."""
+
+    def __init__(self, spec: str, fmu_path: Path):
+        left, sep, right = spec.partition("=")
+        if not sep or not right:
+            raise SystemExit(f"cannot read axis '{spec}': expected NAME[UNIT]=FROM:TO:N or NAME[UNIT]=V1,V2,...")
+        self.name, unit_name = units.split(left)
+        variable = units.variable(self.name, fmu_path)
+        if variable.causality not in ("parameter", "input"):
+            raise SystemExit(f"'{self.name}' is a {variable.causality}, not a parameter or input of the FMU")
+        self.variable = variable
+        self.unit = units.unit(self.name, unit_name, fmu_path) if variable.type == "Real" else units.Unit("")
+        self.shown = parse_values(right, variable.type)
+        self.numeric = all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in self.shown)
+        if not unit_name and variable.type == "Real" and self.unit.name != units.si_unit(self.name, fmu_path):
+            # values without a unit are SI; show them in the display unit
+            self.shown = [self.unit.show(v) for v in self.shown]
+
+    def start_value(self, shown):
+        if isinstance(shown, (bool, str)):
+            return shown
+        if self.variable.type == "Integer":
+            return int(round(shown))
+        return float(self.unit.si(shown))
+
+    @property
+    def label(self) -> str:
+        """CSV header: the variable name and unit."""
+        return units.axis_label(self.name, self.unit)
+
+    @property
+    def plot_label(self) -> str:
+        return units.axis_label(units.short(self.name), self.unit)
+
+
+def parse_values(text: str, kind: str) -> list:
+    m = re.fullmatch(r"\s*([^:,]+):([^:,]+):(\d+)(?::(log|lin))?\s*", text)
+    if m:
+        lo, hi, n, spacing = float(m.group(1)), float(m.group(2)), int(m.group(3)), m.group(4)
+        if n < 1:
+            raise SystemExit(f"'{text}': N must be at least 1")
+        if spacing == "log":
+            if lo <= 0 or hi <= 0:
+                raise SystemExit(f"'{text}': a geometric range needs positive ends")
+            return [float(v) for v in np.geomspace(lo, hi, n)]
+        return [float(v) for v in np.linspace(lo, hi, n)]
+    out = []
+    for item in text.split(","):
+        item = item.strip()
+        if item.lower() in ("true", "false"):
+            out.append(item.lower() == "true")
+            continue
+        try:
+            out.append(float(item))
+        except ValueError:
+            if kind != "Enumeration":
+                raise SystemExit(f"'{item}' is not a number (variable type {kind})")
+            out.append(item)
+    return out
+
+
+def parse_set(spec: str, fmu_path: Path) -> tuple[str, object]:
+    left, sep, right = spec.partition("=")
+    if not sep:
+        raise SystemExit(f"cannot read '--set {spec}': expected NAME[UNIT]=VALUE")
+    name, unit_name = units.split(left)
+    variable = units.variable(name, fmu_path)
+    (value,) = parse_values(right, variable.type)
+    if isinstance(value, float) and variable.type == "Real":
+        value = units.unit(name, unit_name, fmu_path).si(value) if unit_name else value
+    elif isinstance(value, float) and variable.type == "Integer":
+        value = int(round(value))
+    return name, value
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--x", required=True, metavar="NAME[UNIT]=RANGE", help="the swept variable")
+    parser.add_argument("--y", metavar="NAME[UNIT]=RANGE", help="a second swept variable (2-D grid)")
+    parser.add_argument("--preset", default="omega", help="omega (default), omega-uncalibrated, ppg102 or an .ssv file")
+    parser.add_argument("--set", action="append", default=[], metavar="NAME[UNIT]=VALUE",
+                        help="a fixed start value for every point, e.g. --set T_hot=300 --set speed[rpm]=2400")
+    parser.add_argument("--output", nargs="+", metavar="NAME[UNIT]",
+                        default=["cycle.net_cooling_power", "cycle.input_power", "cycle.COP"],
+                        help="outputs to record (default: net cooling power, input power, COP)")
+    parser.add_argument("--out", type=Path, default=fmu.ROOT / "report" / "sweep", help="folder (default report/sweep)")
+    parser.add_argument("--name", help="file name stem (default: preset and swept names)")
+    parser.add_argument("--scheduler", metavar="ADDRESS", help="an existing Dask scheduler instead of a local cluster")
+    parser.add_argument("--workers", type=int, default=2, help="local cluster worker processes (default 2)")
+    parser.add_argument("--serial", action="store_true", help="no Dask: evaluate in this process")
+    parser.add_argument("--dashboard", action="store_true", help="serve the local cluster's dashboard on :8787")
+    parser.add_argument("--progress", action=argparse.BooleanOptionalAction, default=None,
+                        help="progress bar (default: on a terminal, for more than 50 points)")
+    parser.add_argument("--revolutions", type=int, default=2, help="revolutions simulated per point (default 2)")
+    parser.add_argument("--fmu", type=Path, default=fmu.FMU_PATH, help=argparse.SUPPRESS)
+    args = parser.parse_args()
+
+    started = time.perf_counter()
+    xa = Axis(args.x, args.fmu)
+    ya = Axis(args.y, args.fmu) if args.y else None
+    fixed = dict(parse_set(s, args.fmu) for s in args.set)
+    outputs = []
+    for spec in args.output:
+        name, unit_name = units.split(spec)
+        if units.variable(name, args.fmu).causality != "output":
+            raise SystemExit(f"'{name}' is not an output of the FMU")
+        outputs.append((name, units.unit(name, unit_name, args.fmu)))
+    names = [n for n, _ in outputs]
+
+    combos = [(xv, yv) for yv in (ya.shown if ya else [None]) for xv in xa.shown]
+    overrides = []
+    for xv, yv in combos:
+        o = {xa.name: xa.start_value(xv)}
+        if ya:
+            o[ya.name] = ya.start_value(yv)
+        overrides.append(o)
+    values = study.points(args.preset, overrides, fixed, args.fmu)
+
+    with study.Runner(args.scheduler, args.workers, args.serial, args.fmu, args.dashboard,
+                      revolutions=args.revolutions) as runner:
+        where = runner.description
+        if runner.dashboard_link:
+            print(f"dashboard: {runner.dashboard_link}")
+        t0 = time.perf_counter()
+        rows = runner.evaluate(values, names, progress=args.progress, desc="sweep")
+        evaluated = time.perf_counter() - t0
+
+    stem = args.name or "-".join([Path(args.preset).stem, xa.name] + ([ya.name] if ya else [])).replace("/", "_")
+    args.out.mkdir(parents=True, exist_ok=True)
+    csv_path = args.out / f"{stem}.csv"
+    write_csv(csv_path, xa, ya, outputs, combos, rows)
+    title = f"StirlingCryocooler.fmu, preset '{Path(args.preset).stem}'" + "".join(
+        f", {k} = {_shown(k, v, args.fmu)}" for k, v in fixed.items())
+    pngs = plot(args.out, stem, xa, ya, outputs, combos, rows, title)
+
+    report(xa, ya, outputs, combos, rows)
+    wall = time.perf_counter() - started
+    shown = ", ".join(str(p.relative_to(fmu.ROOT) if p.resolve().is_relative_to(fmu.ROOT) else p) for p in [csv_path] + pngs)
+    print(f"\nwrote {shown}")
+    print(f"{len(rows)} FMU simulations {where} in {evaluated:.1f} s; wall time {wall:.1f} s")
+
+
+def write_csv(path, xa, ya, outputs, combos, rows):
+    header = [xa.label] + ([ya.label] if ya else []) + [units.axis_label(n, u) for n, u in outputs]
+    extra = any("error" in r or "warnings" in r for r in rows)
+    if extra:
+        header.append("FMU messages")
+    with path.open("w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(header)
+        for (xv, yv), r in zip(combos, rows):
+            line = [_cell(xv)] + ([_cell(yv)] if ya else []) + [_cell(u.show(r[n])) for n, u in outputs]
+            if extra:
+                line.append(r.get("error") or "; ".join(r.get("warnings", ())))
+            w.writerow(line)
+
+
+def _cell(v):
+    return f"{v:.10g}" if isinstance(v, float) else v
+
+
+def _positions(axis):
+    return (np.array(axis.shown, float), None) if axis.numeric else (np.arange(len(axis.shown), dtype=float),
+                                                                      [str(v) for v in axis.shown])
+
+
+def plot(out, stem, xa, ya, outputs, combos, rows, title) -> list[Path]:
+    nx = len(xa.shown)
+    data = {n: np.array([u.show(r[n]) for r in rows], float) for n, u in outputs}
+    x, xticks = _positions(xa)
+    paths = []
+    k = len(outputs)
+    if ya is None or len(ya.shown) <= 12 or not ya.numeric:
+        # lines: one curve per y value (load lines)
+        fig, axs = plt.subplots(k, 1, figsize=(7.8, 2.6 + 2.2 * k), sharex=True, squeeze=False)
+        ny = len(ya.shown) if ya else 1
+        colors = plt.cm.viridis(np.linspace(0, 0.9, ny)) if ny > 1 else ["tab:blue"]
+        for i, (n, u) in enumerate(outputs):
+            ax = axs[i, 0]
+            for j in range(ny):
+                y = data[n][j * nx:(j + 1) * nx]
+                label = None if ya is None else f"{_fmt(ya.shown[j])} {ya.unit.label}".rstrip()
+                ax.plot(x, y, "-o", ms=3, lw=1.5, color=colors[j], label=label)
+            ax.set_ylabel(units.axis_label(units.short(n), u))
+            if np.nanmin(data[n]) < 0 < np.nanmax(data[n]):
+                ax.axhline(0, color="0.3", lw=0.8)
+            warned = np.array(["warnings" in r for r in rows])
+            if warned.any():
+                xs = np.tile(x, ny)[warned]
+                ax.plot(xs, data[n][warned], "o", mfc="none", mec="tab:orange", ms=8, mew=1.3,
+                        label="FMU warning: outside a correlation's range" if i == 0 else None)
+            if ya is None and xa.numeric and len(x) >= 5:
+                for kind in ("max", "min"):
+                    e = study.extremum(x, data[n], kind)
+                    if not e["at_edge"]:
+                        ax.plot([e["x"]], [e["y"]], "*", ms=12, color="tab:red", mec="k", mew=0.5, zorder=5)
+                        ax.annotate(f"{kind} {e['y']:.4g} at {e['x']:.4g}", (e["x"], e["y"]), xytext=(0, -16 if kind == "max" else 10),
+                                    textcoords="offset points", ha="center", fontsize=8, color="tab:red")
+        if ya is not None:
+            axs[0, 0].legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, title=units.short(ya.name),
+                             title_fontsize=8)
+        elif any("warnings" in r for r in rows):
+            axs[0, 0].legend(loc="best", fontsize=8)
+        axs[-1, 0].set_xlabel(xa.plot_label)
+        if xticks:
+            axs[-1, 0].set_xticks(x, xticks)
+        axs[0, 0].set_title(title, fontsize=10)
+        fig.tight_layout()
+        p = out / f"{stem}{'-lines' if ya else ''}.png"
+        fig.savefig(p, dpi=figures.DPI)
+        plt.close(fig)
+        paths.append(p)
+    if ya is not None and xa.numeric and ya.numeric and nx >= 2 and len(ya.shown) >= 2:
+        # performance map: filled contours with labelled lines, the zero contour in bold
+        y, _ = _positions(ya)
+        fig, axs = plt.subplots(1, k, figsize=(5.2 * k, 4.6), squeeze=False)
+        for i, (n, u) in enumerate(outputs):
+            ax = axs[0, i]
+            z = data[n].reshape(len(ya.shown), nx)
+            cf = ax.contourf(x, y, z, levels=14, cmap="viridis")
+            cs = ax.contour(x, y, z, levels=cf.levels, colors="k", linewidths=0.4, alpha=0.6)
+            ax.clabel(cs, cs.levels[::2], fontsize=7, fmt="%.3g")
+            if np.nanmin(z) < 0 < np.nanmax(z):
+                zero = ax.contour(x, y, z, levels=[0.0], colors="red", linewidths=1.8)
+                ax.clabel(zero, fmt={0.0: "0"}, fontsize=8)
+            fig.colorbar(cf, ax=ax)
+            ax.plot(*np.meshgrid(x, y), ".", color="w", ms=1.5, alpha=0.5)
+            ax.set_xlabel(xa.plot_label)
+            ax.set_ylabel(ya.plot_label)
+            ax.set_title(units.axis_label(units.short(n), u), fontsize=10)
+            ax.grid(False)
+        fig.suptitle(title + "; red line: zero; white dots: the evaluated points", fontsize=10)
+        fig.tight_layout()
+        p = out / f"{stem}-map.png"
+        fig.savefig(p, dpi=figures.DPI)
+        plt.close(fig)
+        paths.append(p)
+    return paths
+
+
+def _shown(name, value, fmu_path) -> str:
+    """A fixed start value in the variable's display unit."""
+    if isinstance(value, float):
+        u = units.unit(name, None, fmu_path)
+        return f"{u.show(value):.4g}{' ' + u.label if u.label else ''}"
+    return str(value)
+
+
+def _fmt(v):
+    return f"{v:.4g}" if isinstance(v, float) else str(v)
+
+
+def report(xa, ya, outputs, combos, rows):
+    errors = [(c, r["error"]) for c, r in zip(combos, rows) if "error" in r]
+    if len(rows) <= 60:
+        head = [xa.label] + ([ya.label] if ya else []) + [units.axis_label(n, u) for n, u in outputs]
+        widths = [max(12, len(h)) for h in head]
+        print("  ".join(h.rjust(w) for h, w in zip(head, widths)))
+        for (xv, yv), r in zip(combos, rows):
+            cells = [_fmt(xv)] + ([_fmt(yv)] if ya else []) + [f"{u.show(r[n]):.5g}" for n, u in outputs]
+            print("  ".join(c.rjust(w) for c, w in zip(cells, widths)))
+    if ya is None and xa.numeric and len(xa.shown) >= 5:
+        for n, u in outputs:
+            y = [u.show(r[n]) for r in rows]
+            for kind in ("max", "min"):
+                e = study.extremum(xa.shown, y, kind)
+                if not e["at_edge"]:
+                    print(f"{kind} of {n}: {e['y']:.5g}{' ' + u.label if u.label else ''} at {xa.name} = "
+                          f"{e['x']:.5g}{' ' + xa.unit.label if xa.unit.label else ''}"
+                          " (parabola through the best point and its neighbours)")
+    if errors:
+        print(f"\nthe FMU refused {len(errors)} of {len(rows)} points (NaN in the CSV), e.g. at "
+              f"{xa.name} = {_fmt(errors[0][0][0])}: {errors[0][1]}")
+    for _, count, first in study.warnings_summary(rows):
+        at = [c for c, r in zip(combos, rows) if first in r.get("warnings", ())][0]
+        print(f"FMU warning at {count} of {len(rows)} points, e.g. at {xa.name} = {_fmt(at[0])} {xa.unit.label}".rstrip()
+              + (f", {ya.name} = {_fmt(at[1])} {ya.unit.label}".rstrip() if ya else "") + f": {first}")
+
+
+if __name__ == "__main__":
+    main()
