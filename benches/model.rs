@@ -1,8 +1,9 @@
 //! Costs of the model's hot paths (issue #7). `scripts/bench` reads the medians from
 //! `target/criterion/*/new/estimates.json` and prints them as `name: value` lines.
 
-use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use criterion::{criterion_group, criterion_main, Criterion};
 use std::f64::consts::PI;
+use std::hint::black_box;
 use stirling_fmu::model::cycle::Model;
 use stirling_fmu::model::presets;
 use stirling_fmu::model::simulation::Simulation;
@@ -47,7 +48,11 @@ fn cycle_constants(c: &mut Criterion) {
     let mut op = inputs.operating_point();
     c.bench_function("cycle_constants", |b| {
         b.iter(|| {
-            op.t_cold = if op.t_cold > 80.0 { 77.0 } else { op.t_cold + 0.01 };
+            op.t_cold = if op.t_cold > 80.0 {
+                77.0
+            } else {
+                op.t_cold + 0.01
+            };
             black_box(model.cycle_constants(black_box(op)).unwrap())
         })
     });

@@ -93,6 +93,10 @@ fn close(a: f64, b: f64) -> bool {
 /// model outside its domain (parameters that pass validation but overflow, say) must not hand
 /// NaN or infinity to the importer with an OK status.
 fn non_finite_outputs(sim: &Simulation) -> Option<String> {
+    // The fast path of every step; the slow one below only names what is not finite.
+    if sim.outputs().all_finite() {
+        return None;
+    }
     let bad: Vec<String> = variables::VARIABLES
         .iter()
         .filter(|v| v.causality == Causality::Output && v.base == BaseType::Real)

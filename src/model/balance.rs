@@ -1,6 +1,6 @@
 //! Energy and exergy balances (eqs. 10–11, spec §9) of energies integrated over a time span.
 
-use super::cycle::Instant;
+use super::cycle::{Instant, Rates};
 use super::outputs::{CycleAverages, LossSet};
 use super::params::{ExergyReference, OperatingPoint, Parameters};
 use serde::{Deserialize, Serialize};
@@ -26,6 +26,12 @@ impl Energies {
     /// Adds the trapezoid between two instants `dt` [s] apart.
     #[inline]
     pub fn add_trapezoid(&mut self, a: &Instant, b: &Instant, dt: f64) {
+        self.add_trapezoid_rates(&a.rates(), &b.rates(), dt);
+    }
+
+    /// [`Energies::add_trapezoid`] between the integrands of two instants.
+    #[inline]
+    pub fn add_trapezoid_rates(&mut self, a: &Rates, b: &Rates, dt: f64) {
         let w = 0.5 * dt;
         self.duration += dt;
         self.indicated_work += w * (a.indicated_power + b.indicated_power);
@@ -34,6 +40,28 @@ impl Energies {
         self.pressure_time += w * (a.pressure + b.pressure);
         self.loss.add_scaled(&a.loss, w);
         self.loss.add_scaled(&b.loss, w);
+    }
+
+    /// The trapezoid between two integrands `dt` [s] apart, alone.
+    ///
+    /// `Energies::default()` followed by [`Energies::add_trapezoid_rates`], without the additions
+    /// to the zeros of the default: it differs from that only where that gives +0 and this −0
+    /// (a segment whose every term is −0), and a −0 vanishes in any sum into an accumulator that
+    /// is not −0 itself, which no accumulator that starts at +0 ever becomes. Summed into the
+    /// revolution and the totals, the two are bit for bit the same.
+    #[inline]
+    pub fn trapezoid(a: &Rates, b: &Rates, dt: f64) -> Energies {
+        let w = 0.5 * dt;
+        let mut loss = a.loss.map(|x| w * x);
+        loss.add_scaled(&b.loss, w);
+        Energies {
+            duration: dt,
+            indicated_work: w * (a.indicated_power + b.indicated_power),
+            expansion_heat: w * (a.heat_flow_expansion + b.heat_flow_expansion),
+            compression_heat: w * (a.heat_flow_compression + b.heat_flow_compression),
+            pressure_time: w * (a.pressure + b.pressure),
+            loss,
+        }
     }
 
     /// Shaft work put in, eq. (10) [J].

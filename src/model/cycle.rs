@@ -6,7 +6,8 @@ use super::gas::Gas;
 use super::kinematics::{Mechanism, Volumes};
 use super::losses::{
     conduction, finite_speed, hysteresis, mechanical_friction, pump, regenerator_flow,
-    regenerator_thermal, shuttle, tube_flow::TubeBundle,
+    regenerator_thermal, shuttle,
+    tube_flow::{TubeBundle, TubeFlow},
 };
 use super::outputs::LossSet;
 use super::params::*;
@@ -29,6 +30,9 @@ pub struct Geometry {
     pub regenerator_wetted_area: f64,
     /// Displacer gap volume π D_d g_d L_d [m³].
     pub gap_volume: f64,
+    /// The volume at T_r in the pressure: V_r, plus the gap volume with
+    /// `options.include_gap_volume` [m³].
+    pub regenerator_gas_volume: f64,
     pub cooler: TubeBundle,
     pub freezer: TubeBundle,
     pub passage: TubeBundle,
@@ -43,14 +47,21 @@ impl Geometry {
         } else {
             4.0 * (1.0 - r.porosity) / r.wire_diameter
         };
+        let regenerator_volume = r.porosity * frontal_area * r.length;
+        let gap_volume = PI * p.displacer.diameter * p.displacer.gap * p.displacer.length;
+        let mut regenerator_gas_volume = regenerator_volume;
+        if p.options.include_gap_volume {
+            regenerator_gas_volume += gap_volume;
+        }
         Geometry {
             piston_swept_volume: mechanism.piston_swept_volume(p.piston.stroke),
             displacer_swept_volume: mechanism.displacer_swept_volume(),
-            regenerator_volume: r.porosity * frontal_area * r.length,
+            regenerator_volume,
             regenerator_flow_area: r.porosity * frontal_area,
             regenerator_hydraulic_diameter: 4.0 * r.porosity / specific_area,
             regenerator_wetted_area: specific_area * frontal_area * r.length,
-            gap_volume: PI * p.displacer.diameter * p.displacer.gap * p.displacer.length,
+            gap_volume,
+            regenerator_gas_volume,
             cooler: TubeBundle::new(p.cooler.count, p.cooler.diameter, p.cooler.length),
             freezer: TubeBundle::new(p.freezer.count, p.freezer.diameter, p.freezer.length),
             passage: TubeBundle::new(p.passage.count, p.passage.diameter, p.passage.length),
@@ -124,6 +135,42 @@ pub struct CycleConstants {
     pub regenerator_loss_per_mass: f64,
     /// Loss rates that are constant over a cycle [W] (zero for the time-resolved ones).
     pub constant_loss: LossSet,
+    /// The constant factors of the instantaneous equations.
+    pub instant: InstantConstants,
+}
+
+/// The products and quotients of the instantaneous equations that are constant at an operating
+/// point, evaluated once with the operations and operands the equations use: every instant is bit
+/// for bit what evaluating them at each crank angle gives, with fewer divisions.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct InstantConstants {
+    /// m_t r [J/K].
+    pub mass_gas_constant: f64,
+    /// ω/r [kg K/(J s)].
+    pub speed_over_gas_constant: f64,
+    /// The regenerator's term V_r/T_r of Σ V_i/T_i [m³/K].
+    pub regenerator_reduced_volume: f64,
+    /// r T_h, r T_r, r T_c: pressure over density [J/kg].
+    pub rt_hot: f64,
+    pub rt_regenerator: f64,
+    pub rt_cold: f64,
+    /// The regenerator matrix at the regenerator viscosity.
+    pub regenerator: regenerator_flow::Matrix,
+    /// The tube bundles at the viscosity of their space (hot, hot, cold).
+    pub passage: TubeFlow,
+    pub cooler: TubeFlow,
+    pub freezer: TubeFlow,
+}
+
+/// The integrands of the time integration ([`super::balance::Energies`]) at one crank angle:
+/// the fields of [`Instant`] of the same names.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Rates {
+    pub pressure: f64,
+    pub heat_flow_expansion: f64,
+    pub heat_flow_compression: f64,
+    pub indicated_power: f64,
+    pub loss: LossSet,
 }
 
 /// Everything at one crank angle.
@@ -154,6 +201,31 @@ pub struct Instant {
     pub shaft_torque: f64,
 }
 
+impl Instant {
+    /// The integrands of this instant.
+    #[inline]
+    pub fn rates(&self) -> Rates {
+        Rates {
+            pressure: self.pressure,
+            heat_flow_expansion: self.heat_flow_expansion,
+            heat_flow_compression: self.heat_flow_compression,
+            indicated_power: self.indicated_power,
+            loss: self.loss,
+        }
+    }
+}
+
+/// `x / t` for a positive finite `t`, without the division when `x` is a zero (±0/t is ±0):
+/// the quotient bit for bit. The dead volumes of a machine without a cooler or freezer are 0.
+#[inline(always)]
+fn per_temperature(x: f64, t: f64) -> f64 {
+    if x == 0.0 {
+        x
+    } else {
+        x / t
+    }
+}
+
 fn switch(on: bool, value: f64) -> f64 {
     if on {
         value
@@ -175,16 +247,19 @@ impl Model {
         })
     }
 
-    /// Σ V_i/T_i and its θ-derivative at one crank angle [m³/K, m³/(K rad)].
-    #[inline]
-    fn reduced_volume(&self, v: &Volumes, t_hot: f64, t_regen: f64, t_cold: f64) -> (f64, f64) {
+    /// Σ V_i/T_i and its θ-derivative at one crank angle [m³/K, m³/(K rad)], with the
+    /// regenerator's constant term `regen_reduced` = V_r/T_r.
+    #[inline(always)]
+    fn reduced_volume(
+        &self,
+        v: &Volumes,
+        t_hot: f64,
+        regen_reduced: f64,
+        t_cold: f64,
+    ) -> (f64, f64) {
         let p = &self.parameters;
-        let mut regen = self.geometry.regenerator_volume;
-        if p.options.include_gap_volume {
-            regen += self.geometry.gap_volume;
-        }
         let s = (v.compression + p.dead_volume.cooler) / t_hot
-            + regen / t_regen
+            + regen_reduced
             + (v.expansion + p.dead_volume.freezer) / t_cold;
         let ds = v.d_compression / t_hot + v.d_expansion / t_cold;
         (s, ds)
@@ -215,12 +290,13 @@ impl Model {
         let (t_h, t_c) = (op.t_hot, op.t_cold);
         let t_r = (t_h - t_c) / (t_h / t_c).ln();
         let r = self.gas.gas_constant();
+        let regen_reduced = self.geometry.regenerator_gas_volume / t_r;
         // One pass over the grid for the geometric means (no allocation: the grid is recomputed
         // in each pass, which is cheaper than storing it when the inputs change every step).
         let (mut sum_inverse, mut s_min, mut s_max) = (0.0, f64::INFINITY, 0.0f64);
         let (mut sum_total, mut sum_compression, mut sum_inverse_total) = (0.0, 0.0, 0.0);
         for v in self.grid(n) {
-            let s = self.reduced_volume(&v, t_h, t_r, t_c).0;
+            let s = self.reduced_volume(&v, t_h, regen_reduced, t_c).0;
             sum_inverse += 1.0 / s;
             s_min = s_min.min(s);
             s_max = s_max.max(s);
@@ -264,6 +340,7 @@ impl Model {
             finite_speed_a_over_c: finite_speed::a_over_c(self.gas.gamma(t_h), r, t_h),
             regenerator_loss_per_mass: 0.0,
             constant_loss: LossSet::default(),
+            instant: InstantConstants::default(),
         };
         let properties = |t: f64| {
             let rho = self.gas.density(c.mean_pressure, t);
@@ -278,6 +355,23 @@ impl Model {
         c.regenerator = properties(t_r);
         c.cold = properties(t_c);
         c.gap = properties(0.5 * (t_h + t_c));
+        let g = &self.geometry;
+        c.instant = InstantConstants {
+            mass_gas_constant: gas_mass * r,
+            speed_over_gas_constant: op.speed / r,
+            regenerator_reduced_volume: regen_reduced,
+            rt_hot: r * t_h,
+            rt_regenerator: r * t_r,
+            rt_cold: r * t_c,
+            regenerator: regenerator_flow::Matrix::new(
+                c.regenerator.viscosity,
+                p.regenerator.length,
+                g.regenerator_hydraulic_diameter,
+            ),
+            passage: TubeFlow::new(g.passage, c.hot.viscosity),
+            cooler: TubeFlow::new(g.cooler, c.hot.viscosity),
+            freezer: TubeFlow::new(g.freezer, c.cold.viscosity),
+        };
         let (mut max_flow, mut sum_flow) = (0.0f64, 0.0);
         for v in self.grid(n) {
             let flow = self.flows(&c, &v).3.abs();
@@ -462,25 +556,21 @@ impl Model {
     }
 
     /// Pressure, dp/dθ and the interface flows (ck, kr, rf, fe, regenerator) at one angle.
-    #[inline]
+    #[inline(always)]
     fn flows(&self, c: &CycleConstants, v: &Volumes) -> (f64, f64, [f64; 4], f64, f64) {
         let op = &c.operating_point;
         let (t_h, t_r, t_c) = (op.t_hot, c.regenerator_temperature, op.t_cold);
         let p = &self.parameters;
-        let r = self.gas.gas_constant();
-        let (s, ds) = self.reduced_volume(v, t_h, t_r, t_c);
-        let pressure = c.gas_mass * r / s;
+        let k = &c.instant;
+        let (s, ds) = self.reduced_volume(v, t_h, k.regenerator_reduced_volume, t_c);
+        let pressure = k.mass_gas_constant / s;
         let dp = -pressure * ds / s;
         // dm_i/dt = ω (p' V_i + p V_i')/(r T_i); flows follow from the compression side.
-        let w = op.speed / r;
+        let w = k.speed_over_gas_constant;
         let dm_c = w * (dp * v.compression + pressure * v.d_compression) / t_h;
-        let dm_k = w * dp * p.dead_volume.cooler / t_h;
-        let mut regen = self.geometry.regenerator_volume;
-        if p.options.include_gap_volume {
-            regen += self.geometry.gap_volume;
-        }
-        let dm_r = w * dp * regen / t_r;
-        let dm_f = w * dp * p.dead_volume.freezer / t_c;
+        let dm_k = per_temperature(w * dp * p.dead_volume.cooler, t_h);
+        let dm_r = w * dp * self.geometry.regenerator_gas_volume / t_r;
+        let dm_f = per_temperature(w * dp * p.dead_volume.freezer, t_c);
         let ck = -dm_c;
         let kr = ck - dm_k;
         let rf = kr - dm_r;
@@ -496,62 +586,55 @@ impl Model {
 
     /// Everything at one set of volumes.
     pub fn instant_at(&self, c: &CycleConstants, v: &Volumes) -> Instant {
+        self.evaluate(c, v)
+    }
+
+    /// The integrands at crank angle `theta` [rad]: [`Model::instant`]`.rates()` without the
+    /// quantities only the outputs need (shaft torque, space pressures).
+    #[inline]
+    pub fn rates(&self, c: &CycleConstants, theta: f64) -> Rates {
+        self.evaluate(c, &self.mechanism.at(theta)).rates()
+    }
+
+    /// The instantaneous equations, inlined into each caller so that what a caller does not
+    /// use is not computed.
+    #[inline(always)]
+    fn evaluate(&self, c: &CycleConstants, v: &Volumes) -> Instant {
         let p = &self.parameters;
         let g = &self.geometry;
+        let k = &c.instant;
         let on = &p.losses;
         let op = &c.operating_point;
         let omega = op.speed;
-        let r = self.gas.gas_constant();
         let (pressure, _dp, [ck, kr, rf, fe], regen_flow, _s) = self.flows(c, v);
 
         let mut loss = c.constant_loss;
         // Regenerator: time-resolved pressure drop at the local density.
-        let rho_r = pressure / (r * c.regenerator_temperature);
+        let rho_r = pressure / k.rt_regenerator;
         let u_r = regen_flow / (rho_r * g.regenerator_flow_area);
-        let dp_regen = switch(
-            on.regenerator_flow,
-            regenerator_flow::pressure_drop(
-                u_r,
-                rho_r,
-                c.regenerator.viscosity,
-                p.regenerator.length,
-                g.regenerator_hydraulic_diameter,
-            ),
-        );
+        let dp_regen = switch(on.regenerator_flow, k.regenerator.pressure_drop(u_r, rho_r));
         if p.options.regenerator_flow_mode == RegeneratorFlowMode::Instant {
             loss.regenerator_flow = dp_regen * regen_flow / rho_r;
         }
         loss.regenerator_thermal = c.regenerator_loss_per_mass * regen_flow.abs();
 
-        let rho_h = pressure / (r * op.t_hot);
-        let rho_c = pressure / (r * op.t_cold);
-        let tube = |bundle: &TubeBundle, included: bool, flow: f64, rho: f64, mu: f64| {
-            if included && bundle.flow_area > 0.0 {
+        // The densities are evaluated only for the bundles that are there.
+        let tube = |flow_model: &TubeFlow, included: bool, flow: f64, rt: f64| {
+            if included && flow_model.bundle.flow_area > 0.0 {
+                let rho = pressure / rt;
                 (
-                    bundle.pressure_drop(flow, rho, mu),
-                    bundle.power(flow, rho, mu),
+                    flow_model.pressure_drop(flow, rho),
+                    flow_model.power(flow, rho),
                 )
             } else {
                 (0.0, 0.0)
             }
         };
-        let (dp_pass, w_pass) = tube(&g.passage, on.passage_flow, ck, rho_h, c.hot.viscosity);
+        let (dp_pass, w_pass) = tube(&k.passage, on.passage_flow, ck, k.rt_hot);
         let cooler_flow = 0.5 * (ck + kr);
-        let (dp_cool, w_cool) = tube(
-            &g.cooler,
-            on.cooler_flow,
-            cooler_flow,
-            rho_h,
-            c.hot.viscosity,
-        );
+        let (dp_cool, w_cool) = tube(&k.cooler, on.cooler_flow, cooler_flow, k.rt_hot);
         let freezer_flow = 0.5 * (rf + fe);
-        let (dp_frz, w_frz) = tube(
-            &g.freezer,
-            on.freezer_flow,
-            freezer_flow,
-            rho_c,
-            c.cold.viscosity,
-        );
+        let (dp_frz, w_frz) = tube(&k.freezer, on.freezer_flow, freezer_flow, k.rt_cold);
         loss.passage_flow = w_pass;
         loss.cooler_flow = w_cool;
         loss.freezer_flow = w_frz;

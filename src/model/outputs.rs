@@ -161,3 +161,151 @@ pub struct Outputs {
     /// Working-gas mass m_t [kg].
     pub gas_mass: f64,
 }
+
+impl LossSet {
+    /// Whether every value is finite.
+    #[inline]
+    pub fn all_finite(&self) -> bool {
+        self.named().iter().all(|(_, x)| x.is_finite())
+    }
+}
+
+impl CycleAverages {
+    /// Whether every value is finite.
+    #[inline]
+    pub fn all_finite(&self) -> bool {
+        let CycleAverages {
+            input_power,
+            net_cooling_power,
+            indicated_power,
+            indicated_cooling_power,
+            heat_rejected,
+            mean_pressure,
+            COP,
+            carnot_fraction,
+            exergy_efficiency,
+            loss,
+            exergy_loss,
+        } = *self;
+        [
+            input_power,
+            net_cooling_power,
+            indicated_power,
+            indicated_cooling_power,
+            heat_rejected,
+            mean_pressure,
+            COP,
+            carnot_fraction,
+            exergy_efficiency,
+        ]
+        .iter()
+        .all(|x| x.is_finite())
+            && loss.all_finite()
+            && exergy_loss.all_finite()
+    }
+}
+
+impl Outputs {
+    /// Whether every output is finite: a check of a few dozen comparisons, for the importer
+    /// boundary to run after every step before it names the offending outputs (the slow path,
+    /// only when this is false). The destructuring is exhaustive: a new field must be added here.
+    #[inline]
+    pub fn all_finite(&self) -> bool {
+        let Outputs {
+            pressure,
+            pressure_compression,
+            pressure_expansion,
+            volume_compression,
+            volume_expansion,
+            mass_flow_regenerator,
+            heat_flow_expansion,
+            heat_flow_compression,
+            shaft_torque,
+            loss,
+            cycle,
+            energy: EnergyTotals { input, net_cooling },
+            revolutions,
+            gas_mass,
+        } = *self;
+        [
+            pressure,
+            pressure_compression,
+            pressure_expansion,
+            volume_compression,
+            volume_expansion,
+            mass_flow_regenerator,
+            heat_flow_expansion,
+            heat_flow_compression,
+            shaft_torque,
+            input,
+            net_cooling,
+            revolutions,
+            gas_mass,
+        ]
+        .iter()
+        .all(|x| x.is_finite())
+            && loss.all_finite()
+            && cycle.all_finite()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Any one non-finite field, however deep, makes the outputs non-finite.
+    #[test]
+    fn all_finite_sees_every_field() {
+        assert!(Outputs::default().all_finite());
+        let losses: [fn(&mut LossSet); 11] = [
+            |l| l.regenerator_flow = f64::NAN,
+            |l| l.cooler_flow = f64::NAN,
+            |l| l.freezer_flow = f64::NAN,
+            |l| l.passage_flow = f64::NAN,
+            |l| l.finite_speed = f64::NAN,
+            |l| l.hysteresis = f64::NAN,
+            |l| l.mechanical_friction = f64::NAN,
+            |l| l.regenerator_thermal = f64::NAN,
+            |l| l.shuttle = f64::NAN,
+            |l| l.pump = f64::NAN,
+            |l| l.conduction = f64::NAN,
+        ];
+        type Case = Box<dyn Fn(&mut Outputs)>;
+        let mut cases: Vec<Case> = vec![
+            Box::new(|o| o.pressure = f64::NAN),
+            Box::new(|o| o.pressure_compression = f64::INFINITY),
+            Box::new(|o| o.pressure_expansion = f64::NAN),
+            Box::new(|o| o.volume_compression = f64::NAN),
+            Box::new(|o| o.volume_expansion = f64::NAN),
+            Box::new(|o| o.mass_flow_regenerator = f64::NAN),
+            Box::new(|o| o.heat_flow_expansion = f64::NAN),
+            Box::new(|o| o.heat_flow_compression = f64::NAN),
+            Box::new(|o| o.shaft_torque = f64::NAN),
+            Box::new(|o| o.energy.input = f64::NAN),
+            Box::new(|o| o.energy.net_cooling = f64::NEG_INFINITY),
+            Box::new(|o| o.revolutions = f64::NAN),
+            Box::new(|o| o.gas_mass = f64::INFINITY),
+            Box::new(|o| o.cycle.input_power = f64::NAN),
+            Box::new(|o| o.cycle.net_cooling_power = f64::NAN),
+            Box::new(|o| o.cycle.indicated_power = f64::NAN),
+            Box::new(|o| o.cycle.indicated_cooling_power = f64::NAN),
+            Box::new(|o| o.cycle.heat_rejected = f64::NAN),
+            Box::new(|o| o.cycle.mean_pressure = f64::NAN),
+            Box::new(|o| o.cycle.COP = f64::NAN),
+            Box::new(|o| o.cycle.carnot_fraction = f64::NAN),
+            Box::new(|o| o.cycle.exergy_efficiency = f64::INFINITY),
+        ];
+        for set in losses {
+            cases.push(Box::new(move |o| set(&mut o.loss)));
+            cases.push(Box::new(move |o| set(&mut o.cycle.loss)));
+            cases.push(Box::new(move |o| set(&mut o.cycle.exergy_loss)));
+        }
+        // Every Real output of the description is one of these fields (55).
+        assert_eq!(cases.len(), 55);
+        for (k, f) in cases.iter().enumerate() {
+            let mut o = Outputs::default();
+            f(&mut o);
+            assert!(!o.all_finite(), "case {k}");
+        }
+    }
+}

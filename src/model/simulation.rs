@@ -69,17 +69,22 @@ impl Grid {
 }
 
 /// Integrates from `theta0` to `theta1` (> theta0) at speed `omega` > 0, calling `node` with each
-/// segment's end instant, its energies, and the grid index of the end when it is a grid point.
-/// Returns the final instant.
+/// segment's energies and whether the segment ends on a revolution boundary (a grid point whose
+/// index is a multiple of the substeps). Returns the final instant.
+///
+/// The hot path of the FMU: the grid points in between are evaluated as their integrands only
+/// ([`Model::rates`]), the final point as a whole [`Instant`] for the outputs; each segment is one
+/// [`Energies::trapezoid`], and the boundary test follows the grid index without a division.
 fn march(
     model: &Model,
     c: &CycleConstants,
     start: &Instant,
     theta0: f64,
     theta1: f64,
-    mut node: impl FnMut(&Instant, &Energies, Option<i64>),
+    mut node: impl FnMut(&Energies, bool),
 ) -> Instant {
     let grid = Grid::new(c.substeps);
+    let n = c.substeps as i64;
     let omega = c.operating_point.speed;
     let first = match grid.index_of(theta0) {
         Some(k) => k + 1,
@@ -89,22 +94,30 @@ fn march(
     let last = end
         .map(|k| k - 1)
         .unwrap_or((theta1 / grid.substep).floor() as i64);
-    let mut a = *start;
+    let segment = Energies::trapezoid;
+    let mut a = start.rates();
     let mut theta_a = theta0;
-    let mut segment = |theta_b: f64, k: Option<i64>, a: &mut Instant, theta_a: &mut f64| {
-        let b = model.instant(c, theta_b);
-        let mut e = Energies::default();
-        e.add_trapezoid(a, &b, (theta_b - *theta_a) / omega);
-        node(&b, &e, k);
-        *a = b;
-        *theta_a = theta_b;
-    };
+    // k.rem_euclid(n) of the grid index k, stepped along with k.
+    let mut phase = first.rem_euclid(n);
     for k in first..=last {
-        segment(grid.angle(k), Some(k), &mut a, &mut theta_a);
+        let theta_b = grid.angle(k);
+        let b = model.rates(c, theta_b);
+        node(&segment(&a, &b, (theta_b - theta_a) / omega), phase == 0);
+        phase += 1;
+        if phase == n {
+            phase = 0;
+        }
+        a = b;
+        theta_a = theta_b;
     }
     let theta_end = end.map(|k| grid.angle(k)).unwrap_or(theta1);
-    segment(theta_end, end, &mut a, &mut theta_a);
-    a
+    let b = model.instant(c, theta_end);
+    let boundary = end.is_some_and(|k| k.rem_euclid(n) == 0);
+    node(
+        &segment(&a, &b.rates(), (theta_end - theta_a) / omega),
+        boundary,
+    );
+    b
 }
 
 /// One revolution at constant inputs from θ = 0 on the grid: the library's cycle totals.
@@ -112,7 +125,7 @@ pub fn steady_cycle(model: &Model, c: &CycleConstants) -> (Energies, CycleAverag
     let mut total = Energies::default();
     if c.operating_point.speed > 0.0 {
         let start = model.instant(c, 0.0);
-        march(model, c, &start, 0.0, 2.0 * PI, |_, e, _| {
+        march(model, c, &start, 0.0, 2.0 * PI, |e, _| {
             accumulate(&mut total, e)
         });
     } else {
@@ -150,6 +163,27 @@ struct State {
     turned: f64,
     warned: BTreeSet<String>,
     pending_warnings: Vec<String>,
+}
+
+impl State {
+    /// Records the warning `key` as raised; true the first time. No allocation once raised (the
+    /// check comes every step a driven crank angle or an operating point outside a range does).
+    fn first_warning(&mut self, key: &str) -> bool {
+        !self.warned.contains(key) && self.warned.insert(key.to_string())
+    }
+
+    /// At a revolution boundary: the averages of the revolution just closed (when it began at a
+    /// boundary), and a new revolution. Once a revolution, kept out of the marching loop.
+    #[cold]
+    #[inline(never)]
+    fn close_revolution(&mut self) {
+        if self.revolution_complete_from_start {
+            let op = self.inputs.operating_point();
+            self.averages = balance::averages(&self.revolution, &self.parameters, &op).0;
+        }
+        self.revolution = Energies::default();
+        self.revolution_complete_from_start = true;
+    }
 }
 
 /// A running simulation.
@@ -279,7 +313,7 @@ impl Simulation {
         let integrated = self.state.parameters.crank_angle_source == CrankAngleSource::Integrated;
         if integrated
             && inputs.crank_angle.to_bits() != self.state.inputs.crank_angle.to_bits()
-            && self.state.warned.insert("crank_angle_ignored".into())
+            && self.state.first_warning("crank_angle_ignored")
         {
             self.state.pending_warnings.push(
                 "the crank_angle input is ignored with crank_angle_source = integrated (the shaft turns with speed from the start angle); set crank_angle_source = input to drive it".into(),
@@ -317,7 +351,7 @@ impl Simulation {
         }
         self.state.revolution = Energies::default();
         self.state.revolution_complete_from_start = false;
-        if self.state.warned.insert("crank_angle_jump".into()) {
+        if self.state.first_warning("crank_angle_jump") {
             self.state.pending_warnings.push(format!(
                 "the crank_angle input ({driven} rad) does not continue the shaft path ({reached} rad, modulo 2 pi): the revolution under way restarts; drive crank_angle as theta(t) or set crank_angle_source = integrated"
             ));
@@ -352,20 +386,14 @@ impl Simulation {
 
     /// The shaft turns from θ0 to θ1.
     fn turn(&mut self, start: &Instant, theta0: f64, theta1: f64) {
-        let n = self.constants.substeps as i64;
         let state = &mut self.state;
         let (model, c) = (&self.model, &self.constants);
-        let end = march(model, c, start, theta0, theta1, |_, e, k| {
+        let end = march(model, c, start, theta0, theta1, |e, boundary| {
             accumulate(&mut state.revolution, e);
             state.totals.input += e.input();
             state.totals.net_cooling += e.net_cooling();
-            if k.is_some_and(|k| k.rem_euclid(n) == 0) {
-                if state.revolution_complete_from_start {
-                    let op = state.inputs.operating_point();
-                    state.averages = balance::averages(&state.revolution, &state.parameters, &op).0;
-                }
-                state.revolution = Energies::default();
-                state.revolution_complete_from_start = true;
+            if boundary {
+                state.close_revolution();
             }
         });
         let grid = Grid::new(c.substeps);
@@ -417,7 +445,7 @@ impl Simulation {
 
     fn check_envelope(&mut self) {
         for w in envelope::check(&self.model, &self.constants) {
-            if self.state.warned.insert(w.key.to_string()) {
+            if self.state.first_warning(w.key) {
                 self.state.pending_warnings.push(w.message);
             }
         }

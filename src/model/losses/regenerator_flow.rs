@@ -23,6 +23,38 @@ pub fn pressure_drop(
     length / hydraulic_diameter * (viscous + inertial)
 }
 
+/// The matrix constants of [`pressure_drop`] at one viscosity, evaluated once (per operating
+/// point) for the time integration: [`Matrix::pressure_drop`] equals [`pressure_drop`] bit for bit.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Matrix {
+    /// 175 μ [Pa s].
+    viscous_coefficient: f64,
+    /// 2 d_h [m].
+    twice_hydraulic_diameter: f64,
+    /// L/d_h [1].
+    length_ratio: f64,
+}
+
+impl Matrix {
+    /// Gas of viscosity `viscosity` [Pa s] in a matrix of length `length` [m] and hydraulic
+    /// diameter `hydraulic_diameter` [m].
+    pub fn new(viscosity: f64, length: f64, hydraulic_diameter: f64) -> Matrix {
+        Matrix {
+            viscous_coefficient: VISCOUS * viscosity,
+            twice_hydraulic_diameter: 2.0 * hydraulic_diameter,
+            length_ratio: length / hydraulic_diameter,
+        }
+    }
+
+    /// [`pressure_drop`] at `velocity` [m/s] and `density` [kg/m³] [Pa].
+    #[inline]
+    pub fn pressure_drop(&self, velocity: f64, density: f64) -> f64 {
+        let viscous = self.viscous_coefficient * velocity / self.twice_hydraulic_diameter;
+        let inertial = 0.5 * INERTIAL * density * velocity * velocity.abs();
+        self.length_ratio * (viscous + inertial)
+    }
+}
+
 /// Friction factor f = 175/Re + 1.6 [1] at Reynolds number `reynolds` [1].
 pub fn friction_factor(reynolds: f64) -> f64 {
     VISCOUS / reynolds + INERTIAL
@@ -63,5 +95,18 @@ mod tests {
             -pressure_drop(u, rho, mu, l, dh)
         );
         assert_eq!(pressure_drop(0.0, rho, mu, l, dh), 0.0);
+    }
+
+    /// The once-evaluated form is the direct one bit for bit.
+    #[test]
+    fn matrix_is_bit_identical() {
+        let (mu, l, dh) = (1.2e-5, 0.04, 5e-5);
+        let m = Matrix::new(mu, l, dh);
+        for u in [0.0, -0.0, 1e-9, -0.7, 0.7, 3.3, -12.5, 1e3] {
+            for rho in [0.3, 1.3, 20.0] {
+                let a = pressure_drop(u, rho, mu, l, dh);
+                assert_eq!(a.to_bits(), m.pressure_drop(u, rho).to_bits());
+            }
+        }
     }
 }

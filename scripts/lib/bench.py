@@ -1,0 +1,304 @@
+"""The Python part of scripts/bench (issue #7): the criterion medians of the Rust benches and the
+costs seen through fmpy, printed one figure a line as `name: value`.
+
+    bench.py --fmu target/fmu/StirlingCryocooler.fmu --criterion target/criterion [--since T]
+             [--skip-reproduce]
+
+Every fmpy figure uses fmpy's low-level API (`fmpy.fmi2.FMU2Slave`) on the FMU's start values
+(the calibrated OMEGA preset, 1800 rpm, 360 substeps a revolution).
+"""
+
+from __future__ import annotations
+
+import argparse
+import ctypes
+import gc
+import json
+import math
+import os
+import platform
+import shutil
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import fmpy
+from fmpy.fmi2 import FMU2Slave
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def out(name: str, value) -> None:
+    print(f"{name}: {value}", flush=True)
+
+
+# --- the machine -----------------------------------------------------------------------------
+
+def machine() -> None:
+    model, physical = None, set()
+    try:
+        package = core = None
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            key, _, value = (s.strip() for s in line.partition(":"))
+            if key == "model name" and model is None:
+                model = value
+            elif key == "physical id":
+                package = value
+            elif key == "core id":
+                core = value
+            elif not key and core is not None:
+                physical.add((package, core))
+                package = core = None
+        if core is not None:
+            physical.add((package, core))
+    except OSError:
+        pass
+    logical = os.cpu_count() or 0
+    usable = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else logical
+    out("cpu", model or platform.processor() or platform.machine())
+    cores = f"{len(physical) or logical} physical, {logical} logical, {usable} usable"
+    out("cores", cores)
+    out("platform", f"{platform.system()} {platform.release()} {platform.machine()}, "
+                    f"Python {platform.python_version()}, fmpy {fmpy.__version__}")
+    # What else ran: on a shared machine the figures below move with it.
+    if hasattr(os, "getloadavg"):
+        out("load_average", " ".join(f"{x:.2f}" for x in os.getloadavg()) + " (1, 5, 15 min)")
+
+
+# --- criterion -------------------------------------------------------------------------------
+
+def criterion(directory: Path, since: float | None) -> None:
+    """Medians [ns] of benches/model.rs from criterion's estimates.json."""
+
+    def median_ns(bench: str) -> float:
+        path = directory / bench / "new" / "estimates.json"
+        if not path.exists():
+            sys.exit(f"bench: {path} missing: did `cargo bench --bench model` run?")
+        if since is not None and path.stat().st_mtime < since:
+            sys.exit(f"bench: {path} is older than this run: the criterion bench {bench} did not run")
+        return json.loads(path.read_text())["median"]["point_estimate"]
+
+    out("ns_per_substep", f"{median_ns('substep'):.1f}")
+    out("us_per_revolution", f"{median_ns('revolution') / 1e3:.2f}")
+    out("us_per_cycle_constants", f"{median_ns('cycle_constants') / 1e3:.2f}")
+
+
+# --- fmpy ------------------------------------------------------------------------------------
+
+class Fmu:
+    """The extracted FMU and its description."""
+
+    def __init__(self, path: Path):
+        self.path = path
+        self.description = fmpy.read_model_description(str(path))
+        self.directory = fmpy.extract(str(path))
+        self.vr = {v.name: v.valueReference for v in self.description.modelVariables}
+        self.start = {v.name: v.start for v in self.description.modelVariables}
+        self.speed = float(self.start["speed"])
+        self.substeps = int(self.start["substeps"])
+
+    def slave(self, name: str = "bench") -> FMU2Slave:
+        return FMU2Slave(
+            guid=self.description.guid,
+            unzipDirectory=self.directory,
+            modelIdentifier=self.description.coSimulation.modelIdentifier,
+            instanceName=name,
+        )
+
+    def started(self, slave: FMU2Slave | None = None) -> FMU2Slave:
+        """An instance in Step Complete at t = 0 (start values, no stop time)."""
+        slave = slave or self.slave()
+        slave.instantiate()
+        slave.setupExperiment(startTime=0.0)
+        slave.enterInitializationMode()
+        slave.exitInitializationMode()
+        return slave
+
+    def close(self) -> None:
+        shutil.rmtree(self.directory, ignore_errors=True)
+
+
+def dostep_overhead(fmu: Fmu, batches: int = 300, batch: int = 50) -> None:
+    """One fmi2DoStep of 1/substeps revolution (one substep) against fmi2GetReal of one output,
+    both through FMU2Slave's methods. The two calls are timed in alternating batches of `batch`
+    calls (so that clock drift, frequency scaling and the neighbours' load hit both alike); each
+    figure is the median of the per-call times of `batches` batches."""
+    slave = fmu.started()
+    h = 2.0 * math.pi / fmu.speed / fmu.substeps
+    vr = [fmu.vr["pressure"]]
+    t = 0.0
+    get = slave.getReal
+    step = slave.doStep
+    clock = time.perf_counter_ns
+    # Warm-up: caches, branch predictors, the first revolution.
+    for _ in range(2 * fmu.substeps):
+        step(t, h)
+        t += h
+        get(vr)
+    steps, gets = [], []
+    gc.disable()
+    try:
+        for _ in range(batches):
+            t0 = clock()
+            for _ in range(batch):
+                step(t, h)
+                t += h
+            t1 = clock()
+            for _ in range(batch):
+                get(vr)
+            t2 = clock()
+            steps.append((t1 - t0) / batch)
+            gets.append((t2 - t1) / batch)
+    finally:
+        gc.enable()
+    slave.terminate()
+    slave.freeInstance()
+    do_step, get_real = statistics.median(steps), statistics.median(gets)
+    out("ns_per_dostep_fmpy", f"{do_step:.0f}")
+    out("ns_per_getreal_fmpy", f"{get_real:.0f}")
+    out("dostep_overhead_ratio", f"{do_step / get_real:.3f}")
+
+
+def realtime(fmu: Fmu, stop_time: float = 60.0, runs: int = 5) -> None:
+    """OMEGA driven through FMU2Slave with a 1 s communication step for `stop_time` s, reading
+    the cycle averages at every communication point as a master would. The wall time is that of
+    the stepping loop (instantiation and initialization excluded); median of `runs` fresh runs."""
+    names = ["cycle.net_cooling_power", "cycle.input_power", "cycle.COP", "shaft_torque",
+             "energy.input", "revolutions"]
+    vr = [fmu.vr[n] for n in names]
+    walls = []
+    last = None
+    for _ in range(runs):
+        slave = fmu.started()
+        t, h = 0.0, 1.0
+        steps = round(stop_time / h)
+        t0 = time.perf_counter()
+        for _ in range(steps):
+            slave.doStep(t, h)
+            t += h
+            last = slave.getReal(vr)
+        walls.append(time.perf_counter() - t0)
+        slave.terminate()
+        slave.freeInstance()
+    wall = statistics.median(walls)
+    revolutions = last[-1]
+    out("realtime_factor", f"{stop_time / wall:.0f}")
+    out("us_per_revolution_fmpy", f"{wall / revolutions * 1e6:.2f}")
+
+
+def state_size(fmu: Fmu) -> None:
+    """fmi2SerializedFMUstateSize of a state taken after one revolution."""
+    slave = fmu.started()
+    h = 2.0 * math.pi / fmu.speed
+    slave.doStep(0.0, h)
+    state = slave.getFMUstate()
+    size = ctypes.c_size_t()
+    slave.fmi2SerializedFMUstateSize(slave.component, state, ctypes.byref(size))
+    slave.freeFMUstate(state)
+    slave.terminate()
+    slave.freeInstance()
+    out("state_bytes", size.value)
+
+
+class _Mallinfo2(ctypes.Structure):
+    _fields_ = [(n, ctypes.c_size_t) for n in
+                ("arena", "ordblks", "smblks", "hblks", "hblkhd", "usmblks", "fsmblks",
+                 "uordblks", "fordblks", "keepcost")]
+
+
+def _heap_bytes() -> int | None:
+    """Bytes of the C heap in use (glibc mallinfo2: allocated ordinary chunks + mmapped
+    chunks), None where mallinfo2 is not available."""
+    try:
+        libc = ctypes.CDLL(None)
+        f = libc.mallinfo2
+    except (OSError, AttributeError):
+        return None
+    f.restype = _Mallinfo2
+    m = f()
+    return m.uordblks + m.hblkhd
+
+
+def _rss_bytes() -> int:
+    with open("/proc/self/statm") as s:
+        return int(s.read().split()[1]) * os.sysconf("SC_PAGE_SIZE")
+
+
+def instance_memory(fmu: Fmu, n: int = 200) -> None:
+    """One instance's memory, as the growth of the C heap over creating `n` instances.
+
+    Method: `n` FMU2Slave objects are made first (they share one dlopen of the library; their
+    Python-side function tables are not the FMU's memory and are excluded by being made before
+    the first reading). Then each is instantiated, initialized and stepped by one revolution, so
+    that every allocation of a running instance (the fmi2Component, the simulation, its warning
+    sets, the logger) is live. The FMU allocates with the C allocator (Rust's System allocator
+    is malloc), so glibc's mallinfo2 (uordblks + hblkhd: bytes handed out by malloc, with the
+    allocator's 16-byte chunk headers) counts exactly what the instances hold; the small Python
+    objects fmpy makes per call (c_void_p, argument arrays) live in CPython's own arenas, not in
+    malloc's. instance_bytes = growth / n. The resident set (RSS) growth over the same creations,
+    page-granular and including any heap fragmentation, is printed as a cross-check."""
+    slaves = [fmu.slave(f"bench{k}") for k in range(n)]
+    h = 2.0 * math.pi / fmu.speed
+    gc.collect()
+    heap0, rss0 = _heap_bytes(), _rss_bytes()
+    for s in slaves:
+        fmu.started(s)
+        s.doStep(0.0, h)
+    gc.collect()
+    heap1, rss1 = _heap_bytes(), _rss_bytes()
+    for s in slaves:
+        s.terminate()
+        s.freeInstance()
+    if heap0 is None:
+        out("instance_bytes", f"{(rss1 - rss0) / n:.0f} (RSS growth: mallinfo2 unavailable)")
+    else:
+        out("instance_bytes", f"{(heap1 - heap0) / n:.0f}")
+        out("instance_rss_bytes", f"{(rss1 - rss0) / n:.0f}")
+
+
+def reproduce(skip: bool) -> None:
+    script = ROOT / "scripts" / "reproduce"
+    if skip:
+        out("reproduce_wall_s", "skipped (--skip-reproduce)")
+        return
+    if not (script.exists() and os.access(script, os.X_OK)):
+        out("reproduce_wall_s", "not available (scripts/reproduce missing)")
+        return
+    log = ROOT / "target" / "bench" / "reproduce.log"
+    log.parent.mkdir(parents=True, exist_ok=True)
+    with open(log, "w") as f:
+        t0 = time.perf_counter()
+        code = subprocess.run([str(script)], cwd=ROOT, stdout=f, stderr=subprocess.STDOUT).returncode
+        wall = time.perf_counter() - t0
+    if code != 0:
+        out("reproduce_wall_s", f"failed (exit {code} after {wall:.1f} s; see {log.relative_to(ROOT)})")
+    else:
+        out("reproduce_wall_s", f"{wall:.1f}")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--fmu", type=Path, required=True)
+    parser.add_argument("--criterion", type=Path, help="criterion's output directory")
+    parser.add_argument("--since", type=float, help="estimates.json older than this (epoch s) are stale")
+    parser.add_argument("--skip-reproduce", action="store_true")
+    args = parser.parse_args()
+
+    machine()
+    if args.criterion is not None:
+        criterion(args.criterion, args.since)
+    fmu = Fmu(args.fmu)
+    try:
+        dostep_overhead(fmu)
+        realtime(fmu)
+        state_size(fmu)
+        instance_memory(fmu)
+    finally:
+        fmu.close()
+    reproduce(args.skip_reproduce)
+
+
+if __name__ == "__main__":
+    main()
