@@ -248,31 +248,24 @@ impl Simulation {
         let model = Model::new(parameters)?;
         let constants = model.cycle_constants(inputs.operating_point())?;
         let (_, averages, _) = steady_cycle(&model, &constants);
+        let n = constants.substeps;
         let state = State {
             parameters,
             inputs,
             time: start_time,
             theta: inputs.crank_angle,
             revolution: Energies::default(),
-            revolution_complete_from_start: false,
+            // Starting on a revolution boundary, the first revolution is a whole one.
+            revolution_complete_from_start: Grid::new(n)
+                .index_of(inputs.crank_angle)
+                .is_some_and(|k| k.rem_euclid(n as i64) == 0),
             averages,
             totals: EnergyTotals::default(),
             turned: 0.0,
             warned: BTreeSet::new(),
             pending_warnings: Vec::new(),
         };
-        let instant = model.instant(&constants, state.theta);
-        let mut s = Simulation {
-            instant_theta: state.theta,
-            state,
-            model,
-            constants,
-            instant,
-            outputs: Outputs::default(),
-        };
-        s.state.revolution_complete_from_start = Grid::new(constants.substeps)
-            .index_of(s.state.theta)
-            .is_some_and(|k| k.rem_euclid(constants.substeps as i64) == 0);
+        let mut s = Simulation::try_from(state)?;
         s.check_envelope();
         s.refresh_outputs();
         Ok(s)
