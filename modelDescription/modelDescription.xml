@@ -176,6 +176,7 @@
   </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Warnings: an operating point outside a correlation's range"/>
+    <Category name="logStatusDiscard" description="Discards: a value outside its declared min/max or enumeration, refused"/>
     <Category name="logStatusError" description="Errors: refused calls and invalid values"/>
     <Category name="logStatusFatal" description="Fatal errors: a caught panic"/>
     <Category name="logFmiCalls" description="Every FMI function call"/>

@@ -2,7 +2,7 @@
 //! `modelDescription.xml` and which of them are switched on.
 //!
 //! - Categories (exactly the description's `<LogCategories>`, checked by a test):
-//!   `logStatusWarning`, `logStatusError`, `logStatusFatal`, `logFmiCalls`, and `logAll` (all of
+//!   `logStatusWarning`, `logStatusDiscard`, `logStatusError`, `logStatusFatal`, `logFmiCalls`, and `logAll` (all of
 //!   them). A message always carries one of the first four: never a NULL category.
 //! - At `fmi2Instantiate` the three status categories are on (a non-OK status always comes with
 //!   its reason) and `logFmiCalls` is on exactly when `loggingOn` is true.
@@ -46,14 +46,16 @@ impl Status {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Category {
     StatusWarning,
+    StatusDiscard,
     StatusError,
     StatusFatal,
     FmiCalls,
 }
 
 impl Category {
-    const ALL: [Category; 4] = [
+    const ALL: [Category; 5] = [
         Category::StatusWarning,
+        Category::StatusDiscard,
         Category::StatusError,
         Category::StatusFatal,
         Category::FmiCalls,
@@ -63,19 +65,20 @@ impl Category {
     pub fn name(self) -> &'static str {
         match self {
             Category::StatusWarning => "logStatusWarning",
+            Category::StatusDiscard => "logStatusDiscard",
             Category::StatusError => "logStatusError",
             Category::StatusFatal => "logStatusFatal",
             Category::FmiCalls => "logFmiCalls",
         }
     }
 
-    /// The category a message of this status is logged under. The description declares no
-    /// `logStatusDiscard`, so a Discard (a refused value) is logged under `logStatusError`.
+    /// The category a message of this status is logged under.
     pub fn of(status: Status) -> Category {
         match status {
             Status::Ok => Category::FmiCalls,
             Status::Warning => Category::StatusWarning,
-            Status::Discard | Status::Error => Category::StatusError,
+            Status::Discard => Category::StatusDiscard,
+            Status::Error => Category::StatusError,
             Status::Fatal => Category::StatusFatal,
         }
     }
@@ -89,8 +92,9 @@ impl Category {
 pub const LOG_ALL: &str = "logAll";
 
 /// Every name `fmi2SetDebugLogging` accepts, in the description's order.
-pub const DECLARED_CATEGORIES: [&str; 5] = [
+pub const DECLARED_CATEGORIES: [&str; 6] = [
     "logStatusWarning",
+    "logStatusDiscard",
     "logStatusError",
     "logStatusFatal",
     "logFmiCalls",
@@ -165,13 +169,13 @@ pub fn escape(s: &str) -> String {
 /// The logger of one instance.
 pub struct Logger {
     sink: Sink,
-    enabled: [bool; 4],
+    enabled: [bool; 5],
 }
 
 impl Logger {
     /// A logger with the categories of `fmi2Instantiate(…, loggingOn)`.
     pub fn new(sink: Sink, logging_on: bool) -> Logger {
-        let mut enabled = [true; 4];
+        let mut enabled = [true; 5];
         enabled[Category::FmiCalls.index()] = logging_on;
         Logger { sink, enabled }
     }
@@ -199,7 +203,7 @@ impl Logger {
             return Err(unknown.clone());
         }
         if categories.is_empty() {
-            self.enabled = [on; 4];
+            self.enabled = [on; 5];
         }
         for name in categories {
             for c in Category::ALL {
@@ -291,8 +295,9 @@ pub(crate) mod tests {
     }
 
     #[test]
-    fn discard_is_logged_as_an_error_category() {
-        assert_eq!(Category::of(Status::Discard).name(), "logStatusError");
+    fn each_status_has_its_category() {
+        assert_eq!(Category::of(Status::Discard).name(), "logStatusDiscard");
+        assert_eq!(Category::of(Status::Error).name(), "logStatusError");
         assert_eq!(Category::of(Status::Warning).name(), "logStatusWarning");
         assert_eq!(Category::of(Status::Fatal).name(), "logStatusFatal");
     }

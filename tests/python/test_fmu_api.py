@@ -147,6 +147,7 @@ def test_values_outside_min_max_or_the_enumeration_are_discarded():
     s = Slave()
     assert s.set(piston__diameter=-0.01) == DISCARD
     assert "below its minimum 0" in s.log[-1][2]
+    assert s.log[-1][:2] == (DISCARD, "logStatusDiscard")
     assert s.set(regenerator__porosity=1.5) == DISCARD
     assert "above its maximum 1" in s.log[-1][2]
     assert s.set(substeps=2) == DISCARD
