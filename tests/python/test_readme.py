@@ -21,3 +21,14 @@ def test_every_variable_is_in_the_table_with_a_description():
             continue
         assert f"| `{v['name']}` |" in table
         assert v["description"], v["name"]
+
+
+def test_readme_fmpy_example_runs(capsys):
+    from support import FMU
+
+    readme = (ROOT / "README.md").read_text()
+    code = readme.split("```python\n", 1)[1].split("```", 1)[0]
+    code = code.replace('"target/fmu/StirlingCryocooler.fmu"', repr(str(FMU)))
+    exec(compile(code, "README.md", "exec"), {})
+    printed = capsys.readouterr().out
+    assert " mW for " in printed and " W" in printed, printed
