@@ -407,62 +407,50 @@ impl fmt::Display for ParameterError {
 
 impl std::error::Error for ParameterError {}
 
-fn positive(name: &'static str, value: f64) -> Result<(), ParameterError> {
-    if value.is_finite() && value > 0.0 {
+/// `Ok` when `ok`, else the error naming the parameter, its value and the allowed range.
+fn require(
+    ok: bool,
+    name: &'static str,
+    value: f64,
+    allowed: impl FnOnce() -> String,
+) -> Result<(), ParameterError> {
+    if ok {
         Ok(())
     } else {
         Err(ParameterError {
             name,
             value,
-            allowed: "a finite value > 0".into(),
+            allowed: allowed(),
         })
     }
+}
+
+fn positive(name: &'static str, value: f64) -> Result<(), ParameterError> {
+    require(value.is_finite() && value > 0.0, name, value, || {
+        "a finite value > 0".into()
+    })
 }
 
 fn non_negative(name: &'static str, value: f64) -> Result<(), ParameterError> {
-    if value.is_finite() && value >= 0.0 {
-        Ok(())
-    } else {
-        Err(ParameterError {
-            name,
-            value,
-            allowed: "a finite value >= 0".into(),
-        })
-    }
+    require(value.is_finite() && value >= 0.0, name, value, || {
+        "a finite value >= 0".into()
+    })
 }
 
 fn open_interval(name: &'static str, value: f64, lo: f64, hi: f64) -> Result<(), ParameterError> {
-    if value > lo && value < hi {
-        Ok(())
-    } else {
-        Err(ParameterError {
-            name,
-            value,
-            allowed: format!("({lo}, {hi})"),
-        })
-    }
+    require(value > lo && value < hi, name, value, || {
+        format!("({lo}, {hi})")
+    })
 }
 
 fn below(name: &'static str, value: f64, limit: f64, what: &str) -> Result<(), ParameterError> {
-    if value < limit {
-        Ok(())
-    } else {
-        Err(ParameterError {
-            name,
-            value,
-            allowed: format!("< {limit} ({what})"),
-        })
-    }
+    require(value < limit, name, value, || format!("< {limit} ({what})"))
 }
 
 fn check_tubes(names: [&'static str; 3], tubes: &Tubes) -> Result<(), ParameterError> {
-    if tubes.count < 0 {
-        return Err(ParameterError {
-            name: names[0],
-            value: tubes.count as f64,
-            allowed: "an integer >= 0 (0: no such component)".into(),
-        });
-    }
+    require(tubes.count >= 0, names[0], tubes.count as f64, || {
+        "an integer >= 0 (0: no such component)".into()
+    })?;
     if tubes.count > 0 {
         positive(names[1], tubes.diameter)?;
         positive(names[2], tubes.length)?;
@@ -494,14 +482,12 @@ impl Parameters {
         non_negative("dead_volume.expansion", self.dead_volume.expansion)?;
         non_negative("dead_volume.cooler", self.dead_volume.cooler)?;
         non_negative("dead_volume.freezer", self.dead_volume.freezer)?;
-        if self.dead_volume.compression + self.dead_volume.expansion <= 0.0 {
-            return Err(ParameterError {
-                name: "dead_volume.compression",
-                value: self.dead_volume.compression,
-                allowed: "> 0 when dead_volume.expansion is 0 (the pressure must stay finite)"
-                    .into(),
-            });
-        }
+        require(
+            self.dead_volume.compression + self.dead_volume.expansion > 0.0,
+            "dead_volume.compression",
+            self.dead_volume.compression,
+            || "> 0 when dead_volume.expansion is 0 (the pressure must stay finite)".into(),
+        )?;
         self.check_kinematics()?;
         let r = &self.regenerator;
         positive("regenerator.outer_diameter", r.outer_diameter)?;
@@ -540,28 +526,25 @@ impl Parameters {
         )?;
         positive("conduction.length", c.length)?;
         non_negative("friction.multiplier", self.friction.multiplier)?;
-        if !(self.friction.mechanical_efficiency > 0.0
-            && self.friction.mechanical_efficiency <= 1.0)
-        {
-            return Err(ParameterError {
-                name: "friction.mechanical_efficiency",
-                value: self.friction.mechanical_efficiency,
-                allowed: "(0, 1]".into(),
-            });
-        }
+        let efficiency = self.friction.mechanical_efficiency;
+        require(
+            efficiency > 0.0 && efficiency <= 1.0,
+            "friction.mechanical_efficiency",
+            efficiency,
+            || "(0, 1]".into(),
+        )?;
         positive("pump.gap_nusselt", self.pump.gap_nusselt)?;
         non_negative("pump.mass_flow_factor", self.pump.mass_flow_factor)?;
         positive(
             "exergy.reference_temperature",
             self.exergy.reference_temperature,
         )?;
-        if !(4..=1_000_000).contains(&self.substeps) {
-            return Err(ParameterError {
-                name: "substeps",
-                value: self.substeps as f64,
-                allowed: "an integer in [4, 1000000]".into(),
-            });
-        }
+        require(
+            (4..=1_000_000).contains(&self.substeps),
+            "substeps",
+            self.substeps as f64,
+            || "an integer in [4, 1000000]".into(),
+        )?;
         Ok(())
     }
 
@@ -573,24 +556,22 @@ impl Parameters {
         if crank {
             let half = 0.5 * self.piston.stroke.max(self.displacer.stroke);
             positive("crank.rod_length", self.crank.rod_length)?;
-            if self.crank.rod_length <= half {
-                return Err(ParameterError {
-                    name: "crank.rod_length",
-                    value: self.crank.rod_length,
-                    allowed: format!("> {half} m (half the longer stroke)"),
-                });
-            }
+            require(
+                self.crank.rod_length > half,
+                "crank.rod_length",
+                self.crank.rod_length,
+                || format!("> {half} m (half the longer stroke)"),
+            )?;
         }
         let beta = matches!(self.kinematics, Kinematics::BetaSin | Kinematics::BetaCrank);
         if beta {
             let (dp, dd) = (self.piston.diameter, self.displacer.diameter);
-            if (dp - dd).abs() > 1e-9 * dp {
-                return Err(ParameterError {
-                    name: "displacer.diameter",
-                    value: dd,
-                    allowed: format!("= piston.diameter ({dp} m) for a beta machine (one bore)"),
-                });
-            }
+            require(
+                (dp - dd).abs() <= 1e-9 * dp,
+                "displacer.diameter",
+                dd,
+                || format!("= piston.diameter ({dp} m) for a beta machine (one bore)"),
+            )?;
         }
         Ok(())
     }
@@ -601,20 +582,14 @@ impl OperatingPoint {
     pub fn validate(&self) -> Result<(), ParameterError> {
         positive("T_cold", self.t_cold)?;
         positive("T_hot", self.t_hot)?;
-        if self.t_cold >= self.t_hot {
-            return Err(ParameterError {
-                name: "T_cold",
-                value: self.t_cold,
-                allowed: format!("< T_hot = {} K (a cooler pumps heat upwards)", self.t_hot),
-            });
-        }
-        if !(self.speed.is_finite() && self.speed >= 0.0) {
-            return Err(ParameterError {
-                name: "speed",
-                value: self.speed,
-                allowed: "a finite value >= 0 rad/s".into(),
-            });
-        }
-        Ok(())
+        require(self.t_cold < self.t_hot, "T_cold", self.t_cold, || {
+            format!("< T_hot = {} K (a cooler pumps heat upwards)", self.t_hot)
+        })?;
+        require(
+            self.speed.is_finite() && self.speed >= 0.0,
+            "speed",
+            self.speed,
+            || "a finite value >= 0 rad/s".into(),
+        )
     }
 }
