@@ -210,6 +210,13 @@ impl TryFrom<State> for Simulation {
     fn try_from(state: State) -> Result<Simulation, ModelError> {
         let model = Model::new(state.parameters)?;
         let constants = model.cycle_constants(state.inputs.operating_point())?;
+        Ok(Simulation::assemble(state, model, constants))
+    }
+}
+
+impl Simulation {
+    /// A simulation of a state with its model and cycle constants already built.
+    fn assemble(state: State, model: Model, constants: CycleConstants) -> Simulation {
         let instant = model.instant(&constants, state.theta);
         let mut s = Simulation {
             instant_theta: state.theta,
@@ -220,11 +227,9 @@ impl TryFrom<State> for Simulation {
             outputs: Outputs::default(),
         };
         s.refresh_outputs();
-        Ok(s)
+        s
     }
-}
 
-impl Simulation {
     /// Validates the parameters and inputs and starts at `start_time` [s]. Until a revolution
     /// completes, the cycle averages are those of the steady cycle at the current inputs.
     pub fn new(
@@ -265,9 +270,8 @@ impl Simulation {
             warned: BTreeSet::new(),
             pending_warnings: Vec::new(),
         };
-        let mut s = Simulation::try_from(state)?;
+        let mut s = Simulation::assemble(state, model, constants);
         s.check_envelope();
-        s.refresh_outputs();
         Ok(s)
     }
 
