@@ -17,6 +17,8 @@
 //! # Ok::<(), stirling_fmu::model::params::ParameterError>(())
 //! ```
 
+#[cfg(feature = "calibration")]
+pub mod calibration;
 pub mod fmi;
 pub mod model;
 pub mod variables;

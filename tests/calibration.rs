@@ -1,43 +1,216 @@
-//! The calibrated OMEGA values are derived, not typed in (issue #2): the least-squares fit
-//! reproduces `modelDescription/presets/omega.ssv`.
+//! The calibration tool's fit on synthetic data (issue #16): operating points made with the model
+//! at known parameter values plus Gaussian noise of known σ. The OMEGA case and the bad-input
+//! cases run through `scripts/calibrate` in `tests/python/test_calibrate.py`.
 
-mod common;
-use common::{preset, rel};
-use stirling_fmu::model::calibration::{calibrate, OMEGA_TARGETS};
-use stirling_fmu::model::params::RegeneratorFlowMode;
+use stirling_fmu::calibration::data::{self, FitSpec};
+use stirling_fmu::calibration::fit::{calibrate, Calibration};
+use stirling_fmu::calibration::lm::{Jacobian, Settings};
+use stirling_fmu::calibration::{evaluate, Measure};
+use stirling_fmu::model::presets;
 
-/// The preset stores the fit rounded to four significant digits: 0.05 % covers the rounding.
-#[test]
-fn fit_reproduces_the_calibrated_preset() {
-    let (mut base, inputs) = preset("omega-uncalibrated");
-    base.options.regenerator_flow_mode = RegeneratorFlowMode::Instant;
-    let start = (base.regenerator.wire_diameter, base.friction.multiplier);
-    let fit = calibrate(&base, inputs.operating_point(), &OMEGA_TARGETS, start);
-    println!("{fit:?}");
-    let (calibrated, _) = preset("omega");
-    assert!(rel(fit.wire_diameter, calibrated.regenerator.wire_diameter) < 5e-4);
-    assert!(rel(fit.friction_multiplier, calibrated.friction.multiplier) < 5e-4);
-    // The three targets are met to within 1 % each (two unknowns, three targets).
-    assert!(
-        fit.residuals.iter().all(|r| r.abs() < 0.01),
-        "{:?}",
-        fit.residuals
-    );
-    // Exactly the three calibrated things differ from the uncalibrated preset.
-    let mut undone = calibrated;
-    undone.regenerator.wire_diameter = base.regenerator.wire_diameter;
-    undone.friction.multiplier = base.friction.multiplier;
-    assert_eq!(undone, base);
+/// The three parameters fitted, their true values and the preset's (the start).
+const TRUTH: [(&str, f64); 3] = [
+    ("regenerator.wire_diameter", 32e-6),
+    ("friction.multiplier", 1.6),
+    ("conduction.conductivity", 12.0),
+];
+/// Standard uncertainties of the synthetic measurements (W): 5 mW on the input power, 0.5 mW on
+/// the net cooling, about 0.4 % and 0.6 % of the values.
+const SIGMA: [f64; 2] = [5e-3, 5e-4];
+const OUTPUTS: [&str; 2] = ["cycle.input_power", "cycle.net_cooling_power"];
+
+/// SplitMix64 and Box–Muller: reproducible normal deviates without a dependency.
+struct Normal(u64);
+impl Normal {
+    fn uniform(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn sample(&mut self) -> f64 {
+        let (u, v) = (self.uniform().max(1e-300), self.uniform());
+        (-2.0 * u.ln()).sqrt() * (2.0 * std::f64::consts::PI * v).cos()
+    }
 }
 
-/// The fit does not depend on where it starts.
+/// The 15 operating points: 5 cold-end temperatures by 3 speeds, as (T_cold (K), speed (rad/s)).
+fn operating_points() -> Vec<(f64, f64)> {
+    let mut out = Vec::new();
+    for t_cold in [60.0, 70.0, 80.0, 90.0, 100.0] {
+        for rpm in [1200.0, 1800.0, 2400.0] {
+            out.push((t_cold, rpm * std::f64::consts::PI / 30.0));
+        }
+    }
+    out
+}
+
+/// A CSV of the points measured on the true machine, with noise from `seed` (none for 0).
+fn synthetic_csv(seed: u64, sigmas: bool) -> String {
+    let base = presets::built_in("omega").unwrap();
+    let measures: Vec<Measure> = OUTPUTS.iter().map(|n| Measure::parse(n).unwrap()).collect();
+    let mut truth = base.parameters;
+    truth.regenerator.wire_diameter = TRUTH[0].1;
+    truth.friction.multiplier = TRUTH[1].1;
+    truth.conduction.conductivity = TRUTH[2].1;
+    let mut noise = Normal(seed);
+    let mut csv = String::from("T_cold,speed,cycle.input_power,cycle.net_cooling_power");
+    if sigmas {
+        csv.push_str(",sigma.cycle.input_power,sigma.cycle.net_cooling_power");
+    }
+    csv.push('\n');
+    for (t_cold, speed) in operating_points() {
+        let mut inputs = base.inputs;
+        inputs.T_cold = t_cold;
+        inputs.speed = speed;
+        let y = evaluate(&truth, &inputs, &measures).unwrap();
+        let noisy: Vec<f64> = (0..2)
+            .map(|k| {
+                y[k] + if seed == 0 {
+                    0.0
+                } else {
+                    SIGMA[k] * noise.sample()
+                }
+            })
+            .collect();
+        csv.push_str(&format!("{t_cold},{speed},{:e},{:e}", noisy[0], noisy[1]));
+        if sigmas {
+            csv.push_str(&format!(",{:e},{:e}", SIGMA[0], SIGMA[1]));
+        }
+        csv.push('\n');
+    }
+    csv
+}
+
+fn fit(csv: &str, names: &[&str], jacobian: Jacobian) -> Calibration {
+    let base = presets::built_in("omega").unwrap();
+    let specs: Vec<FitSpec> = names.iter().map(|n| FitSpec::parse(n).unwrap()).collect();
+    let (problem, skipped) =
+        data::problem(csv, base.parameters, base.inputs, &specs, false).unwrap();
+    assert!(skipped.is_empty());
+    let settings = Settings {
+        jacobian,
+        ..Settings::default()
+    };
+    calibrate(&problem, &settings)
+}
+
+fn names() -> Vec<&'static str> {
+    TRUTH.iter().map(|(n, _)| *n).collect()
+}
+
+/// Exact data: the fit returns the true values (to 1e-6, far below any measurement error), with
+/// both Jacobians.
 #[test]
-fn fit_is_independent_of_the_start() {
-    let (mut base, inputs) = preset("omega-uncalibrated");
-    base.options.regenerator_flow_mode = RegeneratorFlowMode::Instant;
-    let op = inputs.operating_point();
-    let a = calibrate(&base, op, &OMEGA_TARGETS, (25e-6, 1.2));
-    let b = calibrate(&base, op, &OMEGA_TARGETS, (50e-6, 2.5));
-    assert!(rel(a.wire_diameter, b.wire_diameter) < 1e-6);
-    assert!(rel(a.friction_multiplier, b.friction_multiplier) < 1e-6);
+fn exact_data_give_the_true_values() {
+    let csv = synthetic_csv(0, true);
+    for jacobian in [Jacobian::Forward, Jacobian::Central] {
+        let c = fit(&csv, &names(), jacobian);
+        assert!(c.converged, "{}", c.reason);
+        for (f, (name, truth)) in c.fitted.iter().zip(TRUTH) {
+            assert_eq!(f.name, name);
+            assert!((f.value / truth - 1.0).abs() < 1e-6, "{name}: {}", f.value);
+        }
+        assert!(c.chi_square < 1e-6, "{}", c.chi_square);
+        println!(
+            "{jacobian:?}: {} iterations, {} evaluations, {:.4} s",
+            c.iterations, c.evaluations, c.seconds
+        );
+    }
+}
+
+/// With noise of known σ: each value within 3 of its standard errors.
+#[test]
+fn noisy_data_recover_the_values_within_three_standard_errors() {
+    for sigmas in [true, false] {
+        let c = fit(&synthetic_csv(7, sigmas), &names(), Jacobian::Forward);
+        assert!(c.converged, "{}", c.reason);
+        for (f, (name, truth)) in c.fitted.iter().zip(TRUTH) {
+            let e = f.error.expect("determined");
+            println!("{name}: {:.6e} ± {:.2e} (truth {truth:e})", f.value, e);
+            assert!((f.value - truth).abs() < 3.0 * e, "{name}");
+        }
+        println!("reduced chi-square {:.3}", c.reduced_chi_square());
+    }
+}
+
+/// Over 50 noise seeds the 1σ intervals hold the truth about 68.3 % of the time. The three
+/// errors are correlated (up to 0.85 here), so the 150 intervals are far fewer independent
+/// trials: over 300 seeds the rate was 72.0 %, and its blocks of 50 seeds ranged 63–79 %
+/// (spread 5 %). 55–85 % is 3 of that spread around 70 %. The mean reduced χ² (27 degrees of
+/// freedom) is 1 within 0.15, about 4 of its spread over 50 fits.
+#[test]
+fn reported_errors_cover_the_truth_at_the_nominal_rate() {
+    let seeds: Vec<u64> = (1..=50).collect();
+    // (|value − truth| / error for each parameter, reduced χ²) per seed, on both cores.
+    let results: Vec<(Vec<f64>, f64)> = std::thread::scope(|s| {
+        let handles: Vec<_> = seeds
+            .chunks(25)
+            .map(|chunk| {
+                s.spawn(move || {
+                    chunk
+                        .iter()
+                        .map(|&seed| {
+                            let c = fit(&synthetic_csv(seed, true), &names(), Jacobian::Forward);
+                            assert!(c.converged, "seed {seed}: {}", c.reason);
+                            let z = c
+                                .fitted
+                                .iter()
+                                .zip(TRUTH)
+                                .map(|(f, (_, t))| (f.value - t).abs() / f.error.unwrap())
+                                .collect();
+                            (z, c.reduced_chi_square())
+                        })
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        handles
+            .into_iter()
+            .flat_map(|h| h.join().unwrap())
+            .collect()
+    });
+    let z: Vec<f64> = results.iter().flat_map(|r| r.0.clone()).collect();
+    let rate = z.iter().filter(|z| **z < 1.0).count() as f64 / z.len() as f64;
+    let rms = (z.iter().map(|z| z * z).sum::<f64>() / z.len() as f64).sqrt();
+    let chi = results.iter().map(|r| r.1).sum::<f64>() / results.len() as f64;
+    println!(
+        "coverage within 1 sigma: {:.1} % of {}, RMS of error/sigma {rms:.3}, mean reduced chi-square {chi:.3}",
+        100.0 * rate,
+        z.len()
+    );
+    assert!((0.55..=0.85).contains(&rate), "{rate}");
+    assert!((chi - 1.0).abs() < 0.15, "{chi}");
+}
+
+/// The connecting rod does nothing with sinusoidal kinematics (OMEGA): it is named undetermined,
+/// gets no error, and the other three keep theirs.
+#[test]
+fn a_parameter_without_effect_is_undetermined() {
+    let mut with_rod = names();
+    with_rod.push("crank.rod_length");
+    let c = fit(&synthetic_csv(7, true), &with_rod, Jacobian::Forward);
+    assert_eq!(c.undetermined(), vec!["crank.rod_length"]);
+    assert_eq!(c.fitted[3].error, None);
+    assert!(c.fitted[..3].iter().all(|f| f.error.is_some()));
+}
+
+/// Two parameters that enter only together are both undetermined: the wall's conductivity and
+/// length enter the model only as k/L (the conduction loss), so the data fix only their ratio.
+#[test]
+fn a_degenerate_pair_is_undetermined() {
+    let c = fit(
+        &synthetic_csv(7, true),
+        &[
+            "friction.multiplier",
+            "conduction.conductivity",
+            "conduction.length",
+        ],
+        Jacobian::Forward,
+    );
+    let mut u = c.undetermined();
+    u.sort();
+    assert_eq!(u, vec!["conduction.conductivity", "conduction.length"]);
+    assert!(c.fitted[0].error.is_some());
 }

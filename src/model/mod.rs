@@ -5,7 +5,6 @@
 //!   [`simulation`]: time marching for the FMU; [`presets`]: the `.ssv` machines.
 
 pub mod balance;
-pub mod calibration;
 pub mod cycle;
 pub mod envelope;
 pub mod gas;
