@@ -177,7 +177,7 @@ fn run(args: &Args) -> Result<Calibration, String> {
                 .map(|s| s.to_string_lossy().into_owned())
                 .unwrap_or_else(|| "calibrated".into())
         });
-        std::fs::write(path, preset_text(&preset, &c, &name, &label))
+        std::fs::write(path, preset_text(&preset, &problem, &c, &name, &label))
             .map_err(|e| format!("{path}: {e}"))?;
         println!("wrote {path}");
     }
@@ -229,9 +229,10 @@ fn table(problem: &Problem, c: &Calibration) -> String {
         }
     ));
     out.push_str("residuals (model − measured):\n");
+    let per = if c.sigmas_given { "sigma" } else { "RMS" };
     for r in &c.residuals {
         out.push_str(&format!(
-            "  line {:>3} {:<34} measured {:.6e} model {:.6e} ({:+.3} sigma)\n",
+            "  line {:>3} {:<34} measured {:.6e} model {:.6e} ({:+.3} {per})\n",
             problem.points[r.point].line,
             problem.outputs[r.output].name,
             r.measured,
@@ -243,9 +244,19 @@ fn table(problem: &Problem, c: &Calibration) -> String {
 }
 
 /// The calibrated preset: the base preset's values with the fitted ones, described.
-fn preset_text(preset: &Preset, c: &Calibration, name: &str, label: &str) -> String {
+fn preset_text(
+    preset: &Preset,
+    problem: &Problem,
+    c: &Calibration,
+    name: &str,
+    label: &str,
+) -> String {
     let mut values = preset.values.clone();
     let mut notes = Vec::new();
+    for (n, value) in &problem.common {
+        ssv::assign(&mut values, n, value.clone());
+        notes.push((n.clone(), format!("set by every row of {label}")));
+    }
     for f in &c.fitted {
         ssv::assign(&mut values, f.name, NamedValue::Real(f.value));
         notes.push((
@@ -261,11 +272,15 @@ fn preset_text(preset: &Preset, c: &Calibration, name: &str, label: &str) -> Str
         .iter()
         .map(|f| format!("{} = {}", f.name, estimate(f)))
         .collect();
+    let quality = if c.sigmas_given {
+        format!(", reduced chi-square {:.3}", c.reduced_chi_square())
+    } else {
+        String::new()
+    };
     let description = format!(
-        "CALIBRATED on {} by scripts/calibrate from {label} ({} points, reduced chi-square {:.3}): {}. Base preset '{}': {}",
+        "CALIBRATED on {} by scripts/calibrate from {label} ({} point(s){quality}): {}. Base preset '{}': {}",
         today(),
-        c.residuals.iter().map(|r| r.point).max().map_or(0, |m| m + 1),
-        c.reduced_chi_square(),
+        problem.points.len(),
         fitted.join("; "),
         preset.name,
         preset.description

@@ -119,6 +119,8 @@ pub fn problem(
         return Err("give sigma.NAME for every measured column or for none".into());
     }
     let mut points = Vec::new();
+    let mut first: Vec<Option<String>> = vec![None; columns.len()];
+    let mut constant = vec![true; columns.len()];
     for (index, text) in lines {
         let line = index + 1;
         let cells: Vec<&str> = text.split(',').map(str::trim).collect();
@@ -136,6 +138,13 @@ pub fn problem(
             measured: vec![f64::NAN; outputs.len()],
             sigma: vec![f64::NAN; outputs.len()],
         };
+        for (c, cell) in cells.iter().enumerate() {
+            match &first[c] {
+                None if points.is_empty() => first[c] = Some(cell.to_string()),
+                Some(f) if f == cell => {}
+                _ => constant[c] = false,
+            }
+        }
         for (column, cell) in columns.iter().zip(&cells) {
             if cell.is_empty() {
                 continue;
@@ -169,10 +178,19 @@ pub fn problem(
         }
         points.push(p);
     }
+    let mut common = Vec::new();
+    for (c, column) in columns.iter().enumerate() {
+        if let (Column::Setting(v), true, Some(cell)) = (column, constant[c], &first[c]) {
+            if !cell.is_empty() {
+                common.push((v.name.to_string(), named(v.base, cell)?));
+            }
+        }
+    }
     let mut problem = Problem {
         unknowns,
         outputs,
         varied,
+        common,
         points,
     };
     let skipped = refused(&mut problem, skip_invalid)?;

@@ -83,6 +83,9 @@ pub struct Problem {
     pub outputs: Vec<Measure>,
     /// The row's own input and parameter columns (what varies between points).
     pub varied: Vec<&'static VariableInfo>,
+    /// The setting columns with one value in every row: part of the machine, not of the
+    /// operating point, and so of the calibrated preset.
+    pub common: Vec<(String, variables::NamedValue)>,
     pub points: Vec<Point>,
 }
 
