@@ -118,6 +118,10 @@ fn base(args: &Args) -> Result<Preset, String> {
         .map_err(|e| format!("--set {name}: {e}"))?;
         ssv::assign(&mut preset.values, name, value);
     }
+    preset
+        .parameters
+        .validate()
+        .map_err(|e| format!("the preset with --set: {e}"))?;
     Ok(preset)
 }
 

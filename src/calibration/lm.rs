@@ -4,7 +4,8 @@
 //! (JᵀJ + λ diag(JᵀJ)) δ = −Jᵀr and projects x + δ onto the box; λ falls after a step that lowers
 //! S and rises after one that does not (Marquardt 1963). The unknowns are scaled by their start
 //! values so that all are of order one. The Jacobian is taken by finite differences of the model
-//! (forward or central); a step is turned inwards at a bound.
+//! (forward or central); a step is turned inwards at a bound. An unknown on a bound that the
+//! descent pushes outwards is held there for the step, so that the others still converge.
 
 use nalgebra::{DMatrix, DVector};
 
@@ -127,13 +128,30 @@ where
         if gradient.amax() <= 1e-300 {
             break (true, "zero gradient".into());
         }
+        // Unknowns on a bound that the descent pushes outwards stay there this step (active set).
+        let free: Vec<usize> = (0..x.len())
+            .filter(|&k| {
+                let pinned_low = x[k] <= bounds.low[k] && gradient[k] > 0.0;
+                let pinned_high = x[k] >= bounds.high[k] && gradient[k] < 0.0;
+                !(pinned_low || pinned_high)
+            })
+            .collect();
+        if free.is_empty() {
+            break (true, "every unknown held on a bound".into());
+        }
+        let normal = normal.select_rows(&free).select_columns(&free);
+        let gradient = DVector::from_iterator(free.len(), free.iter().map(|&k| gradient[k]));
         let floor = normal.diagonal().max() * 1e-12;
         let diag = normal.diagonal().map(|d| d.max(floor));
         let damped = &normal + DMatrix::from_diagonal(&(diag * lambda));
-        let Some(step) = damped.cholesky().map(|c| c.solve(&(-&gradient))) else {
+        let Some(reduced) = damped.cholesky().map(|c| c.solve(&(-&gradient))) else {
             lambda *= 10.0;
             continue;
         };
+        let mut step = DVector::zeros(x.len());
+        for (c, &k) in free.iter().enumerate() {
+            step[k] = reduced[c];
+        }
         let candidate = bounds.project(&(&x + step.component_mul(&scale)));
         let moved = (&candidate - &x).component_div(&scale).amax();
         match eval(&candidate).filter(|rc| rc.norm_squared() < cost) {

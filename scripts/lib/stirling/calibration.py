@@ -51,14 +51,19 @@ def _unit(name: str, wanted: str | None) -> units.Unit:
 
 
 def _column(header: str):
-    """A header cell -> (name in SI CSV, unit, the measured name it is the sigma of or None)."""
+    """A header cell -> (name in the SI CSV, the unit its values are in, the unit to show it in,
+    the measured name it is the sigma of or None). Without a unit the values are SI."""
     name, wanted = units.split(header)
     measured = name[len("sigma."):] if name.startswith("sigma.") else None
-    if (measured or name) not in _types() and "/" not in (measured or name):
+    variable = measured or name
+    if variable not in _types() and "/" not in variable:
         if wanted is None:
-            return name, units.Unit(""), measured  # the Rust tool names it in its error
-        raise SystemExit(f"column '{header}': no variable named '{measured or name}'")
-    return name, _unit(measured or name, wanted), measured
+            return name, units.Unit(""), units.Unit(""), measured  # the Rust tool names it
+        raise SystemExit(f"calibrate: column '{header}': no variable named '{variable}'")
+    if wanted is None:
+        return name, units.Unit(""), _unit(variable, None), measured
+    given = _unit(variable, wanted)
+    return name, given, given, measured
 
 
 def to_si(data: Path, out: Path) -> dict:
@@ -77,7 +82,7 @@ def to_si(data: Path, out: Path) -> dict:
     lines = [[c[0] for c in columns]]
     for row in rows[1:]:
         cells = []
-        for (name, unit, measured), cell in zip(columns, row):
+        for (name, unit, _, measured), cell in zip(columns, row):
             cell = cell.strip()
             real = measured is not None or types.get(name, "Real") == "Real"
             if cell and real and unit.name:
@@ -89,9 +94,9 @@ def to_si(data: Path, out: Path) -> dict:
                 cell = repr(value / unit.factor if measured else unit.si(value))
             cells.append(cell)
         lines.append(cells + row[len(columns):])
-    for name, unit, measured in columns:
+    for name, _, display, measured in columns:
         if measured is None:
-            shown[name] = unit
+            shown[name] = display
     text = list(raw)
     for (i, _), cells in zip(kept, lines):
         text[i] = ",".join(cells)
@@ -296,5 +301,16 @@ def draw(fit: dict, shown: dict, fit_units: dict, report: Path) -> None:
     (report / "report.md").write_text("\n".join(lines))
 
 
+def _cli() -> int:
+    """main() with every refusal as one line that names the tool."""
+    try:
+        return main()
+    except SystemExit as e:
+        if isinstance(e.code, str):
+            print(e.code if e.code.startswith("calibrate:") else f"calibrate: {e.code}", file=sys.stderr)
+            return 1
+        raise
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(_cli())
