@@ -48,6 +48,10 @@ fn operating_points() -> Vec<(f64, f64)> {
 
 /// A CSV of the points measured on the true machine, with noise from `seed` (none for 0).
 fn synthetic_csv(seed: u64, sigmas: bool) -> String {
+    measured_csv(seed, sigmas, &operating_points())
+}
+
+fn measured_csv(seed: u64, sigmas: bool, points: &[(f64, f64)]) -> String {
     let base = presets::built_in("omega").unwrap();
     let measures: Vec<Measure> = OUTPUTS.iter().map(|n| Measure::parse(n).unwrap()).collect();
     let mut truth = base.parameters;
@@ -60,7 +64,7 @@ fn synthetic_csv(seed: u64, sigmas: bool) -> String {
         csv.push_str(",sigma.cycle.input_power,sigma.cycle.net_cooling_power");
     }
     csv.push('\n');
-    for (t_cold, speed) in operating_points() {
+    for &(t_cold, speed) in points {
         let mut inputs = base.inputs;
         inputs.T_cold = t_cold;
         inputs.speed = speed;
@@ -213,4 +217,50 @@ fn a_degenerate_pair_is_undetermined() {
     u.sort();
     assert_eq!(u, vec!["conduction.conductivity", "conduction.length"]);
     assert!(c.fitted[0].error.is_some());
+}
+
+/// The example data file of the README and of `scripts/bench` (`calibrate_s`): 20 points, 5
+/// cold-end temperatures by 4 speeds, measured on the same true machine with noise (seed 2026),
+/// written in display units. It is derived, not typed in: this test regenerates it and fails when
+/// the checked-in file differs (`STIRLING_REGENERATE=1` rewrites it after a model change).
+#[test]
+fn the_example_data_file_is_the_model_with_noise() {
+    let mut points = Vec::new();
+    for t_cold in [60.0, 70.0, 80.0, 90.0, 100.0] {
+        for rpm in [1200.0, 1600.0, 2000.0, 2400.0] {
+            points.push((t_cold, rpm * std::f64::consts::PI / 30.0));
+        }
+    }
+    let si = measured_csv(2026, true, &points);
+    let mut text = String::from(
+        "# Synthetic measurements (tests/calibration.rs): the omega preset with\n\
+         # regenerator.wire_diameter = 32 um, friction.multiplier = 1.6, conduction.conductivity = 12 W/(m K),\n\
+         # plus Gaussian noise of the sigma columns (5 mW on the input power, 0.5 mW on the net cooling).\n\
+         T_cold[K],speed[rpm],cycle.input_power[W],cycle.net_cooling_power[mW],\
+         sigma.cycle.input_power[mW],sigma.cycle.net_cooling_power[mW]\n",
+    );
+    for line in si.lines().skip(1) {
+        let v: Vec<f64> = line.split(',').map(|c| c.parse().unwrap()).collect();
+        text.push_str(&format!(
+            "{},{:.0},{:.5},{:.3},{},{}\n",
+            v[0],
+            v[1] * 30.0 / std::f64::consts::PI,
+            v[2],
+            v[3] * 1e3,
+            v[4] * 1e3,
+            v[5] * 1e3
+        ));
+    }
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/calibration-example.csv"
+    );
+    if std::env::var_os("STIRLING_REGENERATE").is_some() {
+        std::fs::write(path, &text).unwrap();
+    }
+    let stored = std::fs::read_to_string(path).unwrap_or_default();
+    assert_eq!(
+        stored, text,
+        "{path} is out of date: STIRLING_REGENERATE=1 rewrites it"
+    );
 }
