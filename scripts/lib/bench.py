@@ -278,6 +278,35 @@ def reproduce(skip: bool) -> None:
         out("reproduce_wall_s", f"{wall:.1f}")
 
 
+def calibrate(runs: int = 5) -> None:
+    """calibrate_s (issue #16): the three-parameter fit of tests/data/calibration-example.csv
+    (20 points, 40 measurements) by the Rust tool, median of `runs`, with the forward and the
+    central finite-difference Jacobian; calibrate_wall_s: one whole scripts/calibrate (setup,
+    units, fit, report)."""
+    report = ROOT / "target" / "bench" / "calibrate"
+    fit = "regenerator.wire_diameter,friction.multiplier,conduction.conductivity"
+    t0 = time.perf_counter()
+    r = subprocess.run([str(ROOT / "scripts" / "calibrate"), "--data", "tests/data/calibration-example.csv",
+                        "--fit", fit, "--report", str(report)], cwd=ROOT, capture_output=True, text=True)
+    wall = time.perf_counter() - t0
+    if r.returncode != 0:
+        out("calibrate_s", f"failed (exit {r.returncode}: {r.stderr.strip()})")
+        return
+    for jacobian in ("forward", "central"):
+        seconds, evaluations = [], 0
+        for _ in range(runs):
+            subprocess.run([str(ROOT / "target" / "release" / "calibrate"), "--data", str(report / "data-si.csv"),
+                            "--fit", fit, "--jacobian", jacobian, "--json", str(report / "bench.json")],
+                           cwd=ROOT, capture_output=True, check=True)
+            record = json.loads((report / "bench.json").read_text())
+            seconds.append(record["seconds"])
+            evaluations = record["evaluations"]
+        name = "calibrate_s" if jacobian == "forward" else "calibrate_central_s"
+        out(name, f"{statistics.median(seconds):.4f} ({evaluations} evaluations of 20 points, "
+                  f"{record['iterations']} iterations, {jacobian} Jacobian)")
+    out("calibrate_wall_s", f"{wall:.2f}")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--fmu", type=Path, required=True)
@@ -297,6 +326,7 @@ def main() -> None:
         instance_memory(fmu)
     finally:
         fmu.close()
+    calibrate()
     reproduce(args.skip_reproduce)
 
 
