@@ -167,7 +167,7 @@ fn run(args: &Args) -> Result<Calibration, String> {
         eprintln!("calibrate: skipped {s}");
     }
     let c = calibrate(&problem, &args.settings);
-    print!("{}", table(&problem, &c));
+    say(&table(&problem, &c, args.settings.jacobian));
     let label = args.label.clone().unwrap_or_else(|| args.data.clone());
     if let Some(path) = &args.json {
         let text = serde_json::to_string_pretty(&record(&problem, &c, &label, &skipped, args))
@@ -183,9 +183,15 @@ fn run(args: &Args) -> Result<Calibration, String> {
         });
         std::fs::write(path, preset_text(&preset, &problem, &c, &name, &label))
             .map_err(|e| format!("{path}: {e}"))?;
-        println!("wrote {path}");
+        say(&format!("wrote {path}\n"));
     }
     Ok(c)
+}
+
+/// Prints to stdout; a closed pipe (`| head`) is not an error of the fit.
+fn say(text: &str) {
+    use std::io::Write;
+    let _ = std::io::stdout().write_all(text.as_bytes());
 }
 
 /// `value ± error unit`-style text of a fitted parameter.
@@ -198,10 +204,14 @@ fn estimate(f: &stirling_fmu::calibration::fit::Fitted) -> String {
 }
 
 /// The results as a text table.
-fn table(problem: &Problem, c: &Calibration) -> String {
+fn table(problem: &Problem, c: &Calibration, jacobian: Jacobian) -> String {
     let mut out = format!(
-        "fit: {} after {} iterations ({} model evaluations, {:.3} s, {} Jacobian)\n",
-        c.reason, c.iterations, c.evaluations, c.seconds, "finite-difference"
+        "fit: {} after {} iterations ({} model evaluations, {:.3} s, {} finite-difference Jacobian)\n",
+        c.reason,
+        c.iterations,
+        c.evaluations,
+        c.seconds,
+        format!("{jacobian:?}").to_lowercase()
     );
     for f in &c.fitted {
         let bound = if f.at_bound { "  [at a bound]" } else { "" };
