@@ -305,6 +305,8 @@ def _cli() -> int:
     """main() with every refusal as one line that names the tool."""
     try:
         return main()
+    except BrokenPipeError:  # `| head`: the reader has what it wanted
+        return 0
     except SystemExit as e:
         if isinstance(e.code, str):
             print(e.code if e.code.startswith("calibrate:") else f"calibrate: {e.code}", file=sys.stderr)
