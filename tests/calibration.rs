@@ -264,3 +264,35 @@ fn the_example_data_file_is_the_model_with_noise() {
         "{path} is out of date: STIRLING_REGENERATE=1 rewrites it"
     );
 }
+
+/// The OMEGA calibration (the data file `modelDescription/calibration/omega-targets.csv`, here in
+/// SI) does not depend on where it starts: from 25 µm and 1.2 or from 50 µm and 2.5 it ends at the
+/// same values to 1e-6, those of `omega.ssv` to its four digits (0.05 %).
+#[test]
+fn the_omega_fit_is_independent_of_the_start() {
+    let csv = "options.regenerator_flow_mode,cycle.input_power,cycle.net_cooling_power,\
+               cycle.exergy_loss.mechanical_friction/cycle.input_power\ninstant,1.35,0.0805,0.170\n";
+    let base = presets::built_in("omega-uncalibrated").unwrap();
+    let shipped = presets::omega();
+    let specs = [
+        FitSpec::parse("regenerator.wire_diameter").unwrap(),
+        FitSpec::parse("friction.multiplier").unwrap(),
+    ];
+    let fits: Vec<Vec<f64>> = [(25e-6, 1.2), (50e-6, 2.5)]
+        .iter()
+        .map(|&(wire, multiplier)| {
+            let mut p = base.parameters;
+            p.regenerator.wire_diameter = wire;
+            p.friction.multiplier = multiplier;
+            let (problem, _) = data::problem(csv, p, base.inputs, &specs, false).unwrap();
+            let c = calibrate(&problem, &Settings::default());
+            assert!(c.converged, "{}", c.reason);
+            c.fitted.iter().map(|f| f.value).collect()
+        })
+        .collect();
+    for k in 0..2 {
+        assert!((fits[0][k] / fits[1][k] - 1.0).abs() < 1e-6, "{fits:?}");
+    }
+    assert!((fits[0][0] / shipped.regenerator.wire_diameter - 1.0).abs() < 5e-4);
+    assert!((fits[0][1] / shipped.friction.multiplier - 1.0).abs() < 5e-4);
+}
