@@ -198,6 +198,8 @@ fn a_parameter_without_effect_is_undetermined() {
     assert_eq!(c.undetermined(), vec!["crank.rod_length"]);
     assert_eq!(c.fitted[3].error, None);
     assert!(c.fitted[..3].iter().all(|f| f.error.is_some()));
+    // 30 measurements, 3 determined parameters.
+    assert_eq!(c.degrees_of_freedom, 27);
 }
 
 /// Two parameters that enter only together are both undetermined: the wall's conductivity and

@@ -53,7 +53,7 @@ pub struct Calibration {
     pub residuals: Vec<Residual>,
     /// Σ rᵢ² with the σ the fit used.
     pub chi_square: f64,
-    /// n − p.
+    /// n − p, p counting the determined parameters.
     pub degrees_of_freedom: usize,
     /// Whether σ came from the data (otherwise errors are scaled by the reduced χ²).
     pub sigmas_given: bool,
@@ -117,7 +117,10 @@ pub fn calibrate(problem: &Problem, settings: &Settings) -> Calibration {
     let chi_square = solution.residuals.norm_squared();
     let p = start.len();
     let n = measured.len();
-    let degrees_of_freedom = n.saturating_sub(p);
+    let (undetermined, covariance) = covariance(&solution.jacobian);
+    // An undetermined parameter takes no degree of freedom from the data.
+    let determined = undetermined.iter().filter(|u| !**u).count();
+    let degrees_of_freedom = n.saturating_sub(determined);
     let sigmas_given = problem.has_sigmas();
     let scale = if sigmas_given {
         1.0
@@ -126,7 +129,6 @@ pub fn calibrate(problem: &Problem, settings: &Settings) -> Calibration {
     } else {
         f64::NAN
     };
-    let (undetermined, covariance) = covariance(&solution.jacobian);
     let at_optimum = model(solution.x.as_slice()).unwrap_or_else(|| vec![f64::NAN; n]);
     let fitted = problem
         .unknowns
