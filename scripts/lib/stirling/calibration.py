@@ -69,7 +69,7 @@ def _column(header: str):
 def to_si(data: Path, out: Path) -> dict:
     """Writes the SI version of the data file; returns the display unit of each column."""
     # comments and blank lines are kept, so that the Rust tool's line numbers are the file's
-    raw = data.read_text().splitlines()
+    raw = data.read_text(encoding="utf-8-sig").splitlines()  # a spreadsheet's byte-order mark
     kept = [(i, r) for i, line in enumerate(raw)
             if line.strip() and not line.lstrip().startswith("#")
             for r in csv.reader([line])]
