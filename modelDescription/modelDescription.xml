@@ -190,19 +190,19 @@
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="crank_angle" valueReference="1" description="Unwrapped shaft angle theta, 0 with the displacer at top dead centre; over a step the shaft turns as theta(t) + speed (tau - t)" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1e9" max="1e9" start="0.0"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="speed" valueReference="2" description="Shaft speed omega (0: at rest)" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="rpm" min="0" start="188.49555921538757"/>
+      <Real unit="rad/s" displayUnit="rpm" min="-1000" max="1000" start="188.49555921538757"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="T_cold" valueReference="3" description="Expansion-space (cold-end) temperature T_c" causality="input" variability="continuous">
-      <Real unit="K" min="0" start="77.0"/>
+      <Real unit="K" min="1" max="1000" start="77.0"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="T_hot" valueReference="4" description="Compression-space (hot-end) temperature T_h" causality="input" variability="continuous">
-      <Real unit="K" min="0" start="290.0"/>
+      <Real unit="K" min="1" max="1000" start="290.0"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="gas" valueReference="0" description="Working gas" causality="parameter" variability="fixed" initial="exact">
@@ -218,7 +218,7 @@
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="mean_pressure" valueReference="6" description="Cycle-mean working-gas pressure (charge_mode = mean_pressure)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" min="0" start="600000.0"/>
+      <Real unit="Pa" displayUnit="bar" min="1000" max="1e8" start="600000.0"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="charge_mode" valueReference="2" description="How the gas mass is set" causality="parameter" variability="fixed" initial="exact">
@@ -226,135 +226,135 @@
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="charge.fill_pressure" valueReference="7" description="Fill pressure of the whole machine at charge.fill_temperature (charge_mode = fixed_mass)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" min="0" start="960000.0"/>
+      <Real unit="Pa" displayUnit="bar" min="1000" max="1e8" start="960000.0"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable name="charge.fill_temperature" valueReference="8" description="Uniform machine temperature at filling (charge_mode = fixed_mass)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="K" min="0" start="290.0"/>
+      <Real unit="K" min="1" max="1000" start="290.0"/>
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable name="piston.diameter" valueReference="9" description="Piston bore D_p" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="0" start="0.014"/>
+      <Real unit="m" displayUnit="mm" min="1e-4" max="10" start="0.014"/>
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable name="piston.stroke" valueReference="10" description="Full piston stroke Z_p (twice the crank radius for crank kinematics)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="0" start="0.002"/>
+      <Real unit="m" displayUnit="mm" min="1e-4" max="10" start="0.002"/>
     </ScalarVariable>
     <!-- index 15 -->
     <ScalarVariable name="displacer.diameter" valueReference="11" description="Displacer diameter D_d" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="0" start="0.006"/>
+      <Real unit="m" displayUnit="mm" min="1e-4" max="10" start="0.006"/>
     </ScalarVariable>
     <!-- index 16 -->
     <ScalarVariable name="displacer.stroke" valueReference="12" description="Full displacer stroke Z_d" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="0" start="0.002"/>
+      <Real unit="m" displayUnit="mm" min="1e-4" max="10" start="0.002"/>
     </ScalarVariable>
     <!-- index 17 -->
     <ScalarVariable name="displacer.length" valueReference="13" description="Displacer length L_d (the gap length)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="0" start="0.0476"/>
+      <Real unit="m" displayUnit="mm" min="1e-4" max="10" start="0.0476"/>
     </ScalarVariable>
     <!-- index 18 -->
     <ScalarVariable name="displacer.gap" valueReference="14" description="Radial displacer-cylinder gap (clearance) g_d" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="µm" min="0" start="0.00016"/>
+      <Real unit="m" displayUnit="µm" min="1e-7" max="0.1" start="0.00016"/>
     </ScalarVariable>
     <!-- index 19 -->
     <ScalarVariable name="displacer.rod_diameter" valueReference="15" description="Displacer rod diameter (0: none)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="0" start="0.0"/>
+      <Real unit="m" displayUnit="mm" min="0" max="10" start="0.0"/>
     </ScalarVariable>
     <!-- index 20 -->
     <ScalarVariable name="crank.rod_length" valueReference="16" description="Connecting-rod length (crank kinematics only)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="0" start="0.01"/>
+      <Real unit="m" displayUnit="mm" min="1e-4" max="100" start="0.01"/>
     </ScalarVariable>
     <!-- index 21 -->
     <ScalarVariable name="dead_volume.compression" valueReference="17" description="Compression-space dead volume V_dc" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3" displayUnit="mm3" min="0" start="6.41e-08"/>
+      <Real unit="m3" displayUnit="mm3" min="0" max="1" start="6.41e-08"/>
     </ScalarVariable>
     <!-- index 22 -->
     <ScalarVariable name="dead_volume.expansion" valueReference="18" description="Expansion-space dead volume V_de" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3" displayUnit="mm3" min="0" start="1.13e-08"/>
+      <Real unit="m3" displayUnit="mm3" min="0" max="1" start="1.13e-08"/>
     </ScalarVariable>
     <!-- index 23 -->
     <ScalarVariable name="dead_volume.cooler" valueReference="19" description="Cooler void volume V_k, at T_hot (0: no cooler)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3" displayUnit="mm3" min="0" start="0.0"/>
+      <Real unit="m3" displayUnit="mm3" min="0" max="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 24 -->
     <ScalarVariable name="dead_volume.freezer" valueReference="20" description="Freezer void volume V_f, at T_cold (0: no freezer)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3" displayUnit="mm3" min="0" start="0.0"/>
+      <Real unit="m3" displayUnit="mm3" min="0" max="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 25 -->
     <ScalarVariable name="regenerator.outer_diameter" valueReference="21" description="Outer diameter of the regenerator matrix" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="0" start="0.0031"/>
+      <Real unit="m" displayUnit="mm" min="1e-4" max="10" start="0.0031"/>
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable name="regenerator.inner_diameter" valueReference="22" description="Inner diameter of the regenerator matrix annulus (0: full cylinder)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="0" start="0.0"/>
+      <Real unit="m" displayUnit="mm" min="0" max="10" start="0.0"/>
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable name="regenerator.length" valueReference="23" description="Regenerator length L_r" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="0" start="0.0418"/>
+      <Real unit="m" displayUnit="mm" min="1e-4" max="10" start="0.0418"/>
     </ScalarVariable>
     <!-- index 28 -->
     <ScalarVariable name="regenerator.porosity" valueReference="24" description="Matrix porosity epsilon; the regenerator void volume is epsilon x frontal area x length" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="1" start="0.668034111"/>
+      <Real min="0.01" max="0.99" start="0.668034111"/>
     </ScalarVariable>
     <!-- index 29 -->
     <ScalarVariable name="regenerator.wire_diameter" valueReference="25" description="Screen wire diameter d_w" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="µm" min="0" start="3.586e-05"/>
+      <Real unit="m" displayUnit="µm" min="1e-7" max="0.01" start="3.586e-05"/>
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable name="regenerator.specific_area" valueReference="26" description="Wetted area per matrix volume a_v (0: screens, 4(1 - epsilon)/d_w)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/m" min="0" start="0.0"/>
+      <Real unit="1/m" min="0" max="1e7" start="0.0"/>
     </ScalarVariable>
     <!-- index 31 -->
     <ScalarVariable name="cooler.count" valueReference="3" description="Cooler (at T_hot): number of parallel tubes (0: none)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" start="0"/>
+      <Integer min="0" max="1000000" start="0"/>
     </ScalarVariable>
     <!-- index 32 -->
     <ScalarVariable name="cooler.diameter" valueReference="27" description="Cooler (at T_hot): tube inner diameter" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="0" start="0.0"/>
+      <Real unit="m" displayUnit="mm" min="0" max="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable name="cooler.length" valueReference="28" description="Cooler (at T_hot): tube length" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="0" start="0.0"/>
+      <Real unit="m" displayUnit="mm" min="0" max="10" start="0.0"/>
     </ScalarVariable>
     <!-- index 34 -->
     <ScalarVariable name="freezer.count" valueReference="4" description="Freezer (at T_cold): number of parallel tubes (0: none)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" start="0"/>
+      <Integer min="0" max="1000000" start="0"/>
     </ScalarVariable>
     <!-- index 35 -->
     <ScalarVariable name="freezer.diameter" valueReference="29" description="Freezer (at T_cold): tube inner diameter" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="0" start="0.0"/>
+      <Real unit="m" displayUnit="mm" min="0" max="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 36 -->
     <ScalarVariable name="freezer.length" valueReference="30" description="Freezer (at T_cold): tube length" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="0" start="0.0"/>
+      <Real unit="m" displayUnit="mm" min="0" max="10" start="0.0"/>
     </ScalarVariable>
     <!-- index 37 -->
     <ScalarVariable name="passage.count" valueReference="5" description="Compression-space-to-regenerator passage (at T_hot): number of parallel tubes (0: none)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" start="1"/>
+      <Integer min="0" max="1000000" start="1"/>
     </ScalarVariable>
     <!-- index 38 -->
     <ScalarVariable name="passage.diameter" valueReference="31" description="Compression-space-to-regenerator passage (at T_hot): tube inner diameter" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="0" start="0.0012"/>
+      <Real unit="m" displayUnit="mm" min="0" max="1" start="0.0012"/>
     </ScalarVariable>
     <!-- index 39 -->
     <ScalarVariable name="passage.length" valueReference="32" description="Compression-space-to-regenerator passage (at T_hot): tube length" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="0" start="0.01"/>
+      <Real unit="m" displayUnit="mm" min="0" max="10" start="0.01"/>
     </ScalarVariable>
     <!-- index 40 -->
     <ScalarVariable name="conduction.conductivity" valueReference="33" description="Mean thermal conductivity of the conducting wall between T_cold and T_hot" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="W/(m.K)" min="0" start="10.0"/>
+      <Real unit="W/(m.K)" min="0" max="1e4" start="10.0"/>
     </ScalarVariable>
     <!-- index 41 -->
     <ScalarVariable name="conduction.outer_diameter" valueReference="34" description="Outer diameter of the conducting cylinder wall" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="0" start="0.0064"/>
+      <Real unit="m" displayUnit="mm" min="1e-4" max="10" start="0.0064"/>
     </ScalarVariable>
     <!-- index 42 -->
     <ScalarVariable name="conduction.inner_diameter" valueReference="35" description="Inner diameter of the conducting cylinder wall" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="0" start="0.006"/>
+      <Real unit="m" displayUnit="mm" min="0" max="10" start="0.006"/>
     </ScalarVariable>
     <!-- index 43 -->
     <ScalarVariable name="conduction.length" valueReference="36" description="Length of the conduction path" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="0" start="0.0476"/>
+      <Real unit="m" displayUnit="mm" min="1e-4" max="10" start="0.0476"/>
     </ScalarVariable>
     <!-- index 44 -->
     <ScalarVariable name="friction.mode" valueReference="6" description="Mechanical friction model" causality="parameter" variability="fixed" initial="exact">
@@ -362,7 +362,7 @@
     </ScalarVariable>
     <!-- index 45 -->
     <ScalarVariable name="friction.multiplier" valueReference="37" description="Multiplier C_fric of the CAFS friction correlation" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="1.829"/>
+      <Real min="0" max="100" start="1.829"/>
     </ScalarVariable>
     <!-- index 46 -->
     <ScalarVariable name="friction.volume" valueReference="7" description="Swept volume the friction pressure acts on" causality="parameter" variability="fixed" initial="exact">
@@ -370,15 +370,15 @@
     </ScalarVariable>
     <!-- index 47 -->
     <ScalarVariable name="friction.mechanical_efficiency" valueReference="38" description="Mechanical efficiency eta_m (friction.mode = efficiency)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="1" start="0.7"/>
+      <Real min="0.01" max="1" start="0.7"/>
     </ScalarVariable>
     <!-- index 48 -->
     <ScalarVariable name="pump.gap_nusselt" valueReference="39" description="Nusselt number of the displacer-gap flow (8.23: laminar, parallel plates)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="8.23"/>
+      <Real min="1e-3" max="1e3" start="8.23"/>
     </ScalarVariable>
     <!-- index 49 -->
     <ScalarVariable name="pump.mass_flow_factor" valueReference="40" description="Gap mass flow = factor x n V_gap p_a / (r T_m)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="2.0"/>
+      <Real min="0" max="100" start="2.0"/>
     </ScalarVariable>
     <!-- index 50 -->
     <ScalarVariable name="exergy.reference" valueReference="8" description="Exergy reference (dead-state) temperature" causality="parameter" variability="fixed" initial="exact">
@@ -386,7 +386,7 @@
     </ScalarVariable>
     <!-- index 51 -->
     <ScalarVariable name="exergy.reference_temperature" valueReference="41" description="Fixed exergy reference temperature T0 (exergy.reference = fixed)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="K" min="0" start="290.0"/>
+      <Real unit="K" min="1" max="1000" start="290.0"/>
     </ScalarVariable>
     <!-- index 52 -->
     <ScalarVariable name="options.mean_pressure_definition" valueReference="9" description="Definition of the mean pressure that sets the gas mass" causality="parameter" variability="fixed" initial="exact">

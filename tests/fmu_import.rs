@@ -183,9 +183,14 @@ fn refused_calls_come_back_as_errors_not_crashes() {
     );
     inst.setup_experiment(None, 0.0, None).unwrap();
     inst.enter_initialization_mode().unwrap();
-    inst.set_real(&[vr("piston.diameter")], &[0.0]).unwrap();
+    // Below the declared minimum: refused at the set call.
+    assert!(inst.set_real(&[vr("piston.diameter")], &[0.0]).is_err());
+    // Inside the declared ranges but inconsistent (inner above outer): refused on leaving.
+    inst.set_real(&[vr("regenerator.inner_diameter")], &[0.005])
+        .unwrap();
     assert!(inst.exit_initialization_mode().is_err());
-    inst.set_real(&[vr("piston.diameter")], &[0.014]).unwrap();
+    inst.set_real(&[vr("regenerator.inner_diameter")], &[0.0])
+        .unwrap();
     inst.exit_initialization_mode().unwrap();
     assert!(inst.set_real(&[vr("speed")], &[f64::NAN]).is_err());
     assert!(inst.do_step(0.0, -1.0, true).is_err());

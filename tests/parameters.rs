@@ -24,7 +24,10 @@ fn invalid_parameters_are_named() {
         ("friction.mechanical_efficiency", |p| {
             p.friction.mechanical_efficiency = 1.5
         }),
-        ("passage.diameter", |p| p.passage.diameter = 0.0),
+        ("passage.diameter", |p| p.passage.diameter = 2.0),
+        ("exergy.reference_temperature", |p| {
+            p.exergy.reference_temperature = 0.0
+        }),
         ("cooler.count", |p| p.cooler.count = -1),
         ("phase_shift", |p| p.phase_shift = 4.0),
         ("substeps", |p| p.substeps = 2),
@@ -52,13 +55,17 @@ fn invalid_parameters_are_named() {
 fn invalid_operating_points_are_named() {
     let (p, i) = preset("omega");
     let m = Model::new(p).unwrap();
+    // Outside the declared ranges only: T_cold >= T_hot and a negative speed simulate.
     let mut op = i.operating_point();
-    op.t_cold = op.t_hot;
+    op.t_cold = 0.5;
     let e = m.cycle_constants(op).unwrap_err();
     assert_eq!(e.name, "T_cold");
-    assert!(e.allowed.contains("T_hot"));
+    assert!(e.allowed.contains("[1, 1000] K"), "{}", e.allowed);
     let mut op = i.operating_point();
-    op.speed = -1.0;
+    op.t_hot = 1000.5;
+    assert_eq!(m.cycle_constants(op).unwrap_err().name, "T_hot");
+    let mut op = i.operating_point();
+    op.speed = -1000.5;
     assert_eq!(m.cycle_constants(op).unwrap_err().name, "speed");
     op.speed = f64::NAN;
     assert_eq!(m.cycle_constants(op).unwrap_err().name, "speed");

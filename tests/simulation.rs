@@ -213,7 +213,10 @@ fn refused_calls_change_nothing() {
     let mut sim = run(p, i, 1, 4);
     let before = serde_json::to_string(&sim).unwrap();
     let mut bad = i;
-    bad.T_cold = 300.0;
+    bad.T_cold = 0.0;
+    assert!(sim.set_inputs(bad).is_err());
+    bad = i;
+    bad.crank_angle = 2e9;
     assert!(sim.set_inputs(bad).is_err());
     bad = i;
     bad.speed = f64::NAN;

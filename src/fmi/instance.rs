@@ -1166,18 +1166,22 @@ mod tests {
         let (mut inst, records) = instance(false);
         inst.setup_experiment(None, 0.0, None);
         inst.enter_initialization_mode();
-        assert_eq!(inst.set_real(&[vr("displacer.gap")], &[0.0]), Status::Ok);
+        // Inside the declared ranges but inconsistent: an inner diameter above the outer one.
+        let inner = vr("regenerator.inner_diameter");
+        assert_eq!(inst.set_real(&[inner], &[0.005]), Status::Ok);
         let mut x = [0.0];
         assert_eq!(inst.get_real(&[vr("pressure")], &mut x), Status::Error);
-        assert!(last(&records).2.contains("displacer.gap = 0"));
+        assert!(last(&records)
+            .2
+            .contains("regenerator.inner_diameter = 0.005"));
         assert_eq!(inst.exit_initialization_mode(), Status::Error);
         let m = last(&records).2;
         assert!(
-            m.contains("displacer.gap = 0 is invalid: allowed a finite value > 0"),
+            m.contains("regenerator.inner_diameter = 0.005 is invalid: allowed < 0.0031"),
             "{m}"
         );
         assert_eq!(inst.phase(), InitializationMode);
-        assert_eq!(inst.set_real(&[vr("displacer.gap")], &[1.6e-4]), Status::Ok);
+        assert_eq!(inst.set_real(&[inner], &[0.0]), Status::Ok);
         assert_eq!(inst.exit_initialization_mode(), Status::Ok);
     }
 

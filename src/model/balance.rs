@@ -126,9 +126,13 @@ pub fn averages(e: &Energies, p: &Parameters, op: &OperatingPoint) -> (CycleAver
     let rejection_exergy = indicated_power - indicated_cooling_power * carnot_factor;
     let exergy_residual =
         input_power - (cooling_exergy + exergy_loss.work() + exergy_loss.heat() + rejection_exergy);
+    // Conventions where a ratio is undefined (each stays finite): COP and exergy efficiency are
+    // 0 unless shaft power is put in (P_in > 0; at rest without losses, or a machine driven
+    // backwards that gives work out, they are 0). The Carnot fraction is COP × (T_h − T_c)/T_c,
+    // COP over T_c/(T_h − T_c) where that is defined: it tends to 0 as T_c → T_h and is negative
+    // for T_c > T_h, where a heat pump between the two ends needs no work.
     let ratio = |num: f64, den: f64| if den > 0.0 { num / den } else { 0.0 };
     let cop = ratio(net_cooling_power, input_power);
-    let carnot_cop = op.t_cold / (op.t_hot - op.t_cold);
     let averages = CycleAverages {
         input_power,
         net_cooling_power,
@@ -137,7 +141,7 @@ pub fn averages(e: &Energies, p: &Parameters, op: &OperatingPoint) -> (CycleAver
         heat_rejected,
         mean_pressure: e.pressure_time * per_s,
         COP: cop,
-        carnot_fraction: cop / carnot_cop,
+        carnot_fraction: cop * (op.t_hot - op.t_cold) / op.t_cold,
         exergy_efficiency: ratio(cooling_exergy, input_power),
         loss,
         exergy_loss,

@@ -234,6 +234,18 @@ fn switch(on: bool, value: f64) -> f64 {
     }
 }
 
+/// Log-mean regenerator temperature, eq. (3): T_r = (T_h − T_c)/ln(T_h/T_c) \[K\], for any
+/// positive `t_hot` and `t_cold` \[K\] in either order. Written as ΔT/ln_1p(ΔT/T_c), it tends
+/// to T without cancellation as T_h → T_c, and equals T at T_h = T_c (the limit of the equation).
+pub fn log_mean_temperature(t_hot: f64, t_cold: f64) -> f64 {
+    let delta = t_hot - t_cold;
+    if delta == 0.0 {
+        t_cold
+    } else {
+        delta / (delta / t_cold).ln_1p()
+    }
+}
+
 impl Model {
     /// Validates the parameters and derives the geometry.
     pub fn new(parameters: Parameters) -> Result<Model, ParameterError> {
@@ -288,7 +300,7 @@ impl Model {
         let p = &self.parameters;
         let n = p.substeps as usize;
         let (t_h, t_c) = (op.t_hot, op.t_cold);
-        let t_r = (t_h - t_c) / (t_h / t_c).ln();
+        let t_r = log_mean_temperature(t_h, t_c);
         let r = self.gas.gas_constant();
         let regen_reduced = self.geometry.regenerator_gas_volume / t_r;
         // One pass over the grid for the geometric means (no allocation: the grid is recomputed
@@ -402,7 +414,9 @@ impl Model {
         let p = &self.parameters;
         let g = &self.geometry;
         let op = c.operating_point;
-        let frequency = op.speed / (2.0 * PI);
+        // Every loss below is a dissipation: it depends on how fast the machine turns, not on
+        // the direction.
+        let frequency = op.speed.abs() / (2.0 * PI);
         let delta_t = op.t_hot - op.t_cold;
         let on = &p.losses;
         let area = g.regenerator_flow_area;
@@ -483,9 +497,10 @@ impl Model {
         }
 
         let d = &p.displacer;
-        // The classic shuttle formula has no speed in it; a displacer at rest shuttles nothing.
+        // The classic shuttle formula has no speed in it; a displacer at rest shuttles nothing
+        // (a step at speed 0, documented in the shuttle loss).
         loss.shuttle = switch(
-            on.shuttle && op.speed > 0.0,
+            on.shuttle && op.speed != 0.0,
             shuttle::power(
                 d.stroke,
                 c.gap.conductivity,
@@ -545,7 +560,7 @@ impl Model {
         };
         let density = self.gas.density(c.mean_pressure, op.t_hot);
         let diffusivity = c.hot.conductivity / (density * c.hot.cp);
-        let peclet = hysteresis::peclet(op.speed, hydraulic_diameter, diffusivity);
+        let peclet = hysteresis::peclet(op.speed.abs(), hydraulic_diameter, diffusivity);
         let f = match p.options.hysteresis_function {
             HysteresisFunction::Lee => hysteresis::lee(peclet),
             HysteresisFunction::Kornhauser => hysteresis::kornhauser(peclet),
@@ -655,7 +670,8 @@ impl Model {
         let heat_flow_expansion = omega * pressure * v.d_expansion;
         let heat_flow_compression = omega * pressure * v.d_compression;
         let gas_torque = -(pressure - c.mean_pressure) * (v.d_compression + v.d_expansion);
-        let loss_torque = if omega > 0.0 {
+        // The loss torque opposes the motion in either direction: torque × ω = the loss power.
+        let loss_torque = if omega != 0.0 {
             loss.work() / omega
         } else {
             0.0

@@ -1,8 +1,46 @@
-//! The validity envelope: where an operating point leaves the range a correlation or the gas data
-//! were made for. The model still evaluates there; the caller is told once.
+//! The validity envelope and the regimes: where an operating point leaves the range a correlation
+//! or the gas data were made for, or enters a regime other than cooling (T_cold ≥ T_hot, reversed
+//! rotation). The model still evaluates there; these are notices, data for the caller to report
+//! once, never errors.
 
 use super::cycle::{CycleConstants, Model};
 use super::params::HysteresisFunction;
+use serde::{Deserialize, Serialize};
+
+/// What a notice is about.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum Category {
+    /// A correlation's or the gas fits' range left.
+    Validity,
+    /// A regime other than cooling: T_cold ≥ T_hot, or the machine turning backwards.
+    Regime,
+    /// An input that is ignored or does not continue the path (the crank angle).
+    Input,
+}
+
+impl Category {
+    /// Every category.
+    pub const ALL: [Category; 3] = [Category::Validity, Category::Regime, Category::Input];
+
+    /// The category's name (lower case, one word).
+    pub fn name(self) -> &'static str {
+        match self {
+            Category::Validity => "validity",
+            Category::Regime => "regime",
+            Category::Input => "input",
+        }
+    }
+}
+
+/// A notice a simulation raised: its category, the key it is raised once under, and the reason.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Notice {
+    pub category: Category,
+    /// What it is about (each key is raised once per simulation).
+    pub key: String,
+    /// The full reason.
+    pub message: String,
+}
 
 /// Regenerator Reynolds numbers of Tanaka et al.'s oscillating-flow wire-mesh data (about 10 to
 /// 2000, based on the hydraulic diameter), within which eqs. (12) and (16) were fitted.
@@ -15,15 +53,16 @@ pub const KORNHAUSER_MIN_PECLET: f64 = 100.0;
 /// One reason to warn.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Warning {
+    pub category: Category,
     /// What is out of range (warned once per simulation).
     pub key: &'static str,
     /// The full reason.
     pub message: String,
 }
 
-/// Every envelope violation at these cycle constants.
+/// Every envelope violation and regime notice at these cycle constants.
 pub fn check(model: &Model, c: &CycleConstants) -> Vec<Warning> {
-    let mut out = Vec::new();
+    let mut out = regimes(c);
     let gas = model.gas.validity();
     let op = c.operating_point;
     let species = || format!("{:?}", model.gas.species).to_lowercase();
@@ -33,6 +72,7 @@ pub fn check(model: &Model, c: &CycleConstants) -> Vec<Warning> {
     ] {
         if t < gas.temperature_min || t > gas.temperature_max {
             out.push(Warning {
+                category: Category::Validity,
                 key,
                 message: format!(
                     "{name} = {t} K is outside the {} property fits' range {}..{} K",
@@ -45,6 +85,7 @@ pub fn check(model: &Model, c: &CycleConstants) -> Vec<Warning> {
     }
     if c.min_pressure < gas.pressure_min || c.max_pressure > gas.pressure_max {
         out.push(Warning {
+            category: Category::Validity,
             key: "pressure",
             message: format!(
                 "the pressure swing {:.4e}..{:.4e} Pa leaves the {} property fits' range {:.1e}..{:.1e} Pa",
@@ -58,8 +99,9 @@ pub fn check(model: &Model, c: &CycleConstants) -> Vec<Warning> {
     }
     let (lo, hi) = REGENERATOR_REYNOLDS;
     let re = c.regenerator_reynolds_max;
-    if op.speed > 0.0 && (re < lo || re > hi) {
+    if op.speed != 0.0 && (re < lo || re > hi) {
         out.push(Warning {
+            category: Category::Validity,
             key: "regenerator_reynolds",
             message: format!(
                 "the regenerator Reynolds number (at the largest flow) {re:.3} is outside {lo}..{hi}, the range of Tanaka's wire-mesh correlations"
@@ -68,10 +110,11 @@ pub fn check(model: &Model, c: &CycleConstants) -> Vec<Warning> {
     }
     let p = &model.parameters;
     if p.options.hysteresis_function == HysteresisFunction::Kornhauser
-        && op.speed > 0.0
+        && op.speed != 0.0
         && c.hysteresis_peclet < KORNHAUSER_MIN_PECLET
     {
         out.push(Warning {
+            category: Category::Validity,
             key: "hysteresis_peclet",
             message: format!(
                 "the gas-spring Peclet number {:.3} is below {KORNHAUSER_MIN_PECLET}, where Kornhauser & Smith's fit was made",
@@ -105,12 +148,41 @@ pub fn check(model: &Model, c: &CycleConstants) -> Vec<Warning> {
         let re = bundle.reynolds(c.max_regenerator_flow, viscosity);
         if re > BLASIUS_MAX_REYNOLDS {
             out.push(Warning {
+                category: Category::Validity,
                 key,
                 message: format!(
                     "the {name} Reynolds number {re:.4e} exceeds {BLASIUS_MAX_REYNOLDS:e}, the range of the Blasius friction factor"
                 ),
             });
         }
+    }
+    out
+}
+
+/// The regime notices: T_cold ≥ T_hot (keys `T_cold_not_below_T_hot`) and a negative speed
+/// (`reversed_rotation`).
+fn regimes(c: &CycleConstants) -> Vec<Warning> {
+    let op = c.operating_point;
+    let mut out = Vec::new();
+    if op.t_cold >= op.t_hot {
+        out.push(Warning {
+            category: Category::Regime,
+            key: "T_cold_not_below_T_hot",
+            message: format!(
+                "T_cold = {} K is not below T_hot = {} K: the same equations run (the cold end's leaks reverse, the Carnot fraction is <= 0 by its convention)",
+                op.t_cold, op.t_hot
+            ),
+        });
+    }
+    if op.speed < 0.0 {
+        out.push(Warning {
+            category: Category::Regime,
+            key: "reversed_rotation",
+            message: format!(
+                "speed = {} rad/s: the machine turns backwards (the crank angle decreases, the phase relation reverses, the expansion end is heated by the cycle)",
+                op.speed
+            ),
+        });
     }
     out
 }

@@ -110,7 +110,8 @@ pub struct CycleAverages {
     pub mean_pressure: f64,
     /// Coefficient of performance Q_net / P_in [1].
     pub COP: f64,
-    /// COP / (T_c / (T_h − T_c)) [1].
+    /// COP × (T_h − T_c)/T_c: COP over the Carnot COP where that is defined, 0 at T_c = T_h,
+    /// negative for T_c > T_h \[1\].
     pub carnot_fraction: f64,
     /// Cooling exergy / input exergy [1].
     pub exergy_efficiency: f64,

@@ -425,63 +425,89 @@ fn require(
     }
 }
 
-fn positive(name: &'static str, value: f64) -> Result<(), ParameterError> {
-    require(value.is_finite() && value > 0.0, name, value, || {
-        "a finite value > 0".into()
-    })
-}
-
-fn non_negative(name: &'static str, value: f64) -> Result<(), ParameterError> {
-    require(value.is_finite() && value >= 0.0, name, value, || {
-        "a finite value >= 0".into()
-    })
-}
-
-fn open_interval(name: &'static str, value: f64, lo: f64, hi: f64) -> Result<(), ParameterError> {
-    require(value > lo && value < hi, name, value, || {
-        format!("({lo}, {hi})")
-    })
-}
-
 fn below(name: &'static str, value: f64, limit: f64, what: &str) -> Result<(), ParameterError> {
     require(value < limit, name, value, || format!("< {limit} ({what})"))
 }
 
-fn check_tubes(names: [&'static str; 3], tubes: &Tubes) -> Result<(), ParameterError> {
-    require(tubes.count >= 0, names[0], tubes.count as f64, || {
-        "an integer >= 0 (0: no such component)".into()
-    })?;
-    if tubes.count > 0 {
-        positive(names[1], tubes.diameter)?;
-        positive(names[2], tubes.length)?;
-    }
-    Ok(())
+/// The declared range `[min, max]` of every numeric parameter, inclusive, as the model
+/// description declares it (a test checks that the two agree). Parameters::validate accepts every
+/// value inside; what a range cannot say (an inner diameter below its outer one, one bore for a
+/// beta machine, a rod longer than half a stroke, some dead volume) is checked as consistency.
+/// Lengths stop at 10 m and volumes at 1 m³ so that no derived quantity overflows; strictly
+/// positive quantities start at a small positive value because FMI 2.0 bounds are inclusive.
+pub const PARAMETER_RANGES: &[(&str, f64, f64)] = &[
+    ("phase_shift", -PI, PI),
+    ("mean_pressure", 1000.0, 1e8),
+    ("charge.fill_pressure", 1000.0, 1e8),
+    ("charge.fill_temperature", 1.0, 1000.0),
+    ("piston.diameter", 1e-4, 10.0),
+    ("piston.stroke", 1e-4, 10.0),
+    ("displacer.diameter", 1e-4, 10.0),
+    ("displacer.stroke", 1e-4, 10.0),
+    ("displacer.length", 1e-4, 10.0),
+    ("displacer.gap", 1e-7, 0.1),
+    ("displacer.rod_diameter", 0.0, 10.0),
+    ("crank.rod_length", 1e-4, 100.0),
+    ("dead_volume.compression", 0.0, 1.0),
+    ("dead_volume.expansion", 0.0, 1.0),
+    ("dead_volume.cooler", 0.0, 1.0),
+    ("dead_volume.freezer", 0.0, 1.0),
+    ("regenerator.outer_diameter", 1e-4, 10.0),
+    ("regenerator.inner_diameter", 0.0, 10.0),
+    ("regenerator.length", 1e-4, 10.0),
+    ("regenerator.porosity", 0.01, 0.99),
+    ("regenerator.wire_diameter", 1e-7, 0.01),
+    ("regenerator.specific_area", 0.0, 1e7),
+    ("cooler.count", 0.0, 1000000.0),
+    ("cooler.diameter", 0.0, 1.0),
+    ("cooler.length", 0.0, 10.0),
+    ("freezer.count", 0.0, 1000000.0),
+    ("freezer.diameter", 0.0, 1.0),
+    ("freezer.length", 0.0, 10.0),
+    ("passage.count", 0.0, 1000000.0),
+    ("passage.diameter", 0.0, 1.0),
+    ("passage.length", 0.0, 10.0),
+    ("conduction.conductivity", 0.0, 1e4),
+    ("conduction.outer_diameter", 1e-4, 10.0),
+    ("conduction.inner_diameter", 0.0, 10.0),
+    ("conduction.length", 1e-4, 10.0),
+    ("friction.multiplier", 0.0, 100.0),
+    ("friction.mechanical_efficiency", 0.01, 1.0),
+    ("pump.gap_nusselt", 1e-3, 1e3),
+    ("pump.mass_flow_factor", 0.0, 100.0),
+    ("exergy.reference_temperature", 1.0, 1000.0),
+    ("substeps", 4.0, 1000000.0),
+];
+
+/// The declared range of a parameter in [`PARAMETER_RANGES`].
+pub fn parameter_range(name: &str) -> Option<(f64, f64)> {
+    PARAMETER_RANGES
+        .iter()
+        .find(|(n, _, _)| *n == name)
+        .map(|&(_, lo, hi)| (lo, hi))
+}
+
+/// `value` within the declared range of the parameter `name`.
+fn ranged(name: &'static str, value: f64) -> Result<(), ParameterError> {
+    let (lo, hi) = parameter_range(name).expect("every checked parameter has a declared range");
+    require(value >= lo && value <= hi, name, value, || {
+        format!("[{lo}, {hi}]")
+    })
 }
 
 impl Parameters {
-    /// Checks every parameter; the first invalid one is returned with its allowed range.
+    /// Checks every parameter against its declared range and the consistency conditions; the
+    /// first invalid one is returned with its allowed range.
     pub fn validate(&self) -> Result<(), ParameterError> {
-        open_interval("phase_shift", self.phase_shift, -PI, PI)?;
-        positive("mean_pressure", self.mean_pressure)?;
-        positive("charge.fill_pressure", self.charge.fill_pressure)?;
-        positive("charge.fill_temperature", self.charge.fill_temperature)?;
-        positive("piston.diameter", self.piston.diameter)?;
-        positive("piston.stroke", self.piston.stroke)?;
-        positive("displacer.diameter", self.displacer.diameter)?;
-        positive("displacer.stroke", self.displacer.stroke)?;
-        positive("displacer.length", self.displacer.length)?;
-        positive("displacer.gap", self.displacer.gap)?;
-        non_negative("displacer.rod_diameter", self.displacer.rod_diameter)?;
+        for (name, value) in self.numeric_values() {
+            ranged(name, value)?;
+        }
         below(
             "displacer.rod_diameter",
             self.displacer.rod_diameter,
             self.displacer.diameter,
             "the displacer diameter",
         )?;
-        non_negative("dead_volume.compression", self.dead_volume.compression)?;
-        non_negative("dead_volume.expansion", self.dead_volume.expansion)?;
-        non_negative("dead_volume.cooler", self.dead_volume.cooler)?;
-        non_negative("dead_volume.freezer", self.dead_volume.freezer)?;
         require(
             self.dead_volume.compression + self.dead_volume.expansion > 0.0,
             "dead_volume.compression",
@@ -489,63 +515,74 @@ impl Parameters {
             || "> 0 when dead_volume.expansion is 0 (the pressure must stay finite)".into(),
         )?;
         self.check_kinematics()?;
-        let r = &self.regenerator;
-        positive("regenerator.outer_diameter", r.outer_diameter)?;
-        non_negative("regenerator.inner_diameter", r.inner_diameter)?;
         below(
             "regenerator.inner_diameter",
-            r.inner_diameter,
-            r.outer_diameter,
+            self.regenerator.inner_diameter,
+            self.regenerator.outer_diameter,
             "regenerator.outer_diameter",
         )?;
-        positive("regenerator.length", r.length)?;
-        open_interval("regenerator.porosity", r.porosity, 0.0, 1.0)?;
-        positive("regenerator.wire_diameter", r.wire_diameter)?;
-        non_negative("regenerator.specific_area", r.specific_area)?;
-        check_tubes(
-            ["cooler.count", "cooler.diameter", "cooler.length"],
-            &self.cooler,
-        )?;
-        check_tubes(
-            ["freezer.count", "freezer.diameter", "freezer.length"],
-            &self.freezer,
-        )?;
-        check_tubes(
-            ["passage.count", "passage.diameter", "passage.length"],
-            &self.passage,
-        )?;
-        let c = &self.conduction;
-        non_negative("conduction.conductivity", c.conductivity)?;
-        positive("conduction.outer_diameter", c.outer_diameter)?;
-        non_negative("conduction.inner_diameter", c.inner_diameter)?;
         below(
             "conduction.inner_diameter",
-            c.inner_diameter,
-            c.outer_diameter,
+            self.conduction.inner_diameter,
+            self.conduction.outer_diameter,
             "conduction.outer_diameter",
         )?;
-        positive("conduction.length", c.length)?;
-        non_negative("friction.multiplier", self.friction.multiplier)?;
-        let efficiency = self.friction.mechanical_efficiency;
-        require(
-            efficiency > 0.0 && efficiency <= 1.0,
-            "friction.mechanical_efficiency",
-            efficiency,
-            || "(0, 1]".into(),
-        )?;
-        positive("pump.gap_nusselt", self.pump.gap_nusselt)?;
-        non_negative("pump.mass_flow_factor", self.pump.mass_flow_factor)?;
-        positive(
-            "exergy.reference_temperature",
-            self.exergy.reference_temperature,
-        )?;
-        require(
-            (4..=1_000_000).contains(&self.substeps),
-            "substeps",
-            self.substeps as f64,
-            || "an integer in [4, 1000000]".into(),
-        )?;
         Ok(())
+    }
+
+    /// Every numeric parameter by its name, in the order of [`PARAMETER_RANGES`].
+    pub fn numeric_values(&self) -> [(&'static str, f64); 41] {
+        let (d, r, k) = (&self.displacer, &self.regenerator, &self.conduction);
+        let v = &self.dead_volume;
+        [
+            ("phase_shift", self.phase_shift),
+            ("mean_pressure", self.mean_pressure),
+            ("charge.fill_pressure", self.charge.fill_pressure),
+            ("charge.fill_temperature", self.charge.fill_temperature),
+            ("piston.diameter", self.piston.diameter),
+            ("piston.stroke", self.piston.stroke),
+            ("displacer.diameter", d.diameter),
+            ("displacer.stroke", d.stroke),
+            ("displacer.length", d.length),
+            ("displacer.gap", d.gap),
+            ("displacer.rod_diameter", d.rod_diameter),
+            ("crank.rod_length", self.crank.rod_length),
+            ("dead_volume.compression", v.compression),
+            ("dead_volume.expansion", v.expansion),
+            ("dead_volume.cooler", v.cooler),
+            ("dead_volume.freezer", v.freezer),
+            ("regenerator.outer_diameter", r.outer_diameter),
+            ("regenerator.inner_diameter", r.inner_diameter),
+            ("regenerator.length", r.length),
+            ("regenerator.porosity", r.porosity),
+            ("regenerator.wire_diameter", r.wire_diameter),
+            ("regenerator.specific_area", r.specific_area),
+            ("cooler.count", self.cooler.count as f64),
+            ("cooler.diameter", self.cooler.diameter),
+            ("cooler.length", self.cooler.length),
+            ("freezer.count", self.freezer.count as f64),
+            ("freezer.diameter", self.freezer.diameter),
+            ("freezer.length", self.freezer.length),
+            ("passage.count", self.passage.count as f64),
+            ("passage.diameter", self.passage.diameter),
+            ("passage.length", self.passage.length),
+            ("conduction.conductivity", k.conductivity),
+            ("conduction.outer_diameter", k.outer_diameter),
+            ("conduction.inner_diameter", k.inner_diameter),
+            ("conduction.length", k.length),
+            ("friction.multiplier", self.friction.multiplier),
+            (
+                "friction.mechanical_efficiency",
+                self.friction.mechanical_efficiency,
+            ),
+            ("pump.gap_nusselt", self.pump.gap_nusselt),
+            ("pump.mass_flow_factor", self.pump.mass_flow_factor),
+            (
+                "exergy.reference_temperature",
+                self.exergy.reference_temperature,
+            ),
+            ("substeps", self.substeps as f64),
+        ]
     }
 
     fn check_kinematics(&self) -> Result<(), ParameterError> {
@@ -555,7 +592,6 @@ impl Parameters {
         );
         if crank {
             let half = 0.5 * self.piston.stroke.max(self.displacer.stroke);
-            positive("crank.rod_length", self.crank.rod_length)?;
             require(
                 self.crank.rod_length > half,
                 "crank.rod_length",
@@ -577,19 +613,47 @@ impl Parameters {
     }
 }
 
+/// Declared range of `T_cold` and `T_hot` (K), inclusive: from a few kelvin (below any
+/// cryocooler's cold end) to well above ambient. The gas property fits and the loss correlations
+/// hold on narrower ranges; leaving those is a notice ([`super::envelope`]), not a refusal.
+pub const TEMPERATURE_RANGE: (f64, f64) = (1.0, 1000.0);
+/// Declared range of `speed` (rad/s), inclusive, either sign (negative: the machine turns
+/// backwards): ±1000 rad/s, about ±9549 rpm or ±159 Hz, above the drive frequency of any rotary or
+/// linear Stirling cryocooler (tens of hertz).
+pub const SPEED_RANGE: (f64, f64) = (-1000.0, 1000.0);
+/// Declared range of the `crank_angle` input (rad), inclusive: ±1e9 rad (about 1.6e8
+/// revolutions). At its ends the spacing of doubles is 1.2e-7 rad, a fiftieth of the finest
+/// substep (2π/1e6); the grid index stays below 1.6e14, exact in a double and far from `i64`'s
+/// limits. The integrated angle that would leave it wraps by whole revolutions.
+pub const CRANK_ANGLE_RANGE: (f64, f64) = (-1.0e9, 1.0e9);
+
+fn within(
+    name: &'static str,
+    value: f64,
+    (lo, hi): (f64, f64),
+    unit: &str,
+) -> Result<(), ParameterError> {
+    require(value >= lo && value <= hi, name, value, || {
+        format!("[{lo}, {hi}] {unit}")
+    })
+}
+
 impl OperatingPoint {
-    /// Checks the temperatures and the speed.
+    /// Checks the temperatures and the speed against their declared ranges
+    /// ([`TEMPERATURE_RANGE`], [`SPEED_RANGE`]). Any order of the temperatures and either sign of
+    /// the speed simulates; the regimes they enter are notices ([`super::envelope`]).
     pub fn validate(&self) -> Result<(), ParameterError> {
-        positive("T_cold", self.t_cold)?;
-        positive("T_hot", self.t_hot)?;
-        require(self.t_cold < self.t_hot, "T_cold", self.t_cold, || {
-            format!("< T_hot = {} K (a cooler pumps heat upwards)", self.t_hot)
-        })?;
-        require(
-            self.speed.is_finite() && self.speed >= 0.0,
-            "speed",
-            self.speed,
-            || "a finite value >= 0 rad/s".into(),
-        )
+        within("T_cold", self.t_cold, TEMPERATURE_RANGE, "K")?;
+        within("T_hot", self.t_hot, TEMPERATURE_RANGE, "K")?;
+        within("speed", self.speed, SPEED_RANGE, "rad/s")
+    }
+}
+
+impl Inputs {
+    /// Checks the operating point and the crank angle against their declared ranges
+    /// ([`CRANK_ANGLE_RANGE`]).
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        within("crank_angle", self.crank_angle, CRANK_ANGLE_RANGE, "rad")?;
+        self.operating_point().validate()
     }
 }

@@ -7,9 +7,9 @@
 
 use super::balance::{self, Balance, Energies};
 use super::cycle::{CycleConstants, Instant, Model};
-use super::envelope;
+use super::envelope::{self, Category, Notice};
 use super::outputs::{CycleAverages, EnergyTotals, Outputs};
-use super::params::{CrankAngleSource, Inputs, ParameterError, Parameters};
+use super::params::{CrankAngleSource, Inputs, ParameterError, Parameters, CRANK_ANGLE_RANGE};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeSet;
 use std::f64::consts::PI;
@@ -63,18 +63,37 @@ impl Grid {
         ((theta / self.substep - k).abs() < SNAP).then_some(k as i64)
     }
 
+    /// The nearest grid index beyond θ: above it (`up`) or below it.
+    fn beyond(&self, theta: f64, up: bool) -> i64 {
+        let x = theta / self.substep;
+        (if up { x.ceil() } else { x.floor() }) as i64
+    }
+
     fn angle(&self, k: i64) -> f64 {
         k as f64 * self.substep
     }
+
+    /// Whether every grid index up to |θ| is exact (|θ|/substep ≤ [`MAX_GRID_INDEX`]).
+    fn holds(&self, theta: f64) -> bool {
+        (theta / self.substep).abs() <= MAX_GRID_INDEX
+    }
 }
 
-/// Integrates from `theta0` to `theta1` (> theta0) at speed `omega` > 0, calling `node` with each
-/// segment's energies and whether the segment ends on a revolution boundary (a grid point whose
-/// index is a multiple of the substeps). Returns the final instant.
+/// The largest grid index a step may reach: 2⁵³, below which every integer is a double, far
+/// from `i64`'s limits. The declared ranges keep the start of a step below 1.6e14; only a step
+/// of more than about 1e15 substeps (years of computing) would reach it, and is refused.
+pub const MAX_GRID_INDEX: f64 = 9_007_199_254_740_992.0;
+
+/// Integrates from `theta0` to `theta1` along the direction of the speed `omega` (forwards,
+/// θ1 > θ0, for ω > 0; backwards, θ1 < θ0, for ω < 0), calling `node` with each segment's energies
+/// and whether the segment ends on a revolution boundary (a grid point whose index is a multiple
+/// of the substeps). Returns the final instant. The caller keeps |θ|/substep within
+/// [`MAX_GRID_INDEX`], so every index is exact and no arithmetic on it overflows.
 ///
 /// The hot path of the FMU: the grid points in between are evaluated as their integrands only
 /// ([`Model::rates`]), the final point as a whole [`Instant`] for the outputs; each segment is one
-/// [`Energies::trapezoid`], and the boundary test follows the grid index without a division.
+/// [`Energies::trapezoid`] (its duration Δθ/ω is positive in either direction), and the boundary
+/// test follows the grid index without a division.
 fn march(
     model: &Model,
     c: &CycleConstants,
@@ -86,26 +105,34 @@ fn march(
     let grid = Grid::new(c.substeps);
     let n = c.substeps as i64;
     let omega = c.operating_point.speed;
+    let forwards = theta1 >= theta0;
+    let dir: i64 = if forwards { 1 } else { -1 };
+    // The first grid point strictly after θ0 and the last strictly before θ1, along `dir`.
     let first = match grid.index_of(theta0) {
-        Some(k) => k + 1,
-        None => (theta0 / grid.substep).ceil() as i64,
+        Some(k) => k + dir,
+        None => grid.beyond(theta0, forwards),
     };
     let end = grid.index_of(theta1);
     let last = end
-        .map(|k| k - 1)
-        .unwrap_or((theta1 / grid.substep).floor() as i64);
+        .map(|k| k - dir)
+        .unwrap_or_else(|| grid.beyond(theta1, !forwards));
+    let count = (last - first) * dir + 1;
     let segment = Energies::trapezoid;
     let mut a = start.rates();
     let mut theta_a = theta0;
     // k.rem_euclid(n) of the grid index k, stepped along with k.
+    let mut k = first;
     let mut phase = first.rem_euclid(n);
-    for k in first..=last {
+    for _ in 0..count.max(0) {
         let theta_b = grid.angle(k);
         let b = model.rates(c, theta_b);
         node(&segment(&a, &b, (theta_b - theta_a) / omega), phase == 0);
-        phase += 1;
+        k += dir;
+        phase += dir;
         if phase == n {
             phase = 0;
+        } else if phase < 0 {
+            phase = n - 1;
         }
         a = b;
         theta_a = theta_b;
@@ -123,9 +150,11 @@ fn march(
 /// One revolution at constant inputs from θ = 0 on the grid: the library's cycle totals.
 pub fn steady_cycle(model: &Model, c: &CycleConstants) -> (Energies, CycleAverages, Balance) {
     let mut total = Energies::default();
-    if c.operating_point.speed > 0.0 {
+    let speed = c.operating_point.speed;
+    if speed != 0.0 {
+        // One revolution in the direction of rotation.
         let start = model.instant(c, 0.0);
-        march(model, c, &start, 0.0, 2.0 * PI, |e, _| {
+        march(model, c, &start, 0.0, (2.0 * PI).copysign(speed), |e, _| {
             accumulate(&mut total, e)
         });
     } else {
@@ -162,7 +191,7 @@ struct State {
     /// Shaft angle turned since the start [rad].
     turned: f64,
     warned: BTreeSet<String>,
-    pending_warnings: Vec<String>,
+    pending_notices: Vec<Notice>,
 }
 
 impl State {
@@ -170,6 +199,17 @@ impl State {
     /// check comes every step a driven crank angle or an operating point outside a range does).
     fn first_warning(&mut self, key: &str) -> bool {
         !self.warned.contains(key) && self.warned.insert(key.to_string())
+    }
+
+    /// Queues a notice the first time its key is raised.
+    fn notice(&mut self, category: Category, key: &str, message: impl FnOnce() -> String) {
+        if self.first_warning(key) {
+            self.pending_notices.push(Notice {
+                category,
+                key: key.to_string(),
+                message: message(),
+            });
+        }
     }
 
     /// At a revolution boundary: the averages of the revolution just closed (when it began at a
@@ -249,7 +289,7 @@ impl Simulation {
             }
         };
         finite("time", start_time)?;
-        finite("crank_angle", inputs.crank_angle)?;
+        inputs.validate()?;
         let model = Model::new(parameters)?;
         let constants = model.cycle_constants(inputs.operating_point())?;
         let (_, averages, _) = steady_cycle(&model, &constants);
@@ -268,7 +308,7 @@ impl Simulation {
             totals: EnergyTotals::default(),
             turned: 0.0,
             warned: BTreeSet::new(),
-            pending_warnings: Vec::new(),
+            pending_notices: Vec::new(),
         };
         let mut s = Simulation::assemble(state, model, constants);
         s.check_envelope();
@@ -297,24 +337,15 @@ impl Simulation {
 
     /// Sets the inputs for the next step; refused (and nothing changed) when invalid.
     pub fn set_inputs(&mut self, inputs: Inputs) -> Result<(), ModelError> {
-        if !inputs.crank_angle.is_finite() {
-            return Err(ModelError::Parameter(ParameterError {
-                name: "crank_angle",
-                value: inputs.crank_angle,
-                allowed: "a finite value".into(),
-            }));
-        }
+        inputs.validate()?;
         if inputs == self.state.inputs {
             return Ok(());
         }
         let integrated = self.state.parameters.crank_angle_source == CrankAngleSource::Integrated;
-        if integrated
-            && inputs.crank_angle.to_bits() != self.state.inputs.crank_angle.to_bits()
-            && self.state.first_warning("crank_angle_ignored")
-        {
-            self.state.pending_warnings.push(
-                "the crank_angle input is ignored with crank_angle_source = integrated (the shaft turns with speed from the start angle); set crank_angle_source = input to drive it".into(),
-            );
+        if integrated && inputs.crank_angle.to_bits() != self.state.inputs.crank_angle.to_bits() {
+            self.state.notice(Category::Input, "crank_angle_ignored", || {
+                "the crank_angle input is ignored with crank_angle_source = integrated (the shaft turns with speed from the start angle); set crank_angle_source = input to drive it".into()
+            });
         }
         let op = inputs.operating_point();
         if op != self.state.inputs.operating_point() {
@@ -348,30 +379,48 @@ impl Simulation {
         }
         self.state.revolution = Energies::default();
         self.state.revolution_complete_from_start = false;
-        if self.state.first_warning("crank_angle_jump") {
-            self.state.pending_warnings.push(format!(
-                "the crank_angle input ({driven} rad) does not continue the shaft path ({reached} rad, modulo 2 pi): the revolution under way restarts; drive crank_angle as theta(t) or set crank_angle_source = integrated"
-            ));
-        }
+        self.state.notice(Category::Input, "crank_angle_jump", || format!(
+            "the crank_angle input ({driven} rad) does not continue the shaft path ({reached} rad, modulo 2 pi): the revolution under way restarts; drive crank_angle as theta(t) or set crank_angle_source = integrated"
+        ));
         driven
     }
 
-    /// Advances by `h` [s] (> 0) with the inputs in force.
+    /// Grid segments a step of `h` \[s\] marches at the inputs in force: |ω| h over the substep
+    /// (plus the partial segments at its ends), the work a [`Simulation::step`] does (about 55 ns
+    /// each); infinite or NaN for an invalid `h`. A caller that bounds its work per call splits
+    /// a step by it.
+    pub fn substeps_in(&self, h: f64) -> f64 {
+        let substep = Grid::new(self.constants.substeps).substep;
+        (self.state.inputs.speed.abs() * h / substep).ceil() + 1.0
+    }
+
+    /// Advances by `h` \[s\] (> 0) with the inputs in force: forwards for a positive speed,
+    /// backwards (the crank angle decreasing) for a negative one, at rest for 0. Refused, with
+    /// nothing changed, for an invalid `h` or a step whose grid index would pass
+    /// [`MAX_GRID_INDEX`].
     pub fn step(&mut self, h: f64) -> Result<(), ModelError> {
         if !(h.is_finite() && h > 0.0) {
             return Err(ModelError::Step(format!(
                 "step size {h} s is invalid: allowed a finite value > 0"
             )));
         }
-        let theta0 = self.continue_angle(self.step_start_angle());
         let omega = self.state.inputs.speed;
+        let grid = Grid::new(self.constants.substeps);
+        let farthest = self.state.theta.abs().max(self.step_start_angle().abs()) + 2.0 * PI;
+        if !grid.holds(farthest + (omega * h).abs()) {
+            return Err(ModelError::Step(format!(
+                "a step of {h} s at {omega} rad/s turns the shaft by {:e} rad, more than the crank-angle grid can index ({MAX_GRID_INDEX:e} substeps): take shorter steps",
+                omega * h
+            )));
+        }
+        let theta0 = self.continue_angle(self.step_start_angle());
         // The instant at the step start is usually the one the last step ended on.
         let start = if theta0.to_bits() == self.instant_theta.to_bits() {
             self.instant
         } else {
             self.model.instant(&self.constants, theta0)
         };
-        if omega > 0.0 {
+        if omega != 0.0 {
             self.turn(&start, theta0, theta0 + omega * h);
         } else {
             self.rest(&start, theta0, h);
@@ -381,7 +430,9 @@ impl Simulation {
         Ok(())
     }
 
-    /// The shaft turns from θ0 to θ1.
+    /// The shaft turns from θ0 to θ1 (either direction). An angle reached outside
+    /// [`CRANK_ANGLE_RANGE`] wraps by whole revolutions (the mechanism is 2π-periodic), so the
+    /// angle keeps its precision and the grid index stays small however long the run.
     fn turn(&mut self, start: &Instant, theta0: f64, theta1: f64) {
         let state = &mut self.state;
         let (model, c) = (&self.model, &self.constants);
@@ -394,11 +445,14 @@ impl Simulation {
             }
         });
         let grid = Grid::new(c.substeps);
-        let theta_end = grid
+        let mut theta_end = grid
             .index_of(theta1)
             .map(|k| grid.angle(k))
             .unwrap_or(theta1);
         self.state.turned += theta_end - theta0;
+        if theta_end.abs() > CRANK_ANGLE_RANGE.1 {
+            theta_end = theta_end.rem_euclid(2.0 * PI);
+        }
         self.state.theta = theta_end;
         self.instant = end;
         self.instant_theta = theta_end;
@@ -434,17 +488,21 @@ impl Simulation {
         &self.outputs
     }
 
-    /// Warnings raised since the last call (an operating point outside a correlation's range);
-    /// each reason is raised once per simulation.
+    /// Notices raised since the last call, oldest first: a correlation's or the gas fits' range
+    /// left, a regime entered (T_cold ≥ T_hot, reversed rotation), an input ignored. Each key is
+    /// raised once per simulation; none of them is an error.
+    pub fn take_notices(&mut self) -> Vec<Notice> {
+        std::mem::take(&mut self.state.pending_notices)
+    }
+
+    /// The messages of [`Simulation::take_notices`].
     pub fn take_warnings(&mut self) -> Vec<String> {
-        std::mem::take(&mut self.state.pending_warnings)
+        self.take_notices().into_iter().map(|n| n.message).collect()
     }
 
     fn check_envelope(&mut self) {
         for w in envelope::check(&self.model, &self.constants) {
-            if self.state.first_warning(w.key) {
-                self.state.pending_warnings.push(w.message);
-            }
+            self.state.notice(w.category, w.key, || w.message);
         }
     }
 
