@@ -394,12 +394,15 @@ impl Model {
         c.mean_regenerator_flow = sum_flow / n as f64;
         self.set_constant_losses(&mut c);
         if p.friction.mode == FrictionMode::Efficiency && p.losses.mechanical_friction {
-            // Eq. (25'): (1/η_m − 1) × the cycle average of every other input term.
+            // Eq. (25'): (1/η_m − 1) × the cycle average of every other input term. Turning
+            // backwards, the indicated power changes sign while the mechanism transmits as much:
+            // it counts with the sign of the speed, so friction is the same either way.
+            let direction = if op.speed < 0.0 { -1.0 } else { 1.0 };
             let other = self
                 .grid(n)
                 .map(|v| {
                     let i = self.instant_at(&c, &v);
-                    i.indicated_power + i.loss.work()
+                    direction * i.indicated_power + i.loss.work()
                 })
                 .sum::<f64>()
                 / n as f64;

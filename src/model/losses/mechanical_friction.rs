@@ -19,7 +19,8 @@ pub fn correlation_power(
     pressure_loss(multiplier, 2.0 * piston_stroke * frequency) * swept_volume * frequency
 }
 
-/// Efficiency form (1/η_m − 1) × `other_input_power` [W].
+/// Efficiency form (1/η_m − 1) × |`other_input_power`| [W]: the mechanism dissipates a share of
+/// the power it transmits, whichever way (a machine turned backwards can give work out).
 pub fn efficiency_power(mechanical_efficiency: f64, other_input_power: f64) -> f64 {
-    (1.0 / mechanical_efficiency - 1.0) * other_input_power
+    (1.0 / mechanical_efficiency - 1.0) * other_input_power.abs()
 }
