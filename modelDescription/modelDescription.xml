@@ -193,7 +193,7 @@
       <Real unit="rad" displayUnit="deg" min="-1e9" max="1e9" start="0.0"/>
     </ScalarVariable>
     <!-- index 3 -->
-    <ScalarVariable name="speed" valueReference="2" description="Shaft speed omega (0: at rest)" causality="input" variability="continuous">
+    <ScalarVariable name="speed" valueReference="2" description="Shaft speed omega (0: at rest; negative: the machine turns backwards)" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm" min="-1000" max="1000" start="188.49555921538757"/>
     </ScalarVariable>
     <!-- index 4 -->
@@ -577,15 +577,15 @@
       <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="cycle.COP" valueReference="68" description="Coefficient of performance Q_net / P_in" causality="output" variability="continuous">
+    <ScalarVariable name="cycle.COP" valueReference="68" description="Coefficient of performance Q_net / P_in (0 unless P_in &gt; 0)" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="cycle.carnot_fraction" valueReference="69" description="COP / Carnot COP T_c/(T_h - T_c)" causality="output" variability="continuous">
+    <ScalarVariable name="cycle.carnot_fraction" valueReference="69" description="COP (T_h - T_c)/T_c: COP / Carnot COP where defined, 0 at T_c = T_h, negative for T_c &gt; T_h" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="cycle.exergy_efficiency" valueReference="70" description="Cooling exergy / input exergy" causality="output" variability="continuous">
+    <ScalarVariable name="cycle.exergy_efficiency" valueReference="70" description="Cooling exergy / input exergy (0 unless P_in &gt; 0)" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
     <!-- index 102 -->
@@ -685,7 +685,7 @@
       <Real unit="J"/>
     </ScalarVariable>
     <!-- index 126 -->
-    <ScalarVariable name="revolutions" valueReference="95" description="Shaft revolutions since the start" causality="output" variability="continuous">
+    <ScalarVariable name="revolutions" valueReference="95" description="Shaft revolutions since the start (negative turning backwards)" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
     <!-- index 127 -->

@@ -146,10 +146,10 @@ def test_non_finite_values_are_refused_naming_the_variable():
 def test_values_outside_min_max_or_the_enumeration_are_discarded():
     s = Slave()
     assert s.set(piston__diameter=-0.01) == DISCARD
-    assert "below its minimum 0" in s.log[-1][2]
+    assert "below its minimum 0.0001" in s.log[-1][2]
     assert s.log[-1][:2] == (DISCARD, "logStatusDiscard")
     assert s.set(regenerator__porosity=1.5) == DISCARD
-    assert "above its maximum 1" in s.log[-1][2]
+    assert "above its maximum 0.99" in s.log[-1][2]
     assert s.set(substeps=2) == DISCARD
     assert s.set(gas=9) == DISCARD
     assert "not an item of Species" in s.log[-1][2]
@@ -207,11 +207,12 @@ def test_batched_gets_of_every_variable_in_any_order_with_duplicates():
 @pytest.mark.parametrize(
     "values, name",
     [
-        ({"piston.diameter": 0.0}, "piston.diameter"),
-        ({"displacer.gap": 0.0}, "displacer.gap"),
-        ({"regenerator.porosity": 1.0}, "regenerator.porosity"),
-        ({"mean_pressure": 0.0}, "mean_pressure"),
-        ({"T_cold": 300.0}, "T_cold"),
+        # Each value is inside its declared range (a value outside is refused at the set call);
+        # together with the others it breaks a consistency condition that no range can declare.
+        ({"regenerator.inner_diameter": 0.005}, "regenerator.inner_diameter"),
+        ({"conduction.inner_diameter": 0.007}, "conduction.inner_diameter"),
+        ({"displacer.rod_diameter": 0.007}, "displacer.rod_diameter"),
+        ({"dead_volume.compression": 0.0, "dead_volume.expansion": 0.0}, "dead_volume.compression"),
     ],
 )
 def test_invalid_parameters_are_refused_at_exit_initialization_and_can_be_fixed(values, name):
@@ -296,16 +297,17 @@ def test_variable_steps_and_a_shortened_last_step():
     s.free()
 
 
-def test_an_invalid_input_refuses_the_step_and_changes_nothing():
+def test_t_cold_above_t_hot_steps():
+    # Every input inside its declared range simulates: T_cold above T_hot is a regime, not an
+    # error. (Its notice is logged; until notices return fmi2OK, the FMI layer's work, the step
+    # may return fmi2Warning.)
     s = started()
     assert s.step(0.0, H) == OK
     before = s.reals()
-    assert s.set(T_cold=300.0) == OK, "T_cold and T_hot may be set one at a time"
-    assert s.step(H, H) == ERROR
-    assert "T_cold" in s.log[-1][2] and "step was not taken" in s.log[-1][2]
-    assert s.get("time") == pytest.approx(H)
-    assert s.set(T_hot=350.0) == OK
-    assert s.step(H, H) == OK
+    assert s.set(T_cold=300.0) == OK
+    assert s.step(H, H) in (OK, WARNING)
+    assert s.get("time") == pytest.approx(2 * H)
+    assert all(math.isfinite(x) for x in s.reals())
     assert s.reals() != before
     s.free()
 
@@ -554,7 +556,7 @@ def test_reset_restores_every_start_value_and_flag():
     assert status_of(s.fmu.reset) == OK
     assert status_of(s.fmu.setupExperiment, None, 0.0, None) == OK
     assert status_of(s.fmu.enterInitializationMode) == OK
-    assert s.set(displacer__gap=0.0) == OK
+    assert s.set(regenerator__inner_diameter=0.005) == OK  # in range, inconsistent
     assert status_of(s.fmu.exitInitializationMode) == ERROR
     assert status_of(s.fmu.reset) == OK
     assert s.start() == OK
@@ -620,16 +622,17 @@ def test_cycle_outputs_are_finite_and_consistent_after_steps():
     s.free()
 
 
-def test_parameters_that_pass_validation_but_overflow_are_refused():
-    """A wire diameter of 1e-300 m is positive (valid), but the regenerator correlations overflow:
-    the FMU refuses to hand out infinite outputs with an OK status."""
+def test_values_that_would_overflow_are_outside_the_declared_range():
+    """A wire diameter of 1e-300 m would overflow the regenerator correlations: it is below the
+    declared minimum and refused at the set call; the declared minimum itself simulates finitely
+    (its validity notices may come as Warning until the FMI layer returns OK for notices)."""
     s = Slave()
     assert status_of(s.fmu.setupExperiment, None, 0.0, None) == OK
     assert status_of(s.fmu.enterInitializationMode) == OK
-    assert s.set(regenerator__wire_diameter=1e-300) == OK
-    assert status_of(s.fmu.getReal, [s.vr("pressure_compression")]) == ERROR
-    assert status_of(s.fmu.exitInitializationMode) == ERROR
-    assert "outside its domain" in s.log[-1][2] and "= inf" in s.log[-1][2], s.log[-1]
-    assert s.set(regenerator__wire_diameter=3.6e-5) == OK
-    assert status_of(s.fmu.exitInitializationMode) == OK
+    assert s.set(regenerator__wire_diameter=1e-300) == DISCARD
+    assert "below its minimum" in s.log[-1][2], s.log[-1]
+    assert s.set(regenerator__wire_diameter=float(VARS["regenerator.wire_diameter"].min)) == OK
+    assert status_of(s.fmu.exitInitializationMode) in (OK, WARNING)
+    assert s.step(0.0, H) in (OK, WARNING)
+    assert all(math.isfinite(x) for x in s.reals())
     s.free()

@@ -1,0 +1,88 @@
+"""Issue #11 through fmpy: inputs that sweep the declared ranges simulate with every output finite.
+
+The sweeps: T_cold from its minimum past T_hot to its maximum and back, T_hot likewise, the
+speed from +3000 rpm through 0 to -1000 rpm and back, with the declared extremes of speed, and
+the crank angle across its range (driven, crank_angle_source = input).
+
+Statuses: no step may fail (Discard, Error or Fatal). The regime and validity notices these
+inputs raise are logged; the FMU is to return fmi2OK for them by default. Until the FMI layer
+does (its part of issue #11), a step that logged a notice may return fmi2Warning: the assertion
+accepts Warning only on a step that logged a message of that status.
+"""
+
+import math
+
+import numpy as np
+
+from support import ENUMS, OK, VARS, WARNING, Slave
+
+RPM = math.pi / 30.0
+H = 0.005
+N = 120  # steps per sweep
+
+
+def ranged(name):
+    v = VARS[name]
+    return float(v.min), float(v.max)
+
+
+def triangle(lo, hi, n):
+    """lo -> hi -> lo in n points."""
+    up = np.linspace(lo, hi, n // 2)
+    return np.concatenate([up, up[::-1]])
+
+
+def sweeps():
+    t_lo, t_hi = ranged("T_cold")
+    s_lo, s_hi = ranged("speed")
+    base = {"T_cold": 77.0, "T_hot": 290.0, "speed": 3000 * RPM}
+    rows = []
+    for t in triangle(t_lo, t_hi, N):
+        rows.append({**base, "T_cold": t})
+    for t in triangle(t_lo, t_hi, N):
+        rows.append({**base, "T_hot": t})
+    speed = np.concatenate(
+        [np.linspace(3000 * RPM, -1000 * RPM, N // 2), np.linspace(-1000 * RPM, 3000 * RPM, N // 2)]
+    )
+    for w in speed:
+        rows.append({**base, "speed": w})
+    # The declared corners, each held for a few steps.
+    for corner in [(t_lo, t_lo, s_hi), (t_hi, t_lo, s_lo), (t_lo, t_hi, s_lo), (t_hi, t_hi, s_hi), (t_hi, t_hi, 0.0)]:
+        rows += [dict(zip(("T_cold", "T_hot", "speed"), corner))] * 4
+    return rows
+
+
+def run(rows, source, angles=None):
+    s = Slave()
+    assert s.start(values={"crank_angle_source": source}) in (OK, WARNING), s.log[-3:]
+    t = 0.0
+    outputs = [n for n, v in VARS.items() if v.causality == "output"]
+    for k, row in enumerate(rows):
+        values = dict(row)
+        if angles is not None:
+            values["crank_angle"] = float(angles[k])
+        assert s.set_values(values) == OK, (values, s.log[-3:])
+        logged = len(s.log)
+        status = s.step(t, H)
+        new = [st for st, _, _ in s.log[logged:]]
+        assert status == OK or (status == WARNING and WARNING in new), (k, values, status, s.log[logged:])
+        t += H
+        got = dict(zip(outputs, s.get(*outputs)))
+        bad = {n: x for n, x in got.items() if not math.isfinite(x)}
+        assert not bad, (k, values, bad)
+    assert s.get("time") == np.float64(t) or abs(s.get("time") - t) < 1e-9
+    s.free()
+
+
+def test_temperatures_and_speed_sweep_their_declared_ranges():
+    rows = sweeps()
+    a_lo, a_hi = ranged("crank_angle")
+    # Integrated angle: the crank_angle input is swept too, and ignored (a notice).
+    run(rows, source=ENUMS["CrankAngleSource"]["integrated"], angles=np.linspace(a_lo, a_hi, len(rows)))
+
+
+def test_driven_crank_angle_sweeps_its_declared_range():
+    a_lo, a_hi = ranged("crank_angle")
+    rows = sweeps()
+    angles = np.concatenate([np.linspace(a_lo, a_hi, len(rows) // 2), np.linspace(a_hi, a_lo, len(rows) - len(rows) // 2)])
+    run(rows, source=ENUMS["CrankAngleSource"]["input"], angles=angles)
