@@ -337,6 +337,43 @@ fn negative_speed_marches_backwards() {
     }
 }
 
+/// Reversing mid-revolution: the span turned forwards and back is no revolution, so the averages
+/// stay those of the steady cycle until a whole backward revolution completes, and then equal
+/// the library's backward cycle to 1e-9 relative (steps of 60 of the 360 substeps, on the grid).
+#[test]
+fn reversing_mid_revolution_averages_only_whole_revolutions() {
+    let (mut p, i) = preset("omega");
+    p.crank_angle_source = CrankAngleSource::Integrated;
+    let (forward, _) = cycle(&p, &i);
+    let back = inputs(i.T_cold, i.T_hot, -i.speed, 0.0);
+    let (backward, _) = cycle(&p, &back);
+    let mut sim = Simulation::new(p, i, 0.0).unwrap();
+    let h = 2.0 * PI / i.speed / 6.0;
+    for _ in 0..3 {
+        sim.step(h).unwrap();
+    }
+    sim.set_inputs(back).unwrap();
+    for _ in 0..3 {
+        sim.step(h).unwrap();
+    }
+    assert!(
+        sim.crank_angle().abs() < 1e-12,
+        "back at 0: {}",
+        sim.crank_angle()
+    );
+    assert_eq!(sim.outputs().cycle, forward);
+    for _ in 0..6 {
+        sim.step(h).unwrap();
+    }
+    let got = &sim.outputs().cycle;
+    for ((name, a), (_, b)) in terms(got).into_iter().zip(terms(&backward)) {
+        assert!(
+            (a - b).abs() <= 1e-9 * b.abs().max(1e-6),
+            "{name}: {a} vs {b}"
+        );
+    }
+}
+
 /// Continuity through speed 0: at ω = ±1e-7 rad/s every cycle average is within 1e-6 W of its
 /// value at rest, except the mean pressure (at rest it is the pressure at the standing angle)
 /// and the shuttle heat, which the model sets to 0 at rest (a displacer that

@@ -169,7 +169,7 @@ fn regimes(c: &CycleConstants) -> Vec<Warning> {
             category: Category::Regime,
             key: "T_cold_not_below_T_hot",
             message: format!(
-                "T_cold = {} K is not below T_hot = {} K: the same equations run (the cold end's leaks reverse, the Carnot fraction is <= 0 by its convention)",
+                "T_cold = {} K is not below T_hot = {} K: the same equations run (the leaks between the ends vanish at equal temperatures and reverse beyond; the Carnot fraction is then <= 0 by its convention)",
                 op.t_cold, op.t_hot
             ),
         });

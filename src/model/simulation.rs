@@ -350,6 +350,12 @@ impl Simulation {
         let op = inputs.operating_point();
         if op != self.state.inputs.operating_point() {
             self.constants = self.model.cycle_constants(op)?;
+            if op.speed * self.state.inputs.speed < 0.0 {
+                // Reversed: the revolution under way is no revolution; the next starts at the
+                // next boundary (at rest, `rest` does the same).
+                self.state.revolution = Energies::default();
+                self.state.revolution_complete_from_start = false;
+            }
             self.state.inputs = inputs;
             self.check_envelope();
         }
