@@ -375,8 +375,9 @@ fn reversing_mid_revolution_averages_only_whole_revolutions() {
 }
 
 /// Continuity through speed 0: at ω = ±1e-7 rad/s every cycle average is within 1e-6 W of its
-/// value at rest, except the mean pressure (at rest it is the pressure at the standing angle)
-/// and the shuttle heat, which the model sets to 0 at rest (a displacer that
+/// value at rest, except the mean pressure (at rest it is the pressure at the standing angle),
+/// the loss torque (friction opposes the motion: ±T_f as ω → 0±, 0 at rest; equal and opposite
+/// to 1e-12 relative, round-off of the same powers over ±ω) and the shuttle heat, which the model sets to 0 at rest (a displacer that
 /// does not move shuttles nothing, and the formula has no speed in it): there the step is the
 /// whole shuttle term, and net cooling steps by exactly it. 1e-6 W: the speed-dependent terms
 /// scale with ω or ω^0.5 at most, ~1e-7 W here for OMEGA.
@@ -386,6 +387,18 @@ fn speed_zero_is_continuous_but_for_the_shuttle() {
     let at = |speed: f64| cycle(&p, &inputs(i.T_cold, i.T_hot, speed, 0.0)).0;
     let rest = at(0.0);
     assert_eq!(rest.loss.shuttle, 0.0);
+    let model = Model::new(p).unwrap();
+    let torque = |speed: f64| {
+        let c = model
+            .cycle_constants(inputs(i.T_cold, i.T_hot, speed, 0.0).operating_point())
+            .unwrap();
+        model.instant(&c, 0.3).loss.work() / speed
+    };
+    let (plus, minus) = (torque(1e-7), torque(-1e-7));
+    assert!(
+        plus > 1e-3 && (plus + minus).abs() <= 1e-12 * plus,
+        "{plus} {minus}"
+    );
     for speed in [1e-7, -1e-7] {
         let slow = at(speed);
         let step = slow.loss.shuttle;
@@ -484,5 +497,4 @@ fn regimes_are_notices() {
         .take_notices()
         .iter()
         .all(|n| n.category != Category::Regime));
-    let _ = Model::new(p).unwrap();
 }
