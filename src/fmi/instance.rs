@@ -137,7 +137,7 @@ pub struct Instantiation<'a> {
 /// An instance of the FMU.
 pub struct Instance {
     name: String,
-    resource_location: Option<String>,
+    resource_location: Option<std::path::PathBuf>,
     logger: Logger,
     model: ModelState,
     /// Built on demand in Initialization Mode to answer output getters; dropped on any set.
@@ -198,7 +198,10 @@ impl Instance {
         }
         Some(Instance {
             name: name.to_string(),
-            resource_location: args.resource_location.map(str::to_string),
+            resource_location: super::resource_uri::for_instance(
+                args.resource_location,
+                &mut logger,
+            ),
             logger,
             model: ModelState::start(),
             provisional: None,
@@ -210,8 +213,8 @@ impl Instance {
         &self.name
     }
 
-    /// The resource location given at instantiation.
-    pub fn resource_location(&self) -> Option<&str> {
+    /// The resources directory given at instantiation (None if absent or unusable).
+    pub fn resource_location(&self) -> Option<&std::path::Path> {
         self.resource_location.as_deref()
     }
 

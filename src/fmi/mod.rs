@@ -8,9 +8,11 @@
 //! - [`instance`]: the instance and its state machine (safe Rust).
 //! - [`logger`]: log categories and the importer's logger callback.
 //! - [`state`]: the FMU state and its serialized form.
+//! - [`resource_uri`]: the `fmuResourceLocation` URI as a directory path.
 
 pub mod abi;
 pub mod instance;
 pub mod logger;
+pub mod resource_uri;
 pub mod state;
 pub mod types;
