@@ -87,7 +87,8 @@ def test_the_package_is_dated_by_the_commit_and_sorted():
     assert stamp and re.fullmatch(r"\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ", stamp), stamp
     epoch = int(os.environ.get("SOURCE_DATE_EPOCH") or run(
         ["git", "log", "-1", "--format=%ct"], cwd=ROOT).stdout.strip())
-    assert stamp == time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime(epoch)), "the commit's date"
+    assert stamp == time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime(epoch)), \
+        f"not the date of HEAD: {FMU} was built at another commit (run scripts/build-fmu)"
     when = time.gmtime(epoch)[:6]
     dos = when[:5] + (when[5] // 2 * 2,)  # a zip time has 2 s resolution
     assert {i.date_time for i in infos} == {dos}
