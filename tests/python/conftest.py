@@ -1,9 +1,7 @@
-import sys
-from pathlib import Path
+"""pytest puts this folder (no __init__.py) on the import path itself, so the tests import
+support.py directly; the project's package (stirling) is installed in the venv (scripts/setup)."""
 
-sys.path.insert(0, str(Path(__file__).parent))
-
-import support  # noqa: E402
+import support
 
 
 def pytest_sessionfinish(session, exitstatus):

@@ -1,15 +1,11 @@
 """Embedding in instrument thermal models (issue #6), through the FMU."""
 
 import math
-import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 from support import ENUMS, FMU, OK, WARNING, Slave, preset
-
-sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts" / "lib"))
 
 
 def started(values=None, **overrides):
@@ -85,7 +81,7 @@ def test_torque_mean_times_speed_is_the_input_power():
 
 
 def test_cooldown_energy_holds_across_the_coupling():
-    from cooldown import cooldown, time_to
+    from stirling.cooldown import cooldown, time_to
 
     result = cooldown(stop_time=1500.0, step=0.5, fmu_path=FMU)
     balance = result["load_energy"] - result["net_cooling_energy"]

@@ -428,7 +428,6 @@ def test_get_fmu_state_overwrites_a_given_state_in_place():
 
 CHILD = r"""
 import json, sys
-sys.path.insert(0, sys.argv[1])
 from support import Slave
 s = Slave(name="child")
 assert s.start() == 0
@@ -443,8 +442,8 @@ json.dump([[x.hex() for x in r] for r in rows], open(sys.argv[3], "w"))
 def test_a_serialized_state_restores_in_another_process(tmp_path):
     blob_path, rows_path = tmp_path / "state.bin", tmp_path / "rows.json"
     subprocess.run(
-        [sys.executable, "-c", CHILD, str(Path(__file__).parent), str(blob_path), str(rows_path)],
-        check=True,
+        [sys.executable, "-c", CHILD, "-", str(blob_path), str(rows_path)],
+        check=True, cwd=Path(__file__).parent,  # python -c imports from the working directory
     )
     expected = [[float.fromhex(x) for x in r] for r in json.loads(rows_path.read_text())]
     s = Slave(name="parent")

@@ -1,7 +1,7 @@
-"""Parameter studies through the FMU (scripts/lib/stirling/study.py, reproduction.py and the
-scripts/sweep and scripts/reproduce front ends): a Dask sweep equals the serial one bit for bit,
-a reused FMU instance equals a fresh one, and the optima land where the model puts them
-(model-spec §13.3)."""
+"""Parameter studies through the FMU (stirling.study, stirling.reproduction and the scripts/sweep
+and scripts/reproduce front ends): a Dask sweep equals the serial one bit for bit, a reused FMU
+instance equals a fresh one, and the optima land where the model puts them (model reference
+§13.3)."""
 
 import json
 import math
@@ -14,9 +14,7 @@ import pytest
 
 from support import FMU, ROOT
 
-sys.path.insert(0, str(ROOT / "scripts" / "lib"))
-
-from stirling import fmu, reproduction, study  # noqa: E402
+from stirling import fmu, reproduction, study
 
 OUTPUTS = fmu.cycle_names()
 
@@ -28,9 +26,9 @@ def small_sweep():
 
 def test_a_sweep_on_a_two_worker_local_cluster_equals_the_serial_sweep():
     values = small_sweep()
-    with study.Runner(serial=True, fmu_path=FMU) as runner:
+    with study.Runner(engine="serial", fmu_path=FMU) as runner:
         serial = runner.evaluate(values, OUTPUTS, progress=False)
-    with study.Runner(workers=2, fmu_path=FMU) as runner:
+    with study.Runner(workers=2, engine="local", fmu_path=FMU) as runner:
         assert len(runner.client.scheduler_info()["workers"]) == 2
         parallel = runner.evaluate(values, OUTPUTS, progress=False)
         extracted = runner.client.run(lambda: len(study._extracted))
@@ -84,16 +82,16 @@ def test_the_parabola_refines_an_optimum_between_samples():
 
 
 def test_the_optima_land_where_the_model_puts_them():
-    """Spec §13.3: clearance 140-175 µm, cooling-optimal phase 80-92°, least input power at a
+    """Model reference §13.3: clearance 140-175 µm, cooling-optimal phase 80-92°, least input power at a
     piston diameter/stroke of 0.5-2 (a quick, coarser version of scripts/reproduce)."""
-    with study.Runner(serial=True, fmu_path=FMU) as runner:
+    with study.Runner(engine="serial", fmu_path=FMU) as runner:
         data = reproduction.run(runner, quick=True, progress=False)
     o = reproduction.summary_optima(reproduction.optima(data["sweeps"]))
     assert 140 <= o["optimum_clearance_um"] <= 175, o
     assert 80 <= o["optimum_phase_cooling_deg"] <= 92, o
     assert 80 <= o["optimum_phase_cop_deg"] <= 92, o
     assert 0.5 <= o["optimum_diameter_stroke_ratio"] <= 2, o
-    # the one the paper's 80° is not reproduced for (spec §13.3: near 91°)
+    # the one the paper's 80° is not reproduced for (model reference §13.3: near 91°)
     assert 88 <= o["max_input_phase_deg"] <= 94, o
     # the paper's OMEGA budget (the calibration targets) and Table 3 totals
     assert data["omega"]["cycle.net_cooling_power"] == pytest.approx(0.0805, rel=0.02)
@@ -103,12 +101,12 @@ def test_the_optima_land_where_the_model_puts_them():
 
 
 def run_script(name, *args):
-    return subprocess.run([sys.executable, str(ROOT / "scripts" / "lib" / name), *args, "--fmu", str(FMU)],
+    return subprocess.run([sys.executable, "-m", f"stirling.{name}", *args, "--fmu", str(FMU)],
                           capture_output=True, text=True, cwd=ROOT)
 
 
 def test_scripts_sweep_writes_a_csv_and_the_plots(tmp_path):
-    r = run_script("sweep.py", "--x", "T_cold=60:90:4", "--y", "speed[rpm]=1200,2400", "--set", "T_hot=300",
+    r = run_script("sweep", "--x", "T_cold=60:90:4", "--y", "speed[rpm]=1200,2400", "--set", "T_hot=300",
                    "--output", "cycle.net_cooling_power[W]", "cycle.COP", "--serial", "--out", str(tmp_path))
     assert r.returncode == 0, r.stderr
     lines = (tmp_path / "omega-T_cold-speed.csv").read_text().splitlines()
@@ -124,7 +122,7 @@ def test_scripts_sweep_writes_a_csv_and_the_plots(tmp_path):
 
 
 def test_scripts_reproduce_writes_the_report(tmp_path):
-    r = run_script("reproduce.py", "--serial", "--out", str(tmp_path))
+    r = run_script("reproduce", "--serial", "--out", str(tmp_path))
     assert r.returncode == 0, r.stderr
     for n in ["04", "05", "06", "07", "08", "09", "10", "11", "12", "13", "14"]:
         assert (tmp_path / f"fig{n}.png").stat().st_size > 10_000, n

@@ -11,7 +11,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.ticker import FuncFormatter  # noqa: E402
 
-from . import fmu  # noqa: E402
+from . import description, fmu, units  # noqa: E402
 
 INPUT = "tab:blue"
 COOLING = "tab:red"
@@ -24,12 +24,11 @@ plt.rcParams.update({
     "legend.fontsize": 9, "legend.framealpha": 0.9, "savefig.bbox": "tight",
 })
 
-LOSS_LABELS = {
-    "regenerator_flow": "regenerator flow", "cooler_flow": "cooler flow", "freezer_flow": "freezer flow",
-    "passage_flow": "passage flow", "finite_speed": "piston finite speed", "hysteresis": "gas-spring hysteresis",
-    "mechanical_friction": "mechanical friction", "regenerator_thermal": "regenerator imperfection",
-    "shuttle": "displacer shuttle", "pump": "clearance pump", "conduction": "conduction",
-}
+
+
+def loss_label(name: str) -> str:
+    """The loss's label, from the model description."""
+    return description.read().loss_label(name)
 
 
 def _limits(data, span, pad=0.04):
@@ -192,7 +191,7 @@ def energy_budget(path: Path, row: dict):
         for name, value in terms:
             if value == 0:
                 continue
-            labels.append(("+ " if sign > 0 else "− ") + LOSS_LABELS[name])
+            labels.append(("+ " if sign > 0 else "− ") + loss_label(name))
             new = level + sign * value
             bottoms.append(min(level, new))
             heights.append(abs(value))
@@ -209,20 +208,22 @@ def energy_budget(path: Path, row: dict):
             ax.text(bo + h + 0.01 * top, yi, f"{h:.1f}", va="center", fontsize=8.5)
         ax.set_yticks(y, labels)
         ax.set_xlim(0, top * 1.14)
-        ax.set_xlabel("Power (mW)")
+        ax.set_xlabel(f"Power ({u.label})")
         ax.set_title(title)
         ax.grid(axis="y", visible=False)
 
-    mw = {k: v * 1e3 for k, v in row.items() if isinstance(v, float)}
+    work, heat = fmu.split_losses(row)
+    u = units.for_magnitude("W", [row["cycle.indicated_power"], row["cycle.input_power"]])
+    mw = {k: u.show(v) for k, v in row.items() if isinstance(v, float)}
     waterfall(a, "indicated power", mw["cycle.indicated_power"],
-              [(n, mw[f"cycle.loss.{n}"]) for n in fmu.WORK_LOSSES], "input power", +1, "tab:orange",
-              f"Input power, eq. (10): {row['cycle.input_power']:.3f} W")
+              [(n, mw[f"cycle.loss.{n}"]) for n in work], "input power", +1, "tab:orange",
+              f"Input power, eq. (10): {mw['cycle.input_power']:.1f} {u.label}")
     waterfall(b, "indicated cooling power", mw["cycle.indicated_cooling_power"],
-              [(n, mw[f"cycle.loss.{n}"]) for n in fmu.HEAT_LOSSES], "net cooling power", -1, "tab:purple",
-              f"Net cooling power, eq. (11): {row['cycle.net_cooling_power'] * 1e3:.1f} mW")
+              [(n, mw[f"cycle.loss.{n}"]) for n in heat], "net cooling power", -1, "tab:purple",
+              f"Net cooling power, eq. (11): {mw['cycle.net_cooling_power']:.1f} {u.label}")
     fig.suptitle("Fig. 4: energy balance of the OMEGA cryocooler (77 K / 290 K, 6 bar, 1800 rpm, 90°)")
-    zero = [LOSS_LABELS[n] for n in fmu.LOSSES if row[f"cycle.loss.{n}"] == 0]
-    _note(fig, f"Calibrated OMEGA preset through fmpy; paper: 80.5 mW for 1.35 W (spec §13.2). "
+    zero = [loss_label(n) for n in work + heat if row[f"cycle.loss.{n}"] == 0]
+    _note(fig, f"Calibrated OMEGA preset through fmpy; paper: 80.5 mW for 1.35 W (model reference §13.2). "
                f"COP {row['cycle.COP']:.4f}, {100 * row['cycle.carnot_fraction']:.1f} % of Carnot. "
                + (f"Zero for OMEGA (no such part): {', '.join(zero)}." if zero else ""))
     fig.tight_layout()
@@ -252,9 +253,9 @@ def exergy_budget(path: Path, budget: dict):
 
     shares = {k: v for k, v in budget["exergy_share_percent"].items() if k != "cooling" and v > 0}
     order = sorted(shares, key=shares.get)
-    labels = [LOSS_LABELS[k] for k in order] + ["cooling exergy"]
+    labels = [loss_label(k) for k in order] + ["cooling exergy"]
     values = [shares[k] for k in order] + [budget["exergy_share_percent"]["cooling"]]
-    colors = ["tab:orange" if k in fmu.WORK_LOSSES else "tab:purple" for k in order] + [COOLING]
+    colors = ["tab:orange" if k in budget["work_losses"] else "tab:purple" for k in order] + [COOLING]
     y = np.arange(len(values))
     b.barh(y, values, color=colors, edgecolor="k", lw=0.5, height=0.65)
     for yi, v in zip(y, values):
@@ -301,7 +302,7 @@ def table3_plot(path: Path, table: list[dict]):
     ax.grid(axis="y", visible=False)
     ax.text(2.6e4, y[0] + 0.75, "FMU vs paper", ha="right", fontsize=8.5, fontweight="bold")
     _note(fig, "ppg102 preset through fmpy; red: more than 10 % from the paper's column "
-               "(spec §13.1 expects the shuttle about 2.5x and the pump loss about 1.8x the paper's values).")
+               "(model reference §13.1: the classic shuttle and pump formulas give about 2.5x and 1.8x the paper's values).")
     fig.tight_layout()
     fig.savefig(path, dpi=DPI)
     plt.close(fig)

@@ -1,18 +1,18 @@
-"""Locating the FMU, reading the .ssv presets and simulating with fmpy."""
+"""Simulating StirlingCryocooler.fmu with fmpy; the losses as the model description lists them."""
 
 from __future__ import annotations
 
 import math
-import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import fmpy
 import numpy as np
 
-ROOT = Path(__file__).resolve().parents[3]
-FMU_PATH = ROOT / "target" / "fmu" / "StirlingCryocooler.fmu"
-PRESETS = ROOT / "modelDescription" / "presets"
-SSV_NS = {"ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues"}
+from . import description as desc
+from .cli import FmuLog
+from .errors import UserError
+from .paths import FMU_PATH, PRESETS, ROOT  # noqa: F401 - re-exported for the verbs
+from .values import resolved, start_values  # noqa: F401 - re-exported
 
 _description_cache: dict[str, object] = {}
 
@@ -21,98 +21,85 @@ def model_description(fmu: Path = FMU_PATH):
     """fmpy's model description of the FMU (cached)."""
     key = str(fmu)
     if key not in _description_cache:
+        if not Path(fmu).exists():
+            raise UserError(f"{fmu} does not exist: build it with scripts/build-fmu")
         _description_cache[key] = fmpy.read_model_description(str(fmu))
     return _description_cache[key]
 
 
-def preset_path(preset: str) -> Path:
-    """A built-in preset name (omega, omega-uncalibrated, ppg102) or a path to an .ssv file."""
-    candidate = PRESETS / f"{preset}.ssv"
-    path = candidate if candidate.exists() else Path(preset)
-    if not path.exists():
-        names = ", ".join(sorted(p.stem for p in PRESETS.glob("*.ssv")))
-        raise SystemExit(f"no preset '{preset}': use one of {names} or an .ssv file")
-    return path
-
-
-def read_ssv(path: Path) -> dict[str, object]:
-    """name -> value of an SSP 1.0 parameter set (Real float, Integer int, Boolean bool,
-    Enumeration the item name)."""
-    values: dict[str, object] = {}
-    root = ET.parse(path).getroot()
-    for parameter in root.iterfind("ssv:Parameters/ssv:Parameter", SSV_NS):
-        (element,) = list(parameter)
-        kind = element.tag.split("}")[1]
-        text = element.get("value")
-        values[parameter.get("name")] = {
-            "Real": float,
-            "Integer": int,
-            "Boolean": lambda s: s in ("true", "1"),
-            "Enumeration": str,
-        }[kind](text)
-    return values
-
-
-def start_values(preset: str = "omega", overrides: dict | None = None, fmu: Path = FMU_PATH) -> dict:
-    """fmpy start values of a preset with `overrides`; enumeration items become integers."""
-    values = read_ssv(preset_path(preset))
-    values.update(overrides or {})
-    md = model_description(fmu)
-    by_name = {v.name: v for v in md.modelVariables}
-    out = {}
-    for name, value in values.items():
-        variable = by_name.get(name)
-        if variable is None:
-            raise SystemExit(f"the FMU has no variable '{name}'")
-        if variable.type == "Enumeration" and isinstance(value, str):
-            items = {item.name: item.value for item in variable.declaredType.items}
-            if value not in items:
-                raise SystemExit(f"{name}: '{value}' is not one of {', '.join(items)}")
-            value = items[value]
-        out[name] = value
-    return out
-
-
-def speed(values: dict) -> float:
-    """Shaft speed [rad/s] of a set of start values."""
-    return float(values["speed"])
-
-
 def period(values: dict) -> float:
-    """One revolution [s]."""
-    return 2.0 * math.pi / speed(values)
+    """One revolution (s); at rest (speed 0) there is none: math.inf."""
+    speed = float(values["speed"])
+    return 2.0 * math.pi / speed if speed > 0 else math.inf
 
 
-def simulate(preset: str = "omega", stop_time: float = 1.0, steps_per_revolution: int = 72,
-             overrides: dict | None = None, outputs: list[str] | None = None, fmu: Path = FMU_PATH,
+def simulate(values: dict, stop_time: float, step: float, outputs: list[str] | None = None,
+             fmu: Path = FMU_PATH, log: FmuLog | None = None, interval: float | None = None,
              **kwargs) -> np.ndarray:
-    """Simulates a preset with fmpy at a communication step of 1/steps_per_revolution of a
-    revolution and returns fmpy's structured result array."""
-    values = start_values(preset, overrides, fmu)
-    step = period(values) / steps_per_revolution
-    return fmpy.simulate_fmu(
-        str(fmu),
-        start_time=0.0,
-        stop_time=stop_time,
-        step_size=step,
-        output_interval=step,
-        start_values=values,
-        output=outputs,
-        **kwargs,
-    )
+    """fmpy's structured result of a simulation at the start values `values` (fmpy form) with a
+    communication step `step` (s), recorded every `interval` (default: every step). A refusal of
+    the FMU is a UserError with the FMU's reason; its warnings are kept in `log`."""
+    log = log if log is not None else FmuLog()
+    try:
+        return fmpy.simulate_fmu(
+            str(fmu), start_time=0.0, stop_time=stop_time, step_size=step, output_interval=interval or step,
+            start_values=values, output=outputs, logger=log, **kwargs,
+        )
+    except Exception as e:  # noqa: BLE001 - fmpy raises FMICallException (and others) on a refusal
+        if type(e).__name__ == "FMICallException" or log.errors:
+            raise log.refusal(e) from None
+        raise
 
 
-LOSSES = [
-    "regenerator_flow", "cooler_flow", "freezer_flow", "passage_flow", "finite_speed",
-    "hysteresis", "mechanical_friction", "regenerator_thermal", "shuttle", "pump", "conduction",
-]
-WORK_LOSSES = LOSSES[:7]
-HEAT_LOSSES = LOSSES[7:]
+def losses(d: desc.Description | None = None) -> list[str]:
+    """The loss names, as the model description lists them."""
+    return (d or desc.read()).losses
 
 
-def cycle_names() -> list[str]:
-    """Every cycle-average output name."""
-    base = ["input_power", "net_cooling_power", "indicated_power", "indicated_cooling_power",
-            "heat_rejected", "mean_pressure", "COP", "carnot_fraction", "exergy_efficiency"]
-    return ([f"cycle.{n}" for n in base] + [f"cycle.loss.{n}" for n in LOSSES]
-            + [f"cycle.exergy_loss.{n}" for n in LOSSES])
+def split_losses(row, d: desc.Description | None = None, fmu: Path = FMU_PATH) -> tuple[list[str], list[str]]:
+    """(work losses, heat losses). The description lists the work losses first; where the list
+    splits follows from eq. (10), input power = indicated power + the work losses, on `row`. Where
+    zero losses leave that open (at rest, or with losses switched off), the split of the FMU's
+    start values decides."""
+    names = losses(d)
+    candidates = _splits(row, names)
+    if len(candidates) > 1:
+        reference = _reference_split(str(fmu), tuple(names))
+        best = reference if reference in candidates else candidates[-1]
+    else:
+        best = candidates[0]
+    return names[:best], names[best:]
+
+
+def _splits(row, names) -> list[int]:
+    """Every k for which the first k losses sum to input power - indicated power (to round-off)."""
+    target = float(row["cycle.input_power"]) - float(row["cycle.indicated_power"])
+    tolerance = 1e-9 * max(abs(float(row["cycle.input_power"])), 1e-12)
+    sums = [0.0]
+    for n in names:
+        sums.append(sums[-1] + float(row[f"cycle.loss.{n}"]))
+    errors = [abs(x - target) for x in sums]
+    least = min(errors)
+    return [k for k, e in enumerate(errors) if e <= least + tolerance]
+
+
+_reference: dict = {}
+
+
+def _reference_split(fmu: str, names: tuple[str, ...]) -> int:
+    """The split at the FMU's start values (every loss of the default preset is on), cached."""
+    if (fmu, names) not in _reference:
+        md = model_description(Path(fmu))
+        speed = float(next(v.start for v in md.modelVariables if v.name == "speed"))
+        result = simulate({}, 2 * 2 * math.pi / speed, 2 * math.pi / speed,
+                          ["cycle.input_power", "cycle.indicated_power"] + [f"cycle.loss.{n}" for n in names],
+                          Path(fmu))
+        found = _splits(result[-1], list(names))
+        _reference[(fmu, names)] = found[0] if len(found) == 1 else len(names)
+    return _reference[(fmu, names)]
+
+
+def cycle_names(d: desc.Description | None = None) -> list[str]:
+    """Every cycle-average output name, from the description."""
+    d = d or desc.read()
+    return [v.name for v in d.variables if v.causality == "output" and v.name.startswith("cycle.")]

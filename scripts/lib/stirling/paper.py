@@ -20,7 +20,7 @@ TABLE3 = [
     ("net cooling power", "cycle.net_cooling_power", 1016.94, 933.51, 1017.74, 1000.0),
 ]
 
-# OMEGA (spec §13.2): net cooling [W], input power [W], exergy shares of the input [%] (Fig. 5).
+# OMEGA (model reference §13.2): net cooling [W], input power [W], exergy shares of the input [%] (Fig. 5).
 OMEGA = {
     "net_cooling_power": 0.0805,
     "input_power": 1.35,

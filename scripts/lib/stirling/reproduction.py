@@ -1,4 +1,4 @@
-"""The parameter studies of Li & Grosu 2017 (spec §13.3, Figs. 6-14), the OMEGA budgets (Figs. 4,
+"""The parameter studies of Li & Grosu 2017 (model reference §13.3, Figs. 6-14), the OMEGA budgets (Figs. 4,
 5) and the PPG-102 comparison (Table 3), evaluated through the FMU (study.Runner), with the optima
 and what the paper shows to compare them with."""
 
@@ -47,7 +47,7 @@ def _refined(lo, hi, n, fine_lo, fine_hi, n_fine):
     return values, np.isclose(values[:, None], np.linspace(lo, hi, n)[None, :]).any(axis=1)
 
 
-# eq. (23) alternative of spec §13.3 (hysteresis of the working volume, piston-face hydraulic diameter)
+# eq. (23) alternative of model reference §13.3 (hysteresis of the working volume, piston-face hydraulic diameter)
 HYSTERESIS_ALTERNATIVE = {"options.hysteresis_volume": "working", "options.hysteresis_hydraulic_diameter": "piston_faces"}
 
 
@@ -158,7 +158,7 @@ def summary_optima(opt: dict) -> dict:
 
 # --- what the paper shows ----------------------------------------------------------------------
 
-# Axis spans of the paper's figures (the end of li-grosu-2017.txt), in the units plotted here:
+# Axis spans of the paper's figures (as the paper prints them), in the units plotted here:
 # x, input power [W], cooling power [mW], loss [mW].
 PAPER_AXES = {
     "6": {"x": (60, 90), "input": (1.2, 1.6), "cooling": (20, 120)},
@@ -180,7 +180,7 @@ PAPER_OPTIMA = {
     "optimum_diameter_stroke_ratio": 1.0,
     "optimum_diameter_stroke_ratio_three_losses": 1.0,
 }
-# spec §13.3: where a careful implementation of the defaults puts them
+# model reference §13.3: where a careful implementation of the defaults puts them
 SPEC_OPTIMA = {
     "optimum_clearance_um": "about 155",
     "optimum_phase_cooling_deg": "87-88",
@@ -196,7 +196,9 @@ def omega_budget(row: dict) -> dict:
     paper's groups (Fig. 5)."""
     energy = {name: row[name] for name in OUTPUTS if not name.startswith("cycle.exergy_loss.")}
     total = row["cycle.input_power"]
-    shares = {name: 100 * row[f"cycle.exergy_loss.{name}"] / total for name in fmu.LOSSES}
+    names = fmu.losses()
+    work, heat = fmu.split_losses(row)
+    shares = {name: 100 * row[f"cycle.exergy_loss.{name}"] / total for name in names}
     cooling = 100 * row["cycle.exergy_efficiency"]
     groups = {
         "conduction": shares["conduction"],
@@ -207,13 +209,15 @@ def omega_budget(row: dict) -> dict:
     paper = {k: OMEGA[f"exergy_share_{k}"] for k in groups}
     return {
         "energy_W": energy,
+        "work_losses": work,
+        "heat_losses": heat,
         "exergy_share_percent": {**shares, "cooling": cooling},
         "exergy_groups_percent": groups,
         "paper_exergy_groups_percent": paper,
         "paper_net_cooling_power_W": OMEGA["net_cooling_power"],
         "paper_input_power_W": OMEGA["input_power"],
         "closure_input_exergy_W": total - total * row["cycle.exergy_efficiency"]
-        - sum(row[f"cycle.exergy_loss.{n}"] for n in fmu.LOSSES),
+        - sum(row[f"cycle.exergy_loss.{n}"] for n in names),
     }
 
 

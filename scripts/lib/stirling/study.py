@@ -26,6 +26,7 @@ import re
 import shutil
 import tempfile
 import threading
+import time
 import zipfile
 from dataclasses import dataclass
 from pathlib import Path
@@ -171,37 +172,86 @@ def refined_grid(lo: float, hi: float, n: int, fine_lo: float, fine_hi: float, n
 
 # --- running them ------------------------------------------------------------------------------
 
-class Runner:
-    """Evaluates points serially in this process (`serial=True`), on a new LocalCluster of
-    `workers` processes with one thread each (default), or on an existing cluster (`scheduler`
-    address, e.g. tcp://10.0.0.5:8786; its workers need fmpy and numpy)."""
+# A LocalCluster of 2 worker processes takes this long to start, receive the FMU and run its first
+# point (measured on the project's 2-core machine: 2.4-3.1 s; see the closing notes). The serial
+# engine pays no start-up, so the cluster only pays when it saves more than this.
+LOCAL_CLUSTER_STARTUP_S = 3.0
+ENGINES = ("auto", "serial", "local")
 
-    def __init__(self, scheduler: str | None = None, workers: int = 2, serial: bool = False,
+
+def engine_arguments(parser) -> None:
+    """--engine, --serial, --workers and --scheduler of the study verbs."""
+    parser.add_argument("--engine", choices=ENGINES, default="auto",
+                        help="auto (default): serial in this process unless a local Dask cluster saves more "
+                             "than its start-up; serial; local (a LocalCluster)")
+    parser.add_argument("--serial", action="store_true", help="the same as --engine serial")
+    parser.add_argument("--workers", type=int, default=2, help="local cluster worker processes (default 2)")
+    parser.add_argument("--scheduler", metavar="ADDRESS",
+                        help="an existing Dask cluster (e.g. tcp://host:8786): always used when given")
+
+
+def engine_of(args) -> str:
+    if args.workers < 1:
+        from .errors import UserError
+
+        raise UserError("--workers must be at least 1")
+    return "serial" if args.serial else args.engine
+
+
+class Runner:
+    """Evaluates points serially in this process, on a new LocalCluster of `workers` processes with
+    one thread each, or on an existing cluster (`scheduler` address, e.g. tcp://10.0.0.5:8786; its
+    workers need fmpy and numpy; always used when given).
+
+    engine "auto" (default) starts serially and times the points; it moves the rest to a local
+    cluster only when (points left) x (cost of a point) x (1 - 1/workers), the time the cluster
+    would save, exceeds LOCAL_CLUSTER_STARTUP_S."""
+
+    def __init__(self, scheduler: str | None = None, workers: int = 2, engine: str = "auto",
                  fmu_path: Path = fmu_module.FMU_PATH, dashboard: bool = False,
-                 revolutions: int = 2, steps_per_revolution: int = 1):
-        self.scheduler, self.workers, self.serial = scheduler, workers, serial
+                 revolutions: int = 2, steps_per_revolution: int = 1, points: int | None = None):
+        if engine not in ENGINES:
+            raise ValueError(f"engine {engine!r} is not one of {ENGINES}")
+        self.scheduler, self.workers, self.engine = scheduler, workers, engine
         self.fmu_path, self.dashboard = Path(fmu_path), dashboard
         self.revolutions, self.steps_per_revolution = revolutions, steps_per_revolution
         self.package = Package.load(self.fmu_path)
         self.client = self.cluster = self._package_future = None
+        self.decision = ""
+        self.timings: dict[str, float] = {}
+
+    @property
+    def serial(self) -> bool:
+        return self.client is None
 
     def __enter__(self) -> "Runner":
-        if self.serial:
-            return self
+        if self.scheduler:
+            self._connect()
+        elif self.engine == "local":
+            self._start_local()
+        return self
+
+    def _connect(self) -> None:
+        from dask.distributed import Client
+
+        t0 = time.perf_counter()
+        self.client = Client(self.scheduler)
+        self._upload_code()
+        self._package_future = self.client.scatter(self.package, broadcast=True)
+        self.timings["cluster_start_s"] = time.perf_counter() - t0
+
+    def _start_local(self) -> None:
         from dask.distributed import Client, LocalCluster
 
-        if self.scheduler:
-            self.client = Client(self.scheduler)
-            self._upload_code()
-        else:
-            self.cluster = LocalCluster(
-                n_workers=self.workers, threads_per_worker=1, processes=True,
-                dashboard_address=":8787" if self.dashboard else None,
-                silence_logs=logging.ERROR,
-            )
-            self.client = Client(self.cluster)
+        t0 = time.perf_counter()
+        self.cluster = LocalCluster(
+            n_workers=self.workers, threads_per_worker=1, processes=True,
+            dashboard_address=":8787" if self.dashboard else None,
+            silence_logs=logging.ERROR,
+        )
+        self.client = Client(self.cluster)
         self._package_future = self.client.scatter(self.package, broadcast=True)
-        return self
+        self.timings["cluster_start_s"] = time.perf_counter() - t0
 
     def __exit__(self, *exc) -> None:
         if self.client is not None:
@@ -211,12 +261,13 @@ class Runner:
 
     @property
     def description(self) -> str:
-        if self.serial:
-            return "serially in this process"
         if self.scheduler:
             n = len(self.client.scheduler_info().get("workers", {}))
             return f"on the Dask cluster at {self.scheduler} ({n} workers)"
-        return f"on a local Dask cluster of {self.workers} worker processes"
+        if self.cluster is not None:
+            return f"on a local Dask cluster of {self.workers} worker processes" + (
+                f" ({self.decision})" if self.decision else "")
+        return "serially in this process" + (f" ({self.decision})" if self.decision else "")
 
     @property
     def dashboard_link(self) -> str | None:
@@ -247,26 +298,49 @@ class Runner:
         disable = {True: False, False: True}.get(progress, None if n > 50 else True)
         rows: list[dict | None] = [None] * n
         indexed = list(enumerate(values))
+        t0 = time.perf_counter()
         with tqdm(total=n, desc=desc, unit="pt", disable=disable, leave=False) as bar:
-            if self.serial:
-                for i, v in indexed:
+            done = 0
+            if self.client is None:
+                # serially; "auto" times the points and may hand the rest to a local cluster
+                probe = n if self.engine != "auto" else min(n, 8)
+                for i, v in indexed[:probe]:
+                    started = time.perf_counter()
                     rows[i] = evaluate_point(self.package, v, outputs, self.revolutions, self.steps_per_revolution)
+                    cost = time.perf_counter() - started
                     bar.update(1)
-                return rows
-            from dask.distributed import as_completed
+                done = probe
+                if done < n:
+                    saved = (n - done) * cost * (1 - 1 / self.workers)
+                    if saved > LOCAL_CLUSTER_STARTUP_S:
+                        self.decision = (f"{n - done} points x {cost * 1e3:.1f} ms would save {saved:.1f} s > "
+                                         f"{LOCAL_CLUSTER_STARTUP_S:.1f} s of start-up")
+                        self._start_local()
+                    else:
+                        self.decision = (f"{n} points x {cost * 1e3:.1f} ms: a local cluster would save "
+                                         f"{saved:.1f} s, less than its {LOCAL_CLUSTER_STARTUP_S:.1f} s start-up")
+                        for i, v in indexed[done:]:
+                            rows[i] = evaluate_point(self.package, v, outputs, self.revolutions,
+                                                     self.steps_per_revolution)
+                            bar.update(1)
+                        done = n
+            if done < n:
+                from dask.distributed import as_completed
 
-            slots = max(1, sum(self.client.nthreads().values()))
-            size = max(1, min(25, math.ceil(n / (8 * slots))))
-            futures = [
-                self.client.submit(evaluate_batch, self._package_future, indexed[k:k + size], outputs,
-                                   self.revolutions, self.steps_per_revolution, pure=False)
-                for k in range(0, n, size)
-            ]
-            for future in as_completed(futures):
-                done = future.result()
-                for i, row in done:
-                    rows[i] = row
-                bar.update(len(done))
+                rest = indexed[done:]
+                slots = max(1, sum(self.client.nthreads().values()))
+                size = max(1, min(25, math.ceil(len(rest) / (8 * slots))))
+                futures = [
+                    self.client.submit(evaluate_batch, self._package_future, rest[k:k + size], outputs,
+                                       self.revolutions, self.steps_per_revolution, pure=False)
+                    for k in range(0, len(rest), size)
+                ]
+                for future in as_completed(futures):
+                    batch = future.result()
+                    for i, row in batch:
+                        rows[i] = row
+                    bar.update(len(batch))
+        self.timings["evaluate_s"] = self.timings.get("evaluate_s", 0.0) + time.perf_counter() - t0
         return rows
 
 

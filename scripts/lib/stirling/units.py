@@ -1,21 +1,29 @@
-"""Display units of the FMU's variables, from the model description's UnitDefinitions.
+"""Units of the FMU's variables, from the model description's UnitDefinitions (standard library
+only).
 
 The FMU works in SI; each unit may carry display units (FMI 2.0: display = factor * SI + offset),
 e.g. rpm for rad/s, um for m, mW for W, bar and MPa for Pa. A few aliases and SI prefixes are
-accepted on top (µm for um, kW for W, % for dimensionless outputs)."""
+accepted on top (µm for um, kW for W, % for dimensionless outputs). `for_magnitude` picks the
+unit a table or an axis shows: mW and mm³ for a 1 W cooler, W and cm³ for a 1 kW one.
+"""
 
 from __future__ import annotations
 
+import math
 import re
 from dataclasses import dataclass
 
-from . import fmu
+from . import description as desc
+from .errors import UserError
 
-ALIASES = {"µm": "um", "μm": "um", "°": "deg", "°C": "degC", "mm³": "mm3", "cm³": "cm3"}
+ALIASES = {"µm": "um", "μm": "um", "°": "deg", "°C": "degC", "mm³": "mm3", "cm³": "cm3", "m³": "m3"}
 PREFIXES = {"G": 1e-9, "M": 1e-6, "k": 1e-3, "c": 1e2, "m": 1e3, "u": 1e6, "µ": 1e6, "μ": 1e6, "n": 1e9}
 # What the axes and the CSV headers show for a unit name.
 PRETTY = {"um": "µm", "mm3": "mm³", "cm3": "cm³", "mm2": "mm²", "m3": "m³", "m2": "m²", "deg": "°",
-          "degC": "°C"}
+          "degC": "°C", "N.m": "N m", "mN.m": "mN m"}
+# Units whose display follows the magnitude (SI and the prefixed display units); others keep
+# the variable's display unit (bar for pressures, rpm for speeds, K for temperatures).
+BY_MAGNITUDE = {"W", "J", "m3", "m2", "kg", "kg/s", "N.m"}
 
 
 @dataclass(frozen=True)
@@ -36,55 +44,79 @@ class Unit:
         return PRETTY.get(self.name, self.name)
 
 
-def variable(name: str, fmu_path=fmu.FMU_PATH):
-    md = fmu.model_description(fmu_path)
-    for v in md.modelVariables:
-        if v.name == name:
-            return v
-    raise SystemExit(f"the FMU has no variable '{name}'")
+def _norm(name: str) -> str:
+    return ALIASES.get(name, name)
 
 
-def si_unit(name: str, fmu_path=fmu.FMU_PATH) -> str:
-    v = variable(name, fmu_path)
-    return v.unit or (v.declaredType.unit if v.declaredType is not None else None) or ""
+def candidates(base: str, d: desc.Description) -> list[Unit]:
+    """SI and the display units of `base`, without offsets, smallest factor first."""
+    out = [Unit(base)] + [Unit(du.name, du.factor) for du in d.display_units(base) if du.offset == 0]
+    return sorted(out, key=lambda u: u.factor)
 
 
-def unit(name: str, wanted: str | None = None, fmu_path=fmu.FMU_PATH) -> Unit:
-    """The display unit `wanted` of variable `name` (None: the variable's own display unit, or
-    SI when it has none; "SI" or its SI unit name: SI)."""
-    v = variable(name, fmu_path)
-    base = si_unit(name, fmu_path)
+def unit(name: str, wanted: str | None = None, d: desc.Description | None = None) -> Unit:
+    """The unit `wanted` of variable `name` (None: the variable's display unit, or SI when it has
+    none; "SI" or its SI unit name: SI). An unknown unit is a one-line UserError."""
+    d = d or desc.read()
+    v = d.variable(name)
+    base = v.unit
     if wanted is None:
-        wanted = v.displayUnit or (v.declaredType.displayUnit if v.declaredType is not None else None)
+        wanted = v.display_unit
         if not wanted:
             return Unit(base)
-    wanted = ALIASES.get(wanted, wanted)
+    wanted = _norm(wanted)
     if wanted in ("SI", base):
         return Unit(base)
-    md = fmu.model_description(fmu_path)
-    for u in md.unitDefinitions:
-        if u.name == base:
-            for d in u.displayUnits:
-                if d.name == wanted:
-                    return Unit(d.name, float(d.factor), float(d.offset or 0.0))
+    for du in d.display_units(base):
+        if _norm(du.name) == wanted:
+            return Unit(_norm(du.name), du.factor, du.offset)
     if base == "" and wanted == "%":
         return Unit("%", 100.0)
     # an SI prefix on a unit without powers (W, Pa, m, ...)
     if base and not re.search(r"\d", base) and wanted.endswith(base) and wanted[:-len(base)] in PREFIXES:
         return Unit(wanted, PREFIXES[wanted[:-len(base)]])
-    known = [d.name for u in md.unitDefinitions if u.name == base for d in u.displayUnits]
-    raise SystemExit(f"{name}: unknown unit '{wanted}' (SI: '{base or '1'}'"
-                     + (f"; display units {', '.join(known)}" if known else "") + ")")
+    known = [base or "1"] + [du.name for du in d.display_units(base)]
+    raise UserError(f"{name}: unknown unit '{wanted}' (use one of {', '.join(known)})")
+
+
+def for_magnitude(base: str, values, d: desc.Description | None = None) -> Unit:
+    """The unit in which the largest |value| (SI, unit `base`) reads below 10 000 with the most
+    digits: 1.36 W -> mW (1358 mW), 9801 W -> W, 3.8e-7 m³ -> mm³, 4e-4 m³ -> cm³. Units outside
+    BY_MAGNITUDE come back as SI."""
+    d = d or desc.read()
+    if base not in BY_MAGNITUDE:
+        return Unit(base)
+    finite = [abs(float(x)) for x in values if x is not None and math.isfinite(float(x))]
+    top = max(finite, default=0.0)
+    choice = Unit(base)
+    for u in candidates(base, d):
+        if u.factor >= 1e-3 and top * u.factor < 1e4:
+            choice = Unit(_norm(u.name), u.factor)
+    return choice
+
+
+def variable_unit(name: str, values, wanted: str | None = None, d: desc.Description | None = None) -> Unit:
+    """The unit `wanted`, or without one the unit for the magnitude of `values` (the variable's
+    display unit when its unit does not follow the magnitude)."""
+    d = d or desc.read()
+    if wanted is not None:
+        return unit(name, wanted, d)
+    base = d.variable(name).unit
+    if base in BY_MAGNITUDE:
+        return for_magnitude(base, values, d)
+    return unit(name, None, d)
 
 
 def split(spec: str) -> tuple[str, str | None]:
     """'speed[rpm]' -> ('speed', 'rpm'); 'speed' -> ('speed', None)."""
     m = re.fullmatch(r"\s*([^\[\]=\s]+)\s*(?:\[\s*([^\]]*?)\s*\])?\s*", spec)
     if not m:
-        raise SystemExit(f"cannot read '{spec}': expected NAME or NAME[UNIT]")
+        raise UserError(f"cannot read '{spec}': expected NAME or NAME[UNIT]")
     return m.group(1), m.group(2) or None
 
 
+# Plot labels where a variable's description is too long for an axis (presentation only; the
+# loss labels come from the description).
 SHORT = {
     "T_cold": "Cold end temperature", "T_hot": "Hot end temperature", "speed": "Speed",
     "crank_angle": "Crank angle", "phase_shift": "Phase shift", "mean_pressure": "Mean pressure",
@@ -101,13 +133,16 @@ SHORT = {
 }
 
 
-def short(name: str) -> str:
-    """A plot label for a variable: a short description, else the name."""
+def short(name: str, d: desc.Description | None = None) -> str:
+    """A plot label for a variable: a short name, the loss's label from the description, or the
+    variable name."""
     if name in SHORT:
         return SHORT[name]
-    for prefix, what in (("cycle.loss.", "loss"), ("cycle.exergy_loss.", "exergy loss")):
-        if name.startswith(prefix):
-            return f"{name[len(prefix):].replace('_', ' ').capitalize()} {what}"
+    d = d or desc.read()
+    for prefix, what in (("cycle.loss.", "loss"), ("cycle.exergy_loss.", "exergy loss"), ("loss.", "loss rate")):
+        if name.startswith(prefix) and f"cycle.loss.{name[len(prefix):]}" in d.by_name:
+            label = d.loss_label(name[len(prefix):])
+            return f"{label[:1].upper()}{label[1:]} {what}"
     return name
 
 

@@ -27,7 +27,9 @@ from pathlib import Path
 import fmpy
 from fmpy.fmi2 import FMU2Slave
 
-ROOT = Path(__file__).resolve().parents[2]
+from . import cli
+
+from .paths import ROOT  # noqa: E402
 
 
 def out(name: str, value) -> None:
@@ -279,7 +281,7 @@ def reproduce(skip: bool) -> None:
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = cli.parser("scripts/bench", __doc__)
     parser.add_argument("--fmu", type=Path, required=True)
     parser.add_argument("--criterion", type=Path, help="criterion's output directory")
     parser.add_argument("--since", type=float, help="estimates.json older than this (epoch s) are stale")
@@ -301,4 +303,4 @@ def main() -> None:
 
 
 if __name__ == "__main__":
-    main()
+    cli.run_main(main, "bench")

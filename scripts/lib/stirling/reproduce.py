@@ -3,39 +3,40 @@ FMU with fmpy on Dask; writes report/ (PNG and CSV per figure, summary.json, rep
 
 from __future__ import annotations
 
+import time
+
+_IMPORT_STARTED = time.perf_counter()
+
 import argparse
 import csv
 import datetime
 import json
 import math
 import sys
-import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
+import numpy as np
 
-import numpy as np  # noqa: E402
+from . import cli
+from .errors import UserError
+from . import budget, figures, fmu, reproduction as rep, study
+from .figures import COOLING, INPUT, PAPER
 
-from stirling import budget, figures, fmu, reproduction as rep, study  # noqa: E402
-from stirling.figures import COOLING, INPUT, PAPER  # noqa: E402
 
-
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+def main(argv=None) -> None:
+    imported = time.perf_counter() - _IMPORT_STARTED
+    parser = cli.parser("scripts/reproduce", __doc__)
     parser.add_argument("--out", type=Path, default=fmu.ROOT / "report", help="output folder (default report/)")
-    parser.add_argument("--scheduler", metavar="ADDRESS",
-                        help="an existing Dask scheduler (e.g. tcp://host:8786) instead of a local cluster")
-    parser.add_argument("--workers", type=int, default=2, help="local cluster worker processes (default 2)")
-    parser.add_argument("--serial", action="store_true", help="no Dask: evaluate in this process")
+    study.engine_arguments(parser)
     parser.add_argument("--dashboard", action="store_true", help="serve the local cluster's dashboard on :8787")
     parser.add_argument("--progress", action=argparse.BooleanOptionalAction, default=None,
                         help="progress bar (default: on a terminal)")
-    parser.add_argument("--fmu", type=Path, default=fmu.FMU_PATH, help=argparse.SUPPRESS)
-    args = parser.parse_args()
+    parser.add_argument("--fmu", type=Path, default=fmu.FMU_PATH, help="the .fmu (default target/fmu/StirlingCryocooler.fmu)")
+    args = parser.parse_args(argv)
 
     started = time.perf_counter()
-    with study.Runner(args.scheduler, args.workers, args.serial, args.fmu, args.dashboard) as runner:
-        print(f"StirlingCryocooler.fmu ({runner.package.sha256[:12]}): Li & Grosu 2017 studies, {runner.description}")
+    with study.Runner(args.scheduler, args.workers, study.engine_of(args), args.fmu, args.dashboard) as runner:
+        print(f"StirlingCryocooler.fmu ({runner.package.sha256[:12]}): Li & Grosu 2017 studies")
         if runner.dashboard_link:
             print(f"dashboard: {runner.dashboard_link}")
         evaluated = time.perf_counter()
@@ -49,7 +50,9 @@ def main() -> None:
 
     out = args.out
     out.mkdir(parents=True, exist_ok=True)
+    drawn = time.perf_counter()
     written = write_figures(out, data, opt, omega, table)
+    drawn = time.perf_counter() - drawn
     wall = time.perf_counter() - started
     summary = {
         **summary_optima,
@@ -94,7 +97,12 @@ def main() -> None:
             at = f"the '{key}' study, {item['points']} points" if key in data["sweeps"] else f"the {key} preset point"
             print(f"FMU warning, {at}: {item['message']}")
     print(f"wrote {len(written)} files to {_rel(out)}/ ({', '.join(sorted(p.name for p in written))})")
-    print(f"{data['points']} FMU simulations {where} in {evaluated:.1f} s; wall time {wall:.1f} s")
+    print(f"{data['points']} FMU simulations {where}")
+    cluster = runner.timings.get("cluster_start_s")
+    print(f"time: imports {imported:.1f} s, "
+          + (f"cluster start {cluster:.1f} s, " if cluster else "")
+          + f"FMU simulations {evaluated - (cluster or 0):.1f} s, figures {drawn:.1f} s, "
+          f"the rest {max(0.0, wall - evaluated - drawn):.1f} s; wall time {wall + imported:.1f} s")
 
 
 def _json(x):
@@ -265,23 +273,23 @@ def write_figures(out: Path, data: dict, opt: dict, omega: dict, table: list[dic
     row = data["omega"]
     figures.energy_budget(png("fig04"), row)
     terms = ([("indicated power", "work", row["cycle.indicated_power"])]
-             + [(n, "work loss", row[f"cycle.loss.{n}"]) for n in fmu.WORK_LOSSES]
+             + [(n, "work loss", row[f"cycle.loss.{n}"]) for n in omega["work_losses"]]
              + [("input power", "total", row["cycle.input_power"]),
                 ("indicated cooling power", "heat", row["cycle.indicated_cooling_power"])]
-             + [(n, "heat loss", row[f"cycle.loss.{n}"]) for n in fmu.HEAT_LOSSES]
+             + [(n, "heat loss", row[f"cycle.loss.{n}"]) for n in omega["heat_losses"]]
              + [("net cooling power", "total", row["cycle.net_cooling_power"]),
                 ("heat rejected", "total", row["cycle.heat_rejected"])])
     written.append(write_csv(out / "fig04.csv", ["term", "kind", "power (W)"],
                              [[t[0] for t in terms], [t[1] for t in terms], [t[2] for t in terms]]))
     figures.exergy_budget(png("fig05"), omega)
-    names = fmu.LOSSES + ["cooling"]
+    names = fmu.losses() + ["cooling"]
     paper_groups = omega["paper_exergy_groups_percent"]
     written.append(write_csv(out / "fig05.csv", ["term", "exergy (W)", "share of the input exergy (%)",
                                                  "paper share (%)"],
                              [names + ["all other losses"],
-                              [row[f"cycle.exergy_loss.{n}"] for n in fmu.LOSSES]
+                              [row[f"cycle.exergy_loss.{n}"] for n in fmu.losses()]
                               + [row["cycle.input_power"] * row["cycle.exergy_efficiency"],
-                                 sum(row[f"cycle.exergy_loss.{n}"] for n in fmu.LOSSES
+                                 sum(row[f"cycle.exergy_loss.{n}"] for n in fmu.losses()
                                      if n not in ("conduction", "mechanical_friction"))],
                               [omega["exergy_share_percent"][n] for n in names] + [omega["exergy_groups_percent"]["others"]],
                               [paper_groups.get(n, "") for n in names] + [paper_groups["others"]]]))
@@ -304,16 +312,18 @@ def report_md(data: dict, opt: dict, so: dict, omega: dict, table: list[dict], r
       f"(sha256 `{run['fmu_sha256'][:16]}…`) with fmpy, {run['evaluated']}, each {run['revolutions_per_point']} "
       f"revolutions at constant inputs with {run['steps_per_revolution']} communication step a revolution, the "
       f"`cycle.*` averages of the last revolution read at the end (the FMU integrates at `substeps` = 360 points a "
-      f"revolution internally). Wall time {run['wall_time_s']:.1f} s. Preset `omega` (calibrated, spec §13.2) at the "
+      f"revolution internally). Wall time {run['wall_time_s']:.1f} s. Preset `omega` (calibrated, model reference §13.2) at the "
       f"Table 1 conditions (77 K, 290 K, 6 bar, 1800 rpm, 90°) except the swept parameter; Table 3 with `ppg102`. "
-      f"Numbers in `summary.json`, every figure's data in `figNN.csv`.\n")
-    w("The paper's figures survive only as axis labels and ranges (end of `li-grosu-2017.txt`) and its text; "
+      f"Numbers in `summary.json`, every figure's data in `figNN.csv`. \"Model reference §N\" is a section of "
+      f"the project's model reference, `modelDescription/documentation/model.md` (in the FMU: "
+      f"`documentation/index.html`).\n")
+    w("The text copy of the paper this project worked from keeps its figures only as axis labels and ranges, and its text; "
       "there are no curve values to overlay. Each plot therefore uses the paper's x range and marks its y-axis "
       "spans (coloured bars along the axes; the axis is widened only where our curve leaves the paper's span), "
       "and marks in grey the optima the paper's text gives.\n")
 
     w("## Optima\n")
-    w("| optimum | this FMU | paper | spec §13.3 (defaults) | verdict |")
+    w("| optimum | this FMU | paper | model reference §13.3 (defaults) | verdict |")
     w("|---|---|---|---|---|")
     oc, op, oq, oi, orr = (opt["clearance_cooling"], opt["phase_cooling"], opt["phase_cop"], opt["phase_input"],
                            opt["ratio_input"])
@@ -334,24 +344,24 @@ def report_md(data: dict, opt: dict, so: dict, omega: dict, table: list[dict], r
     # Fig. 4 and 5
     row = data["omega"]
     g, pg = omega["exergy_groups_percent"], omega["paper_exergy_groups_percent"]
-    work = {n: row[f"cycle.loss.{n}"] for n in fmu.WORK_LOSSES if row[f"cycle.loss.{n}"] > 0}
-    heat = {n: row[f"cycle.loss.{n}"] for n in fmu.HEAT_LOSSES}
+    work = {n: row[f"cycle.loss.{n}"] for n in omega["work_losses"] if row[f"cycle.loss.{n}"] > 0}
+    heat = {n: row[f"cycle.loss.{n}"] for n in omega["heat_losses"]}
     rank_w = sorted(work, key=work.get, reverse=True)
     rank_h = sorted(heat, key=heat.get, reverse=True)
     w("## Fig. 4: energy balance of OMEGA\n")
     w("![Fig. 4](fig04.png)\n")
     w(f"- Paper: no numbers in the figure; the text: mechanical friction is the largest work loss, hysteresis also "
       f"considerable, the passage flow loss the smallest; conduction the largest heat loss, then the shuttle. "
-      f"Spec §13.2: about 80.5 mW of net cooling for about 1.35 W.")
+      f"Model reference §13.2: about 80.5 mW of net cooling for about 1.35 W.")
     w(f"- Here: {row['cycle.net_cooling_power'] * 1e3:.1f} mW for {row['cycle.input_power']:.3f} W "
       f"({100 * (row['cycle.net_cooling_power'] / 0.0805 - 1):+.1f} %, {100 * (row['cycle.input_power'] / 1.35 - 1):+.1f} %). "
-      f"Work losses from the largest: {', '.join(f'{figures.LOSS_LABELS[n]} {work[n] * 1e3:.1f} mW' for n in rank_w)}. "
-      f"Heat losses: {', '.join(f'{figures.LOSS_LABELS[n]} {heat[n] * 1e3:.1f} mW' for n in rank_h)}.")
+      f"Work losses from the largest: {', '.join(f'{figures.loss_label(n)} {work[n] * 1e3:.1f} mW' for n in rank_w)}. "
+      f"Heat losses: {', '.join(f'{figures.loss_label(n)} {heat[n] * 1e3:.1f} mW' for n in rank_h)}.")
     ok = rank_w[0] == "mechanical_friction" and rank_w[1] == "hysteresis" and rank_w[-1] == "passage_flow" \
         and rank_h[0] == "conduction" and rank_h[1] == "shuttle"
     w(f"- Verdict: {'the ranking agrees with the text in every point' if ok else 'the ranking differs from the text'}; "
       f"the totals agree to within 1 %, by construction: they are the calibration targets of the preset "
-      f"(spec §13.2), not an independent validation.\n")
+      f"(model reference §13.2), not an independent validation.\n")
     w("## Fig. 5: exergy distribution of the input power\n")
     w("![Fig. 5](fig05.png)\n")
     w("| share of the input exergy | this FMU | paper |")
@@ -459,7 +469,7 @@ def report_md(data: dict, opt: dict, so: dict, omega: dict, table: list[dict], r
     dwi = np.gradient(sw.column("cycle.indicated_power") * 1e3, sw.values)[i80]
     dloss = np.gradient((pin - sw.column("cycle.indicated_power")) * 1e3, sw.values)[i80]
     w(f"- Verdict: cooling and COP optima agree within a few degrees ({op['x'] - 85:+.1f}° and inside the "
-      f"85–90° band). **The input-power maximum does not**: {oi['x']:.1f}° here against 80° in the paper; spec §13.3 "
+      f"85–90° band). **The input-power maximum does not**: {oi['x']:.1f}° here against 80° in the paper; model reference §13.3 "
       f"records that a faithful implementation of the defaults puts it near 91°. Here the indicated power alone "
       f"peaks at {ip['x']:.1f}°, and near 90° the two work losses that change with the phase almost cancel "
       f"(hysteresis {dh:+.2f} mW/°, regenerator flow {dr:+.2f} mW/°), so the input power peaks close to it. A "
@@ -510,7 +520,7 @@ def report_md(data: dict, opt: dict, so: dict, omega: dict, table: list[dict], r
     w(f"- Verdict: friction and finite speed agree, the optimum of the sum agrees ({ol['x']:.2f}); **the hysteresis "
       f"trend does not**: with the default of eq. (23) it is non-monotonic here (falling to a minimum near "
       f"{sw.values[np.argmin(hy)]:.1f}, rising, then falling again beyond {sw.values[imax]:.1f}) where the paper's "
-      f"rises with a falling slope. Spec §13.3: the trend depends on the hydraulic diameter of eq. (23). The dashed "
+      f"rises with a falling slope. Model reference §13.3: the trend depends on the hydraulic diameter of eq. (23). The dashed "
       f"curve is the alternative `options.hysteresis_volume = working`, `options.hysteresis_hydraulic_diameter = "
       f"piston_faces`: {ha[0]:.1f} → {ha[-1]:.1f} mW, {'rising monotonically' if mono else 'not monotonic either'}"
       f"{', but with a growing, not a falling, slope beyond a ratio of about 5' if mono and np.diff(ha)[-1] > np.diff(ha)[len(ha) // 2] else ''}"
@@ -542,7 +552,7 @@ def report_md(data: dict, opt: dict, so: dict, omega: dict, table: list[dict], r
       + ("Outside 10 %: " + "; ".join(f"{r['term']} {r['difference_percent']:+.0f} %" for r in big) + ". "
          if big else "")
       + "The shuttle (classic formula, about 2.5x) and pump (about 1.8x) losses were expected to differ "
-        "(spec §13.1): our values sit nearer Walker's and Atrey's than the paper's. The net cooling still lands "
+        "(model reference §13.1): our values sit nearer Walker's and Atrey's than the paper's. The net cooling still lands "
         f"within {abs(tot_q['difference_percent']):.1f} % because the larger indicated cooling "
         f"({_d(table, 'indicated cooling power'):+.0f} W) offsets most of the larger shuttle and pump losses "
         f"({_d(table, 'shuttle heat loss') + _d(table, 'pumping loss'):+.0f} W). The hysteresis loss "
@@ -569,7 +579,7 @@ def report_md(data: dict, opt: dict, so: dict, omega: dict, table: list[dict], r
       f"so this is within its reading); the COP optimum, {oq['x']:.1f}°, agrees.")
     t = {r["term"]: r for r in table}
     w(f"4. PPG-102: shuttle and pump losses are {t['shuttle heat loss']['this_fmu_W'] / t['shuttle heat loss']['li_grosu_W']:.1f}x "
-      f"and {t['pumping loss']['this_fmu_W'] / t['pumping loss']['li_grosu_W']:.1f}x the paper's, as spec §13.1 expects "
+      f"and {t['pumping loss']['this_fmu_W'] / t['pumping loss']['li_grosu_W']:.1f}x the paper's, as model reference §13.1 expects "
       f"from the classic formulas, and the small hysteresis loss is {t['hysteresis loss']['difference_percent']:+.0f} %; "
       f"the totals agree to {max(abs(t['total mechanical power']['difference_percent']), abs(t['net cooling power']['difference_percent'])):.1f} %.")
     sp = s["speed"].column("cycle.input_power")
@@ -605,4 +615,4 @@ def _zero(x, y) -> float:
 
 
 if __name__ == "__main__":
-    main()
+    cli.run_main(main, "reproduce")

@@ -6,7 +6,8 @@ Axes:   --x NAME[UNIT]=FROM:TO:N         N values evenly from FROM to TO (":log"
         --x NAME[UNIT]=V1,V2,...         a list (numbers, or enumeration items / true / false)
 Values are in UNIT, a display unit of the variable (speed[rpm], displacer.gap[um], phase_shift[deg],
 mean_pressure[bar] or [MPa], ...), or SI without one. Outputs likewise: --output cycle.COP
-cycle.net_cooling_power[W]; without a unit each shows in its display unit (net cooling in mW).
+cycle.net_cooling_power[W]; without a unit each shows in the unit its magnitude suits (mW for a
+1 W cooler, W for a 1 kW one).
 
 Examples (quote the brackets for zsh):
   scripts/sweep --x T_cold=40:120:17 --y 'speed[rpm]=1000:4000:7'           load lines and a map
@@ -24,12 +25,13 @@ import sys
 import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
+import numpy as np
 
-import numpy as np  # noqa: E402
-
-from stirling import figures, fmu, study, units  # noqa: E402
-from stirling.figures import plt  # noqa: E402
+from . import cli
+from .errors import UserError
+from . import description as desc
+from . import figures, fmu, study, units, values
+from .figures import plt
 
 
 class Axis:
@@ -38,16 +40,19 @@ class Axis:
     def __init__(self, spec: str, fmu_path: Path):
         left, sep, right = spec.partition("=")
         if not sep or not right:
-            raise SystemExit(f"cannot read axis '{spec}': expected NAME[UNIT]=FROM:TO:N or NAME[UNIT]=V1,V2,...")
+            raise UserError(f"cannot read axis '{spec}': expected NAME[UNIT]=FROM:TO:N or NAME[UNIT]=V1,V2,...")
         self.name, unit_name = units.split(left)
-        variable = units.variable(self.name, fmu_path)
+        d = desc.read(fmu_path)
+        variable = d.variable(self.name)
         if variable.causality not in ("parameter", "input"):
-            raise SystemExit(f"'{self.name}' is a {variable.causality}, not a parameter or input of the FMU")
+            raise UserError(f"'{self.name}' is a {variable.causality}, not a parameter or input of the FMU")
         self.variable = variable
-        self.unit = units.unit(self.name, unit_name, fmu_path) if variable.type == "Real" else units.Unit("")
+        if unit_name and variable.type != "Real":
+            raise UserError(f"{self.name} is {variable.type.lower()}: it takes no unit")
+        self.unit = units.unit(self.name, unit_name, d) if variable.type == "Real" else units.Unit("")
         self.shown = parse_values(right, variable.type)
         self.numeric = all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in self.shown)
-        if not unit_name and variable.type == "Real" and self.unit.name != units.si_unit(self.name, fmu_path):
+        if not unit_name and variable.type == "Real" and self.unit.name != variable.unit:
             # values without a unit are SI; show them in the display unit
             self.shown = [self.unit.show(v) for v in self.shown]
 
@@ -73,10 +78,10 @@ def parse_values(text: str, kind: str) -> list:
     if m:
         lo, hi, n, spacing = float(m.group(1)), float(m.group(2)), int(m.group(3)), m.group(4)
         if n < 1:
-            raise SystemExit(f"'{text}': N must be at least 1")
+            raise UserError(f"'{text}': N must be at least 1")
         if spacing == "log":
             if lo <= 0 or hi <= 0:
-                raise SystemExit(f"'{text}': a geometric range needs positive ends")
+                raise UserError(f"'{text}': a geometric range needs positive ends")
             return [float(v) for v in np.geomspace(lo, hi, n)]
         return [float(v) for v in np.linspace(lo, hi, n)]
     out = []
@@ -89,27 +94,13 @@ def parse_values(text: str, kind: str) -> list:
             out.append(float(item))
         except ValueError:
             if kind != "Enumeration":
-                raise SystemExit(f"'{item}' is not a number (variable type {kind})")
+                raise UserError(f"'{item}' is not a number (variable type {kind})")
             out.append(item)
     return out
 
 
-def parse_set(spec: str, fmu_path: Path) -> tuple[str, object]:
-    left, sep, right = spec.partition("=")
-    if not sep:
-        raise SystemExit(f"cannot read '--set {spec}': expected NAME[UNIT]=VALUE")
-    name, unit_name = units.split(left)
-    variable = units.variable(name, fmu_path)
-    (value,) = parse_values(right, variable.type)
-    if isinstance(value, float) and variable.type == "Real":
-        value = units.unit(name, unit_name, fmu_path).si(value) if unit_name else value
-    elif isinstance(value, float) and variable.type == "Integer":
-        value = int(round(value))
-    return name, value
-
-
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+def main(argv=None) -> None:
+    parser = cli.parser("scripts/sweep", __doc__)
     parser.add_argument("--x", required=True, metavar="NAME[UNIT]=RANGE", help="the swept variable")
     parser.add_argument("--y", metavar="NAME[UNIT]=RANGE", help="a second swept variable (2-D grid)")
     parser.add_argument("--preset", default="omega", help="omega (default), omega-uncalibrated, ppg102 or an .ssv file")
@@ -117,30 +108,34 @@ def main() -> None:
                         help="a fixed start value for every point, e.g. --set T_hot=300 --set speed[rpm]=2400")
     parser.add_argument("--output", nargs="+", metavar="NAME[UNIT]",
                         default=["cycle.net_cooling_power", "cycle.input_power", "cycle.COP"],
-                        help="outputs to record (default: net cooling power, input power, COP)")
+                        help="outputs to record (default: net cooling power, input power, COP); without a unit "
+                             "each shows in the unit its magnitude suits (mW or W, mm³ or cm³, ...)")
     parser.add_argument("--out", type=Path, default=fmu.ROOT / "report" / "sweep", help="folder (default report/sweep)")
     parser.add_argument("--name", help="file name stem (default: preset and swept names)")
-    parser.add_argument("--scheduler", metavar="ADDRESS", help="an existing Dask scheduler instead of a local cluster")
-    parser.add_argument("--workers", type=int, default=2, help="local cluster worker processes (default 2)")
-    parser.add_argument("--serial", action="store_true", help="no Dask: evaluate in this process")
+    study.engine_arguments(parser)
     parser.add_argument("--dashboard", action="store_true", help="serve the local cluster's dashboard on :8787")
     parser.add_argument("--progress", action=argparse.BooleanOptionalAction, default=None,
                         help="progress bar (default: on a terminal, for more than 50 points)")
     parser.add_argument("--revolutions", type=int, default=2, help="revolutions simulated per point (default 2)")
-    parser.add_argument("--fmu", type=Path, default=fmu.FMU_PATH, help=argparse.SUPPRESS)
-    args = parser.parse_args()
+    parser.add_argument("--fmu", type=Path, default=fmu.FMU_PATH, help="the .fmu (default target/fmu/StirlingCryocooler.fmu)")
+    args = parser.parse_args(argv)
+    if args.revolutions < 1:
+        raise UserError("--revolutions must be at least 1")
 
     started = time.perf_counter()
     xa = Axis(args.x, args.fmu)
     ya = Axis(args.y, args.fmu) if args.y else None
-    fixed = dict(parse_set(s, args.fmu) for s in args.set)
-    outputs = []
+    fixed = dict(values.assignment(s, args.fmu) for s in args.set)
+    d = desc.read(args.fmu)
+    wanted = []
     for spec in args.output:
         name, unit_name = units.split(spec)
-        if units.variable(name, args.fmu).causality != "output":
-            raise SystemExit(f"'{name}' is not an output of the FMU")
-        outputs.append((name, units.unit(name, unit_name, args.fmu)))
-    names = [n for n, _ in outputs]
+        if d.variable(name).causality != "output":
+            raise UserError(f"'{name}' is a {d.variable(name).causality}, not an output of the FMU")
+        if unit_name is not None:
+            units.unit(name, unit_name, d)  # an unknown unit fails before the study runs
+        wanted.append((name, unit_name))
+    names = [n for n, _ in wanted]
 
     combos = [(xv, yv) for yv in (ya.shown if ya else [None]) for xv in xa.shown]
     overrides = []
@@ -149,23 +144,24 @@ def main() -> None:
         if ya:
             o[ya.name] = ya.start_value(yv)
         overrides.append(o)
-    values = study.points(args.preset, overrides, fixed, args.fmu)
+    points = study.points(args.preset, overrides, fixed, args.fmu)
 
-    with study.Runner(args.scheduler, args.workers, args.serial, args.fmu, args.dashboard,
-                      revolutions=args.revolutions) as runner:
+    with study.Runner(args.scheduler, args.workers, study.engine_of(args), args.fmu, args.dashboard,
+                      revolutions=args.revolutions, points=len(points)) as runner:
         where = runner.description
         if runner.dashboard_link:
             print(f"dashboard: {runner.dashboard_link}")
         t0 = time.perf_counter()
-        rows = runner.evaluate(values, names, progress=args.progress, desc="sweep")
+        rows = runner.evaluate(points, names, progress=args.progress, desc="sweep")
         evaluated = time.perf_counter() - t0
+    outputs = [(n, units.variable_unit(n, [r[n] for r in rows], u, d)) for n, u in wanted]
 
     stem = args.name or "-".join([Path(args.preset).stem, xa.name] + ([ya.name] if ya else [])).replace("/", "_")
     args.out.mkdir(parents=True, exist_ok=True)
     csv_path = args.out / f"{stem}.csv"
     write_csv(csv_path, xa, ya, outputs, combos, rows)
     title = f"StirlingCryocooler.fmu, preset '{Path(args.preset).stem}'" + "".join(
-        f", {k} = {_shown(k, v, args.fmu)}" for k, v in fixed.items())
+        f", {k} = {_shown(k, v, d)}" for k, v in fixed.items())
     pngs = plot(args.out, stem, xa, ya, outputs, combos, rows, title)
 
     report(xa, ya, outputs, combos, rows)
@@ -273,10 +269,10 @@ def plot(out, stem, xa, ya, outputs, combos, rows, title) -> list[Path]:
     return paths
 
 
-def _shown(name, value, fmu_path) -> str:
+def _shown(name, value, d) -> str:
     """A fixed start value in the variable's display unit."""
     if isinstance(value, float):
-        u = units.unit(name, None, fmu_path)
+        u = units.unit(name, None, d)
         return f"{u.show(value):.4g}{' ' + u.label if u.label else ''}"
     return str(value)
 
@@ -313,4 +309,4 @@ def report(xa, ya, outputs, combos, rows):
 
 
 if __name__ == "__main__":
-    main()
+    cli.run_main(main, "sweep")

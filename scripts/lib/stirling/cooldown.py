@@ -16,13 +16,13 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
+import numpy as np
+from fmpy import extract
+from fmpy.fmi2 import FMU2Slave
 
-import numpy as np  # noqa: E402
-from fmpy import extract  # noqa: E402
-from fmpy.fmi2 import FMU2Slave  # noqa: E402
-
-from stirling import fmu  # noqa: E402
+from . import cli
+from .errors import UserError
+from . import fmu
 
 GAS_CONSTANT = 8.314462618  # J/(mol K)
 STEFAN_BOLTZMANN = 5.670374419e-8  # W/(m² K⁴)
@@ -254,7 +254,7 @@ def plot(result: dict, path: Path) -> None:
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = cli.parser("scripts/cooldown", __doc__)
     parser.add_argument("--stop-time", type=float, default=1800.0, help="simulated time [s] (default 1800)")
     parser.add_argument("--step", type=float, default=0.1, help="communication step [s] (default 0.1)")
     parser.add_argument("--t-hot", type=float, default=300.0, help="hot-end (radiator) temperature [K]")
@@ -290,4 +290,4 @@ def main() -> None:
 
 
 if __name__ == "__main__":
-    main()
+    cli.run_main(main, "cooldown")
