@@ -260,6 +260,8 @@ def main() -> None:
     parser.add_argument("--t-hot", type=float, default=300.0, help="hot-end (radiator) temperature [K]")
     parser.add_argument("--out", type=Path, default=fmu.ROOT / "report", help="output folder")
     args = parser.parse_args()
+    if not args.stop_time > 0 or not args.step > 0 or args.step > args.stop_time:
+        raise UserError("--stop-time and --step must be positive times (s), the step no longer than the run")
     started = time.perf_counter()
     result = cooldown(args.stop_time, args.step, args.t_hot)
     result["t_hot"] = args.t_hot

@@ -12,6 +12,7 @@ import csv
 import datetime
 import json
 import math
+import os
 import sys
 from pathlib import Path
 
@@ -52,6 +53,7 @@ def main(argv=None) -> None:
     out.mkdir(parents=True, exist_ok=True)
     drawn = time.perf_counter()
     written = write_figures(out, data, opt, omega, table)
+    draw_all(int(os.environ.get("STIRLING_DRAW_WORKERS", "2")))
     drawn = time.perf_counter() - drawn
     wall = time.perf_counter() - started
     summary = {
@@ -129,7 +131,49 @@ def write_csv(path: Path, header: list[str], columns: list) -> Path:
 
 # --- figures -----------------------------------------------------------------------------------
 
+# The figures are drawn in parallel: write_figures collects one task per figure, a fork of this
+# process draws each (matplotlib's Agg drawing is the slowest part of the verb).
+_TASKS: list = []
+DRAWN = ("dual_axis", "losses_plot", "phase_plot", "energy_budget", "exergy_budget", "table3_plot")
+
+
+class _Deferred:
+    """The figures module, with the drawing functions collected as tasks instead of run."""
+
+    def __getattr__(self, name):
+        real = getattr(figures, name)
+        if name not in DRAWN:
+            return real
+        return lambda *a, **k: _TASKS.append((real, a, k))
+
+
+def _draw(i: int) -> None:
+    real, a, k = _TASKS[i]
+    real(*a, **k)
+
+
+def draw_all(workers: int = 2) -> None:
+    """Runs the collected drawing tasks on `workers` forked processes (serially where fork is
+    not available)."""
+    import multiprocessing as mp
+
+    try:
+        ctx = mp.get_context("fork")
+    except ValueError:
+        ctx = None
+    try:
+        if ctx is None or workers < 2 or len(_TASKS) < 2:
+            for i in range(len(_TASKS)):
+                _draw(i)
+            return
+        with ctx.Pool(workers) as pool:
+            pool.map(_draw, range(len(_TASKS)), chunksize=1)
+    finally:
+        _TASKS.clear()
+
+
 def write_figures(out: Path, data: dict, opt: dict, omega: dict, table: list[dict]) -> list[Path]:
+    figures = _Deferred()
     s = data["sweeps"]
     written: list[Path] = []
     ax = rep.PAPER_AXES

@@ -173,9 +173,10 @@ def refined_grid(lo: float, hi: float, n: int, fine_lo: float, fine_hi: float, n
 # --- running them ------------------------------------------------------------------------------
 
 # A LocalCluster of 2 worker processes takes this long to start, receive the FMU and run its first
-# point (measured on the project's 2-core machine: 2.4-3.1 s; see the closing notes). The serial
+# point and close again (measured on the project's 2-core machine under load: 1.4-2.4 s, against 0.05-0.1 s
+# for the same 119 points serially, 0.4-0.9 ms a point). The serial
 # engine pays no start-up, so the cluster only pays when it saves more than this.
-LOCAL_CLUSTER_STARTUP_S = 3.0
+LOCAL_CLUSTER_STARTUP_S = 2.0
 ENGINES = ("auto", "serial", "local")
 
 

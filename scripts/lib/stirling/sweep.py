@@ -45,7 +45,7 @@ class Axis:
         d = desc.read(fmu_path)
         variable = d.variable(self.name)
         if variable.causality not in ("parameter", "input"):
-            raise UserError(f"'{self.name}' is a {variable.causality}, not a parameter or input of the FMU")
+            raise UserError(f"'{self.name}' is an {variable.causality}, not a parameter or input of the FMU")
         self.variable = variable
         if unit_name and variable.type != "Real":
             raise UserError(f"{self.name} is {variable.type.lower()}: it takes no unit")
@@ -76,7 +76,11 @@ class Axis:
 def parse_values(text: str, kind: str) -> list:
     m = re.fullmatch(r"\s*([^:,]+):([^:,]+):(\d+)(?::(log|lin))?\s*", text)
     if m:
-        lo, hi, n, spacing = float(m.group(1)), float(m.group(2)), int(m.group(3)), m.group(4)
+        try:
+            lo, hi = float(m.group(1)), float(m.group(2))
+        except ValueError:
+            raise UserError(f"'{text}': FROM and TO must be numbers (FROM:TO:N)") from None
+        n, spacing = int(m.group(3)), m.group(4)
         if n < 1:
             raise UserError(f"'{text}': N must be at least 1")
         if spacing == "log":
@@ -131,7 +135,7 @@ def main(argv=None) -> None:
     for spec in args.output:
         name, unit_name = units.split(spec)
         if d.variable(name).causality != "output":
-            raise UserError(f"'{name}' is a {d.variable(name).causality}, not an output of the FMU")
+            raise UserError(f"'{name}' is a {d.variable(name).causality}, not an output of the FMU (see --help)")
         if unit_name is not None:
             units.unit(name, unit_name, d)  # an unknown unit fails before the study runs
         wanted.append((name, unit_name))
@@ -148,12 +152,12 @@ def main(argv=None) -> None:
 
     with study.Runner(args.scheduler, args.workers, study.engine_of(args), args.fmu, args.dashboard,
                       revolutions=args.revolutions, points=len(points)) as runner:
-        where = runner.description
         if runner.dashboard_link:
             print(f"dashboard: {runner.dashboard_link}")
         t0 = time.perf_counter()
         rows = runner.evaluate(points, names, progress=args.progress, desc="sweep")
         evaluated = time.perf_counter() - t0
+        where = runner.description
     outputs = [(n, units.variable_unit(n, [r[n] for r in rows], u, d)) for n, u in wanted]
 
     stem = args.name or "-".join([Path(args.preset).stem, xa.name] + ([ya.name] if ya else [])).replace("/", "_")
