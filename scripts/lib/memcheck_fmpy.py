@@ -44,10 +44,12 @@ def main() -> int:
     # Frames of ours name the library file, or (with debug info) the crate's symbols.
     ours = [r for r in records if re.search(r"StirlingCryocooler\.so|stirling_fmu::", r)
             and re.search(r"Invalid (read|write|free)|uninitialised|definitely lost|Mismatched", r)]
-    summary = re.findall(r"ERROR SUMMARY: .*", text)
+    if not re.search(r"ERROR SUMMARY: ", text):
+        print("memcheck (fmpy): valgrind wrote no summary; the check did not run")
+        return 1
     print(run.stdout.strip())
-    print(f"memcheck (fmpy): {summary[-1] if summary else 'no summary'} in all of the process;"
-          f" {len(ours)} in StirlingCryocooler.so")
+    # Only the FMU's own count: the interpreter's records are not the FMU's and not a finding.
+    print(f"memcheck (fmpy): {len(ours)} error{'s' if len(ours) != 1 else ''} in StirlingCryocooler.so")
     for r in ours:
         print(r)
     return 1 if ours else 0

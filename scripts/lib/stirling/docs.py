@@ -20,7 +20,7 @@ MODEL_REFERENCE = DOCUMENTATION / "model.md"
 
 STYLE = """
 body{font-family:system-ui,sans-serif;max-width:62em;margin:auto;padding:1em 1.5em;line-height:1.45;color:#222}
-table{border-collapse:collapse;font-size:90%;margin:.6em 0}td,th{border:1px solid #bbb;padding:2px 6px;vertical-align:top}
+table{border-collapse:collapse;font-size:90%;margin:.6em 0;display:block;overflow-x:auto;max-width:100%}td,th{border:1px solid #bbb;padding:2px 6px;vertical-align:top}
 th{background:#eee}code{background:#f4f4f4;padding:0 2px}pre{background:#f6f6f6;border-left:3px solid #9ab;
 padding:.5em .8em;overflow-x:auto;line-height:1.35}pre code{background:none}.cal{background:#fff3c4;font-weight:bold}
 h1{border-bottom:2px solid #9ab}h2{border-bottom:1px solid #ccc;margin-top:1.6em}figure{margin:1em 0;text-align:center}
