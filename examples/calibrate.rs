@@ -1,4 +1,4 @@
-//! Runs the OMEGA calibration (spec §13.2) and prints the fitted values in the form of
+//! Runs the OMEGA calibration (model reference §13.2) and prints the fitted values in the form of
 //! `modelDescription/presets/omega.ssv`. Usage: `cargo run --release --example calibrate`.
 
 use stirling_fmu::model::calibration::{calibrate, OMEGA_TARGETS};

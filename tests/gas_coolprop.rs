@@ -211,7 +211,7 @@ fn check(species: Species, file: &str, tolerance: Tolerance) {
     );
 }
 
-/// Helium, spec §1 coefficients: 2 % is the requirement for μ and k (the fit achieves
+/// Helium, model reference §1 coefficients: 2 % is the requirement for μ and k (the fit achieves
 /// 1.23 % and 0.62 % on this table). cp = 5/2 r is exact for the monatomic gas; 0.001 % leaves
 /// room only for the 0.3 ppm between CODATA's R and CoolProp's.
 #[test]

@@ -64,7 +64,7 @@ fn invalid_operating_points_are_named() {
     assert_eq!(m.cycle_constants(op).unwrap_err().name, "speed");
 }
 
-/// Every alternative of the spec runs and moves its own term in the stated direction.
+/// Every alternative of the model reference runs and moves its own term in the stated direction.
 #[test]
 fn alternatives() {
     let (p, i) = preset("omega-uncalibrated");
@@ -74,10 +74,10 @@ fn alternatives() {
         f(&mut q);
         cycle(&q, &i).0
     };
-    // Geometric mean pressure: effect under 1 % (spec §4).
+    // Geometric mean pressure: effect under 1 % (model reference §4).
     let a = run(&|q| q.options.mean_pressure_definition = MeanPressureDefinition::Geometric);
     assert!(rel(a.input_power, base.input_power) < 0.01);
-    // Time-resolved regenerator flow loss is smaller than the "max" form (spec §8.1).
+    // Time-resolved regenerator flow loss is smaller than the "max" form (model reference §8.1).
     let a = run(&|q| q.options.regenerator_flow_mode = RegeneratorFlowMode::Instant);
     assert!(a.loss.regenerator_flow < base.loss.regenerator_flow);
     // The ½ halves the regenerator thermal loss exactly.
@@ -88,7 +88,7 @@ fn alternatives() {
             0.5 * base.loss.regenerator_thermal
         ) < 1e-12
     );
-    // Mean-value finite speed is π²/8 smaller for sinusoidal motion (spec §8.4).
+    // Mean-value finite speed is π²/8 smaller for sinusoidal motion (model reference §8.4).
     let a = run(&|q| q.options.finite_speed_mode = FiniteSpeedMode::Mean);
     assert!(
         rel(
@@ -96,7 +96,7 @@ fn alternatives() {
             std::f64::consts::PI.powi(2) / 8.0
         ) < 0.03
     );
-    // Kornhauser's fit gives 0.64× Lee's value for OMEGA (spec §8.5).
+    // Kornhauser's fit gives 0.64× Lee's value for OMEGA (model reference §8.5).
     let a = run(&|q| q.options.hysteresis_function = HysteresisFunction::Kornhauser);
     assert!(
         rel(a.loss.hysteresis / base.loss.hysteresis, 0.64) < 0.03,
@@ -120,14 +120,14 @@ fn alternatives() {
     let a = run(&|q| q.friction.mode = FrictionMode::Efficiency);
     let others = a.input_power - a.loss.mechanical_friction;
     assert!(rel(a.loss.mechanical_friction, (1.0 / 0.7 - 1.0) * others) < 1e-9);
-    // The gap volume in the pressure cuts the cooling almost to nothing (spec §4: 80 → 4 mW).
+    // The gap volume in the pressure cuts the cooling almost to nothing (model reference §4: 80 → 4 mW).
     let a = run(&|q| q.options.include_gap_volume = true);
     assert!(
         a.net_cooling_power < 0.2 * base.net_cooling_power,
         "{}",
         a.net_cooling_power
     );
-    // The alpha form raises both Q_i and W_i by about 4 % (spec §2a).
+    // The alpha form raises both Q_i and W_i by about 4 % (model reference §2a).
     let a = run(&|q| q.kinematics = Kinematics::AlphaSin);
     assert!((0.02..0.06).contains(&(a.indicated_power / base.indicated_power - 1.0)));
     // A fixed exergy reference different from T_hot leaves the energy budget unchanged.

@@ -1,4 +1,4 @@
-//! The parameter studies of the paper (spec §13.3, Figs. 6–14) as tests, on the calibrated OMEGA
+//! The parameter studies of the paper (model reference §13.3, Figs. 6–14) as tests, on the calibrated OMEGA
 //! preset at the Table 1 conditions.
 
 mod common;

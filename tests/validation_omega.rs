@@ -1,4 +1,4 @@
-//! The OMEGA (Mars Express) cooler against the paper's text and figures (issue #2, spec §13.2).
+//! The OMEGA (Mars Express) cooler against the paper's text and figures (issue #2, model reference §13.2).
 
 mod common;
 use common::{cycle, preset, rel};
@@ -26,7 +26,7 @@ fn calibrated_preset_meets_the_papers_budget() {
     assert!((others - 30.8).abs() < 1.5);
 }
 
-/// Spec §13.2 rankings: friction the largest work loss, hysteresis next ("also considerable"),
+/// Model reference §13.2 rankings: friction the largest work loss, hysteresis next ("also considerable"),
 /// the passage flow the smallest; conduction the largest heat loss, then the shuttle. Calibrated
 /// preset only: with the uncalibrated "max" regenerator flow loss (364 mW) that loss, not
 /// friction (126 mW), is the largest, against the paper's text.
@@ -59,7 +59,7 @@ fn loss_rankings() {
     }
 }
 
-/// The intermediate numbers spec §4 and §8 quote for the uncalibrated defaults (~1 %).
+/// The intermediate numbers model reference §4 and §8 quote for the uncalibrated defaults (~1 %).
 #[test]
 fn spec_intermediate_values() {
     let (p, i) = preset("omega-uncalibrated");

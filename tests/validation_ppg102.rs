@@ -1,4 +1,4 @@
-//! The Philips PPG-102 against the paper's Table 3 (issue #2, spec §13.1).
+//! The Philips PPG-102 against the paper's Table 3 (issue #2, model reference §13.1).
 
 mod common;
 use common::{cycle, preset, rel};
@@ -96,7 +96,7 @@ fn prints_table_3() {
 }
 
 /// Totals within 5 % and the listed terms within 12 % of the paper's column (issue #2); these
-/// tolerances cover the reconstruction uncertainty of spec §8 (the paper's equations are lost).
+/// tolerances cover the reconstruction uncertainty of model reference §8 (the paper's equations are lost).
 #[test]
 fn matches_the_papers_column() {
     let ours = ours();
@@ -114,7 +114,7 @@ fn matches_the_papers_column() {
         check(row, 0.12);
     }
     // Shuttle and pump come out larger than the paper's, nearer Walker's and Atrey's
-    // (spec §13.1: the paper's values cannot be reproduced with the Table 2 geometry).
+    // (model reference §13.1: the paper's values cannot be reproduced with the Table 2 geometry).
     assert!(ours[10] > TABLE3[10].1 && ours[10] < TABLE3[10].2);
     assert!(ours[11] > TABLE3[11].1 && ours[11] < TABLE3[11].2);
 }

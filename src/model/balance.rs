@@ -1,4 +1,4 @@
-//! Energy and exergy balances (eqs. 10–11, spec §9) of energies integrated over a time span.
+//! Energy and exergy balances (eqs. 10–11, model reference §9) of energies integrated over a time span.
 
 use super::cycle::{Instant, Rates};
 use super::outputs::{CycleAverages, LossSet};
@@ -97,7 +97,7 @@ pub fn reference_temperature(p: &Parameters, op: &OperatingPoint) -> f64 {
     }
 }
 
-/// Averages [W] of the energies of a span, with the exergy split of spec §9, and the balances.
+/// Averages [W] of the energies of a span, with the exergy split of model reference §9, and the balances.
 pub fn averages(e: &Energies, p: &Parameters, op: &OperatingPoint) -> (CycleAverages, Balance) {
     if e.duration <= 0.0 {
         return (CycleAverages::default(), Balance::default_closed());

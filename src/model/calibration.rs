@@ -1,4 +1,4 @@
-//! Calibration of the OMEGA preset (spec §13.2): Levenberg–Marquardt least squares (nalgebra) of
+//! Calibration of the OMEGA preset (model reference §13.2): Levenberg–Marquardt least squares (nalgebra) of
 //! the regenerator wire diameter and the friction multiplier against the paper's OMEGA results:
 //! input power 1.35 W, net cooling 80.5 mW and a 17.0 % friction share of the input exergy.
 
@@ -7,7 +7,7 @@ use super::params::{OperatingPoint, Parameters};
 use super::simulation::steady_cycle;
 use nalgebra::{Matrix2, Matrix3x2, Vector2, Vector3};
 
-/// What the paper's text and figures fix for OMEGA (spec §13.2).
+/// What the paper's text and figures fix for OMEGA (model reference §13.2).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Targets {
     /// Input power [W].
@@ -18,7 +18,7 @@ pub struct Targets {
     pub friction_exergy_share: f64,
 }
 
-/// The OMEGA targets of spec §13.2.
+/// The OMEGA targets of model reference §13.2.
 pub const OMEGA_TARGETS: Targets = Targets {
     input_power: 1.35,
     net_cooling_power: 0.0805,

@@ -1,4 +1,4 @@
-//! The isothermal cycle (spec §3–§7, §11): total mass, pressure, mass distribution and interface
+//! The isothermal cycle (model reference §3–§7, §11): total mass, pressure, mass distribution and interface
 //! mass flows at any crank angle, the cycle constants evaluated once on the crank-angle grid, and
 //! every instantaneous heat flow and loss rate.
 
@@ -91,7 +91,7 @@ pub struct SpaceProperties {
     pub cp: f64,
 }
 
-/// Quantities the equations define over a whole cycle (spec §11), computed on the crank-angle
+/// Quantities the equations define over a whole cycle (model reference §11), computed on the crank-angle
 /// grid for one operating point.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CycleConstants {
@@ -397,7 +397,7 @@ impl Model {
         Ok(c)
     }
 
-    /// The cycle-constant loss rates of spec §8.10.
+    /// The cycle-constant loss rates of model reference §8.10.
     fn set_constant_losses(&self, c: &mut CycleConstants) {
         let p = &self.parameters;
         let g = &self.geometry;

@@ -1,6 +1,6 @@
 //! Working gases as ideal gases with temperature- and density-dependent transport properties.
 //!
-//! Transport properties follow spec §1: `ln y0 = c3 x³ + c2 x² + c1 x + c0` with `x = ln(T / 100 K)`
+//! Transport properties follow model reference §1: `ln y0 = c3 x³ + c2 x² + c1 x + c0` with `x = ln(T / 100 K)`
 //! for the dilute gas, times a density factor `1 + a1 ρ + a2 ρ²`. The specific heat is written in
 //! the same form, `cp / r = d0 + d1 x + d2 x² + d3 x³` (constant for the monatomic helium).
 //! All coefficients were fitted to CoolProp (see `scripts/gas-tables --fit`); `tests/gas_coolprop.rs`
@@ -112,7 +112,7 @@ impl Gas {
     }
 }
 
-/// Helium-4, spec §1 (CoolProp 8.0, 40–350 K, 0.1–3 MPa).
+/// Helium-4, model reference §1 (CoolProp 8.0, 40–350 K, 0.1–3 MPa).
 const HELIUM: Gas = Gas {
     species: Species::Helium,
     molar_mass: 4.002_602e-3,
@@ -227,11 +227,11 @@ const NITROGEN: Gas = Gas {
 mod tests {
     use super::*;
 
-    /// Spec §1 check values; 1 % is the stated accuracy of the quoted checks.
+    /// Model reference §1 check values; 1 % is the stated accuracy of the quoted checks.
     #[test]
     fn helium_spot_checks() {
         let he = Gas::new(Species::Helium);
-        // Spec §1 quotes 2077.1; R/M with M = 4.002602 g/mol is 2077.26 (0.008 % apart).
+        // An earlier equation set quoted 2077.1; R/M with M = 4.002602 g/mol is 2077.26 (0.008 % apart).
         assert!((he.gas_constant() - 2077.26).abs() < 0.01);
         assert!((he.gamma(77.0) - 5.0 / 3.0).abs() < 1e-12);
         let rho = he.density(1.0e5, 77.0);

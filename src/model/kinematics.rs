@@ -257,7 +257,7 @@ mod tests {
         assert!(min >= v_dc * (1.0 - 1e-9) && min < v_dc * (1.0 + 1e-6));
     }
 
-    /// OMEGA (gamma): V_c swings by the piston and the displacer swept volumes (spec §2a).
+    /// OMEGA (gamma): V_c swings by the piston and the displacer swept volumes (model reference §2a).
     #[test]
     fn gamma_volumes_at_dead_centres() {
         let p = presets::omega();

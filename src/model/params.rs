@@ -1,4 +1,4 @@
-//! Model parameters (SI), the model alternatives of the spec, and their validation.
+//! Model parameters (SI), the model alternatives of the model reference, and their validation.
 //!
 //! Field paths mirror the FMU's structured variable names: `regenerator.porosity` here is the
 //! FMU parameter `regenerator.porosity`.
@@ -8,22 +8,22 @@ use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 use std::fmt;
 
-/// Volume laws of spec §2.
+/// Volume laws of model reference §2.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Kinematics {
-    /// Gamma machine, sinusoidal motion (OMEGA, spec §2a).
+    /// Gamma machine, sinusoidal motion (OMEGA, model reference §2a).
     GammaSin,
     /// Alpha machine, sinusoidal motion: no displacer term in the compression space.
     AlphaSin,
     /// Beta machine (piston and displacer in one bore), sinusoidal motion.
     BetaSin,
-    /// Beta machine with crank–connecting-rod motion (PPG-102, spec §2b).
+    /// Beta machine with crank–connecting-rod motion (PPG-102, model reference §2b).
     BetaCrank,
     /// Alpha machine with crank–connecting-rod motion.
     AlphaCrank,
 }
 
-/// How `mean_pressure` fixes the gas charge (spec §4).
+/// How `mean_pressure` fixes the gas charge (model reference §4).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum MeanPressureDefinition {
     /// Cycle average of p(θ) (default).
@@ -41,7 +41,7 @@ pub enum ChargeMode {
     FixedMass,
 }
 
-/// Regenerator flow-loss evaluation (spec §8.1).
+/// Regenerator flow-loss evaluation (model reference §8.1).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum RegeneratorFlowMode {
     /// ½ Δp_max u_max A0 with the engine-average density (default).
@@ -50,7 +50,7 @@ pub enum RegeneratorFlowMode {
     Instant,
 }
 
-/// Piston finite-speed loss evaluation (spec §8.4).
+/// Piston finite-speed loss evaluation (model reference §8.4).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum FiniteSpeedMode {
     /// ∮ p (a|w_p|/c) A_p |w_p| dt (default).
@@ -59,7 +59,7 @@ pub enum FiniteSpeedMode {
     Mean,
 }
 
-/// Gas-spring hysteresis function F(Pe_ω) (spec §8.5).
+/// Gas-spring hysteresis function F(Pe_ω) (model reference §8.5).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum HysteresisFunction {
     /// Lee's conduction-limited slab solution (default).
@@ -68,7 +68,7 @@ pub enum HysteresisFunction {
     Kornhauser,
 }
 
-/// Which volume is the gas spring (spec §8.5).
+/// Which volume is the gas spring (model reference §8.5).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum HysteresisVolume {
     /// Mean compression-space volume (default).
@@ -77,7 +77,7 @@ pub enum HysteresisVolume {
     Working,
 }
 
-/// Hydraulic diameter of the gas spring (spec §8.5).
+/// Hydraulic diameter of the gas spring (model reference §8.5).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum HysteresisHydraulicDiameter {
     /// 4V / (2 A_p + 4V/D_p): a cylinder of the piston bore (default).
@@ -86,7 +86,7 @@ pub enum HysteresisHydraulicDiameter {
     PistonFaces,
 }
 
-/// Mechanical friction model (spec §8.6).
+/// Mechanical friction model (model reference §8.6).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum FrictionMode {
     /// CAFS mean-pressure-loss correlation, eq. (24)–(25) (default).
@@ -95,7 +95,7 @@ pub enum FrictionMode {
     Efficiency,
 }
 
-/// Swept volume the friction pressure loss acts on (spec §8.6).
+/// Swept volume the friction pressure loss acts on (model reference §8.6).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum FrictionVolume {
     /// Piston swept volume V_c0 (default).
@@ -104,7 +104,7 @@ pub enum FrictionVolume {
     PistonAndDisplacer,
 }
 
-/// Exergy reference (dead-state) temperature (spec §9).
+/// Exergy reference (dead-state) temperature (model reference §9).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum ExergyReference {
     /// T0 = T_hot (default).
@@ -185,7 +185,7 @@ pub struct Tubes {
     pub length: f64,
 }
 
-/// Solid conduction path between the two ends (spec §8.9): a cylinder wall.
+/// Solid conduction path between the two ends (model reference §8.9): a cylinder wall.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Conduction {
     /// Mean thermal conductivity of the wall between T_cold and T_hot [W/(m K)].
@@ -207,7 +207,7 @@ pub struct Charge {
     pub fill_temperature: f64,
 }
 
-/// Mechanical friction (spec §8.6).
+/// Mechanical friction (model reference §8.6).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Friction {
     /// Correlation or mechanical efficiency.
@@ -220,7 +220,7 @@ pub struct Friction {
     pub mechanical_efficiency: f64,
 }
 
-/// Model alternatives of the spec, each with the spec's default.
+/// Model alternatives (model reference §8), each with its default.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Options {
     /// Mean-pressure definition (§4).
@@ -288,7 +288,7 @@ impl LossSwitches {
     };
 }
 
-/// Clearance pump loss constants (spec §8.8).
+/// Clearance pump loss constants (model reference §8.8).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Pump {
     /// Nusselt number of the gap flow [1] (8.23: laminar, parallel plates, both walls).

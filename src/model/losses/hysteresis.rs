@@ -41,7 +41,7 @@ pub fn work_per_cycle(gamma: f64, p_ave: f64, v_ave: f64, p_amplitude: f64, f: f
 mod tests {
     use super::*;
 
-    /// Spec §8.5: F(10.9) ≈ 0.416, the maximum ≈ 0.417 near Pe = 10, and the √(2/Pe) limit.
+    /// Model reference §8.5: F(10.9) ≈ 0.416, the maximum ≈ 0.417 near Pe = 10, and the √(2/Pe) limit.
     #[test]
     fn lee_function_values() {
         assert!((lee(10.9) - 0.416).abs() < 0.002);

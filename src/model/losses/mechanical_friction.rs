@@ -1,6 +1,6 @@
 //! Mechanical friction, eqs. (24)–(25): the CAFS mean-pressure-loss correlation of Hosseinzade &
 //! Sayyaadi, or a mechanical efficiency (eq. 25'). The correlation's constants are recalled from
-//! the literature and could not be verified (spec §8.6, confidence C).
+//! the literature and could not be verified (model reference §8.6, confidence C).
 
 /// Friction mean-pressure loss Δp = C (0.94 + 0.045 w̄_p)·10⁵/(4√3) [Pa] at mean piston speed
 /// `mean_piston_speed` [m/s] with multiplier `multiplier` [1].

@@ -1,4 +1,4 @@
-//! One file per loss mechanism of the paper (spec §8). Each is a plain function of the
+//! One file per loss mechanism of the paper (model reference §8). Each is a plain function of the
 //! quantities it needs, in SI units; the cycle decides where they are evaluated.
 
 pub mod conduction;

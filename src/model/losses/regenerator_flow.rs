@@ -1,5 +1,5 @@
 //! Regenerator flow friction, eqs. (12)–(13), with the oscillating-flow wire-mesh friction
-//! factor of Tanaka et al. (1990): f = 175/Re + 1.6 (Darcy form, spec §8.1).
+//! factor of Tanaka et al. (1990): f = 175/Re + 1.6 (Darcy form, model reference §8.1).
 
 /// Tanaka's laminar coefficient [1].
 const VISCOUS: f64 = 175.0;
