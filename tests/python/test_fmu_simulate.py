@@ -39,7 +39,7 @@ def test_simulate_one_second_of_the_omega_cooler():
     # steady state: the running totals are the cycle averages times the time
     assert last["energy.input"] == pytest.approx(last["cycle.input_power"] * 1.0, rel=1e-9)
     assert last["energy.net_cooling"] == pytest.approx(last["cycle.net_cooling_power"] * 1.0, rel=1e-9)
-    # the calibrated OMEGA cooler: about 80 mW of net cooling for 1.35 W (model-spec 13.2)
+    # the calibrated OMEGA cooler: about 80 mW of net cooling for 1.35 W (model reference §13.2)
     assert 0.06 < last["cycle.net_cooling_power"] < 0.10
     assert 1.0 < last["cycle.input_power"] < 1.7
     # the pressure oscillates within the cycle's range

@@ -255,15 +255,16 @@ def plot(result: dict, path: Path) -> None:
 
 def main() -> None:
     parser = cli.parser("scripts/cooldown", __doc__)
-    parser.add_argument("--stop-time", type=float, default=1800.0, help="simulated time [s] (default 1800)")
-    parser.add_argument("--step", type=float, default=0.1, help="communication step [s] (default 0.1)")
-    parser.add_argument("--t-hot", type=float, default=300.0, help="hot-end (radiator) temperature [K]")
+    parser.add_argument("--stop-time", type=float, default=1800.0, help="simulated time (s), default 1800")
+    parser.add_argument("--step", type=float, default=0.1, help="communication step (s), default 0.1")
+    parser.add_argument("--t-hot", type=float, default=300.0, help="hot-end (radiator) temperature (K)")
     parser.add_argument("--out", type=Path, default=fmu.ROOT / "report", help="output folder")
+    parser.add_argument("--fmu", type=Path, default=fmu.FMU_PATH, help="the .fmu (default target/fmu/StirlingCryocooler.fmu)")
     args = parser.parse_args()
     if not args.stop_time > 0 or not args.step > 0 or args.step > args.stop_time:
         raise UserError("--stop-time and --step must be positive times (s), the step no longer than the run")
     started = time.perf_counter()
-    result = cooldown(args.stop_time, args.step, args.t_hot)
+    result = cooldown(args.stop_time, args.step, args.t_hot, fmu_path=args.fmu)
     result["t_hot"] = args.t_hot
     wall = time.perf_counter() - started
     s = result["series"]

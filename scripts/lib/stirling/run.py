@@ -70,8 +70,10 @@ def main(argv=None) -> None:
 
     columns = csv_columns(args.output, d)
     # Recorded every --interval only (a 60 s run at 72 steps a revolution has 130 000 steps).
-    interval = args.interval or (step if n_steps <= MAX_ROWS else args.stop_time / MAX_ROWS)
-    interval = step * max(1, round(interval / step))
+    if args.interval:
+        interval = step * max(1, round(args.interval / step))
+    else:  # every step, or as many steps apart as keep the rows at MAX_ROWS
+        interval = step * max(1, math.ceil(n_steps / MAX_ROWS - 1e-9))
     fine = interval == step
     recorded = list(dict.fromkeys([c for c in columns if c != "time"] + (PV if fine else [])
                                   + fmu.cycle_names(d) + ["revolutions"]))
