@@ -89,13 +89,13 @@ def test_documentation_covers_the_model_variables_presets_and_calibration(archiv
     doc = archive.read("documentation/index.html").decode("utf-8")
     for v in MD.modelVariables:
         assert f"<code>{v.name}</code>" in doc, v.name
-    for heading in ("The model in brief", "Assumptions", "Variables", "Presets", "Calibration"):
+    for heading in ("Model reference", "Assumptions", "Variables", "Presets", "Calibration"):
         assert heading in doc, heading
     assert "CALIBRATED" in doc and "calibrated" in doc
     for p in ("omega", "omega-uncalibrated", "ppg102"):
         assert f"resources/{p}.ssv" in doc
     # the calibrated parameters are named as such
-    calibration = doc[doc.index("<h3>Calibration</h3>"):doc.index("<h3>Preset values</h3>")]
+    calibration = doc[doc.index('<h3 id="calibrated-parameters">'):doc.index('<h3 id="preset-values">')]
     for name in ("regenerator.wire_diameter", "friction.multiplier", "options.regenerator_flow_mode"):
         assert name in calibration, name
     assert MD.guid in doc
