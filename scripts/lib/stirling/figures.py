@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import textwrap
 from pathlib import Path
 
 import matplotlib
@@ -53,7 +54,10 @@ def _span_bar(ax, span, color, right=False):
 
 
 def _note(fig, text):
-    fig.text(0.01, -0.01, text, fontsize=8, color="0.3", ha="left", va="top", wrap=True)
+    """A footnote under the figure, wrapped by characters (matplotlib's wrap=True measures every
+    word and was a third of the drawing time)."""
+    width = int(fig.get_figwidth() * 72 / (8 * 0.52))
+    fig.text(0.01, -0.01, textwrap.fill(text, width), fontsize=8, color="0.3", ha="left", va="top")
 
 
 def paper_line(ax, x, text, y=0.5, side="right", style="--"):

@@ -305,12 +305,15 @@ class Runner:
             if self.client is None:
                 # serially; "auto" times the points and may hand the rest to a local cluster
                 probe = n if self.engine != "auto" else min(n, 8)
+                costs = []
                 for i, v in indexed[:probe]:
                     started = time.perf_counter()
                     rows[i] = evaluate_point(self.package, v, outputs, self.revolutions, self.steps_per_revolution)
-                    cost = time.perf_counter() - started
+                    costs.append(time.perf_counter() - started)
                     bar.update(1)
                 done = probe
+                # the first point extracts the FMU; the least of the others is robust to a busy machine
+                cost = min(costs[1:] or costs)
                 if done < n:
                     saved = (n - done) * cost * (1 - 1 / self.workers)
                     if saved > LOCAL_CLUSTER_STARTUP_S:
