@@ -53,7 +53,8 @@ def main(argv=None) -> None:
     out.mkdir(parents=True, exist_ok=True)
     drawn = time.perf_counter()
     written = write_figures(out, data, opt, omega, table)
-    draw_all(int(os.environ.get("STIRLING_DRAW_WORKERS", "2")))
+    draw_workers = drawing_workers()
+    draw_all(draw_workers)
     drawn = time.perf_counter() - drawn
     wall = time.perf_counter() - started
     summary = {
@@ -103,7 +104,8 @@ def main(argv=None) -> None:
     cluster = runner.timings.get("cluster_start_s")
     print(f"time: imports {imported:.1f} s, "
           + (f"cluster start {cluster:.1f} s, " if cluster else "")
-          + f"FMU simulations {evaluated - (cluster or 0):.1f} s, figures {drawn:.1f} s, "
+          + f"FMU simulations {evaluated - (cluster or 0):.1f} s, figures {drawn:.1f} s "
+          f"({draw_workers} process{'es' if draw_workers > 1 else ''}), "
           f"the rest {max(0.0, wall - evaluated - drawn):.1f} s; wall time {wall + imported:.1f} s")
 
 
@@ -170,6 +172,20 @@ def draw_all(workers: int = 2) -> None:
             pool.map(_draw, range(len(_TASKS)), chunksize=1)
     finally:
         _TASKS.clear()
+
+
+def drawing_workers() -> int:
+    """Two drawing processes only when a second core is idle: on this project's 2-core machine
+    under a load of 6 two processes took 6.0-6.2 s against 4.8 s for one (they fight for the same
+    cores). STIRLING_DRAW_WORKERS overrides."""
+    if os.environ.get("STIRLING_DRAW_WORKERS"):
+        return max(1, int(os.environ["STIRLING_DRAW_WORKERS"]))
+    cores = os.cpu_count() or 1
+    try:
+        load = os.getloadavg()[0]
+    except OSError:
+        load = 0.0
+    return 2 if cores >= 2 and load <= cores - 1 else 1
 
 
 def write_figures(out: Path, data: dict, opt: dict, omega: dict, table: list[dict]) -> list[Path]:
