@@ -138,3 +138,13 @@ def test_scripts_reproduce_writes_the_report(tmp_path):
     report = (tmp_path / "report.md").read_text()
     assert report.count("![Fig.") == 11 and "![Table 3]" in report
     assert "wall time" in r.stdout
+
+
+def test_the_auto_engine_stays_serial_when_a_cluster_would_not_pay_and_says_why():
+    values = small_sweep()
+    with study.Runner(fmu_path=FMU) as runner:  # engine "auto"
+        rows = runner.evaluate(values, ["cycle.COP"], progress=False)
+        assert runner.client is None, "18 points of well under a millisecond do not pay a cluster's start-up"
+        assert "less than its" in runner.description and "start-up" in runner.description
+    with study.Runner(engine="serial", fmu_path=FMU) as runner:
+        assert runner.evaluate(values, ["cycle.COP"], progress=False) == rows
