@@ -7,6 +7,13 @@ StirlingCryocooler.fmu with fmpy, run studies and write reports.
 """
 
 from .errors import UserError
-from .values import start_values
 
 __all__ = ["start_values", "UserError"]
+
+
+def start_values(preset="omega", overrides=None, fmu=None) -> dict:
+    """fmpy start values of a preset name or .ssv path (see stirling.values.start_values)."""
+    # imported here, so that `python -m stirling.MODULE` runs each module once
+    from .values import start_values as _start_values
+
+    return _start_values(preset, overrides, fmu)

@@ -10,7 +10,6 @@ Every fmpy figure uses fmpy's low-level API (`fmpy.fmi2.FMU2Slave`) on the FMU's
 
 from __future__ import annotations
 
-import argparse
 import ctypes
 import gc
 import json

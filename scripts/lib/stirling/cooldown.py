@@ -9,9 +9,7 @@ change of its `energy.net_cooling` total) and gains the parasitic load.
 
 from __future__ import annotations
 
-import argparse
 import math
-import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path

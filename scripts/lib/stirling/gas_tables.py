@@ -24,13 +24,13 @@ Ranges (T in K, p in Pa); every grid point is checked to be single-phase gas or 
 
 """
 
-import argparse
 import os
 
 import CoolProp
 import CoolProp.CoolProp as CP
 import numpy as np
 
+from . import cli
 from .paths import ROOT
 
 # Universal gas constant [J/(mol K)], CODATA 2018 (exact); the model's value.
@@ -214,7 +214,7 @@ def fit(names):
 
 
 def main():
-    parser = argparse.ArgumentParser(prog="scripts/gas-tables", description=__doc__.splitlines()[0])
+    parser = cli.parser("scripts/gas-tables", __doc__.splitlines()[0])
     parser.add_argument("--fit", nargs="*", metavar="GAS", choices=sorted(GASES),
                         help="fit the given gases (default: hydrogen nitrogen) instead of writing tables")
     args = parser.parse_args()

@@ -13,13 +13,11 @@ import datetime
 import json
 import math
 import os
-import sys
 from pathlib import Path
 
 import numpy as np
 
 from . import cli
-from .errors import UserError
 from . import budget, figures, fmu, reproduction as rep, study
 from .figures import COOLING, INPUT, PAPER
 
