@@ -9,20 +9,18 @@ change of its `energy.net_cooling` total) and gains the parasitic load.
 
 from __future__ import annotations
 
-import argparse
 import math
-import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
+import numpy as np
+from fmpy import extract
+from fmpy.fmi2 import FMU2Slave
 
-import numpy as np  # noqa: E402
-from fmpy import extract  # noqa: E402
-from fmpy.fmi2 import FMU2Slave  # noqa: E402
-
-from stirling import fmu  # noqa: E402
+from . import cli
+from .errors import UserError
+from . import fmu
 
 GAS_CONSTANT = 8.314462618  # J/(mol K)
 STEFAN_BOLTZMANN = 5.670374419e-8  # W/(m² K⁴)
@@ -254,14 +252,17 @@ def plot(result: dict, path: Path) -> None:
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--stop-time", type=float, default=1800.0, help="simulated time [s] (default 1800)")
-    parser.add_argument("--step", type=float, default=0.1, help="communication step [s] (default 0.1)")
-    parser.add_argument("--t-hot", type=float, default=300.0, help="hot-end (radiator) temperature [K]")
+    parser = cli.parser("scripts/cooldown", __doc__)
+    parser.add_argument("--stop-time", type=float, default=1800.0, help="simulated time (s), default 1800")
+    parser.add_argument("--step", type=float, default=0.1, help="communication step (s), default 0.1")
+    parser.add_argument("--t-hot", type=float, default=300.0, help="hot-end (radiator) temperature (K)")
     parser.add_argument("--out", type=Path, default=fmu.ROOT / "report", help="output folder")
+    parser.add_argument("--fmu", type=Path, default=fmu.FMU_PATH, help="the .fmu (default target/fmu/StirlingCryocooler.fmu)")
     args = parser.parse_args()
+    if not args.stop_time > 0 or not args.step > 0 or args.step > args.stop_time:
+        raise UserError("--stop-time and --step must be positive times (s), the step no longer than the run")
     started = time.perf_counter()
-    result = cooldown(args.stop_time, args.step, args.t_hot)
+    result = cooldown(args.stop_time, args.step, args.t_hot, fmu_path=args.fmu)
     result["t_hot"] = args.t_hot
     wall = time.perf_counter() - started
     s = result["series"]
@@ -290,4 +291,4 @@ def main() -> None:
 
 
 if __name__ == "__main__":
-    main()
+    cli.run_main(main, "cooldown")
