@@ -167,6 +167,14 @@
         <Item name="fixed" value="2" description="T0 = exergy.reference_temperature"/>
       </Enumeration>
     </SimpleType>
+    <SimpleType name="NoticeStatus">
+      <Enumeration>
+        <Item name="ok" value="1" description="Notices are logged with fmi2OK; the call returns fmi2OK"/>
+        <Item name="warning" value="2" description="A call that logs a notice returns fmi2Warning"/>
+        <Item name="discard" value="3" description="A call that logs a notice returns fmi2Discard (its work is done and kept)"/>
+        <Item name="error" value="4" description="A call that logs a notice returns fmi2Error (its work is done and kept)"/>
+      </Enumeration>
+    </SimpleType>
     <SimpleType name="CrankAngleSource">
       <Enumeration>
         <Item name="input" value="1" description="The crank_angle input at the start of each step"/>
@@ -175,11 +183,16 @@
     </SimpleType>
   </TypeDefinitions>
   <LogCategories>
-    <Category name="logStatusWarning" description="Warnings: an operating point outside a correlation's range"/>
+    <Category name="logStatusWarning" description="Warnings: fmi2EnterInitializationMode without fmi2SetupExperiment, and notices when notice_status = warning"/>
     <Category name="logStatusDiscard" description="Discards: a value outside its declared min/max or enumeration, refused"/>
     <Category name="logStatusError" description="Errors: refused calls and invalid values"/>
     <Category name="logStatusFatal" description="Fatal errors: a caught panic"/>
     <Category name="logFmiCalls" description="Every FMI function call"/>
+    <Category name="logNoticeRange" description="Notices: the operating point left the range a correlation or the gas property fits were made for (the model still evaluates; once per range)"/>
+    <Category name="logNoticeIgnoredInput" description="Notices: the crank_angle input is ignored with crank_angle_source = integrated (once)"/>
+    <Category name="logNoticeCrankAngleJump" description="Notices: the crank_angle input does not continue the shaft path (once)"/>
+    <Category name="logNoticeRegime" description="Notices: T_cold reached or passed T_hot, so the cold end is heated (once)"/>
+    <Category name="logNoticeReversedRotation" description="Notices: a negative speed turns the machine backwards (once)"/>
     <Category name="logAll" description="All of the above"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="1" stepSize="0.01"/>
@@ -691,6 +704,10 @@
     <!-- index 127 -->
     <ScalarVariable name="gas_mass" valueReference="96" description="Working-gas mass m_t" causality="output" variability="continuous">
       <Real unit="kg" displayUnit="mg"/>
+    </ScalarVariable>
+    <!-- index 128 -->
+    <ScalarVariable name="notice_status" valueReference="17" description="Status a call returns when it logs a notice (a range left, an ignored or jumping crank_angle, T_cold at or above T_hot, reversed rotation): ok (default) informs only; warning, discard or error escalate for strict users. Notices are logged once each, under their logNotice* category" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="NoticeStatus" start="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -230,11 +230,14 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 string(fmu_resource_location),
             )
         };
-        let Some(sink) = c_sink(
-            functions.logger,
-            functions.componentEnvironment,
-            name.as_deref().unwrap_or(""),
-        ) else {
+        // The name's own bytes go back to the logger, not the lossy UTF-8 copy.
+        let raw_name = if instance_name.is_null() {
+            c""
+        } else {
+            // SAFETY: non-NULL and NUL-terminated by the FMI contract; c_sink copies it.
+            unsafe { CStr::from_ptr(instance_name) }
+        };
+        let Some(sink) = c_sink(functions.logger, functions.componentEnvironment, raw_name) else {
             return ptr::null_mut();
         };
         let args = Instantiation {

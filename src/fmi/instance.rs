@@ -36,11 +36,16 @@
 //! - fmi2GetRealStatus(fmi2LastSuccessfulTime) and fmi2GetBooleanStatus(fmi2Terminated) (true
 //!   once terminated) answer; every other kind returns fmi2Discard.
 
+mod step;
+
+pub use step::MAX_SUBSTEPS_PER_STEP;
+
 use super::logger::{Category, Logger, Sink, Status};
+use super::notices::Notice;
 use super::state::{self, Experiment, ModelState};
 use super::types::{fmi2CoSimulation, fmi2ModelExchange, fmi2Type};
 use crate::model::outputs::Outputs;
-use crate::model::simulation::{ModelError, Simulation};
+use crate::model::simulation::Simulation;
 use crate::variables::{self, BaseType, Causality, SetError, VariableInfo};
 use serde::{Deserialize, Serialize};
 
@@ -142,6 +147,33 @@ pub struct Instance {
     model: ModelState,
     /// Built on demand in Initialization Mode to answer output getters; dropped on any set.
     provisional: Option<Simulation>,
+    /// The most crank-angle substeps one fmi2DoStep marches ([`MAX_SUBSTEPS_PER_STEP`]).
+    max_substeps: f64,
+}
+
+/// An FMI Boolean as the C headers write it.
+fn fmi_bool(b: bool) -> &'static str {
+    if b {
+        "fmi2True"
+    } else {
+        "fmi2False"
+    }
+}
+
+/// An optional number as a C/FMI user reads it: the number, or `(none)`.
+fn or_none(x: Option<f64>) -> String {
+    x.map_or_else(|| "(none)".to_string(), |v| v.to_string())
+}
+
+/// An optional string as a C user reads it: quoted, or `NULL`.
+fn quoted(s: Option<&str>) -> String {
+    s.map_or_else(|| "NULL".to_string(), |s| format!("\"{s}\""))
+}
+
+/// A list of values as C writes an array initializer: `{1, 2.5}`.
+fn list<T: std::fmt::Display>(values: &[T]) -> String {
+    let items: Vec<String> = values.iter().map(T::to_string).collect();
+    format!("{{{}}}", items.join(", "))
 }
 
 /// What a refused call returns after logging.
@@ -158,8 +190,8 @@ impl Instance {
             logger.log(
                 Status::Ok,
                 &format!(
-                    "{F}(instanceName = {:?}, fmuType = {}, fmuGUID = {:?}, fmuResourceLocation = {:?}, loggingOn = {})",
-                    args.instance_name, args.fmu_type, args.guid, args.resource_location, args.logging_on
+                    "{F}(instanceName = {}, fmuType = {}, fmuGUID = {}, fmuResourceLocation = {}, loggingOn = {})",
+                    quoted(args.instance_name), args.fmu_type, quoted(args.guid), quoted(args.resource_location), fmi_bool(args.logging_on)
                 ),
             );
         }
@@ -189,8 +221,8 @@ impl Instance {
             logger.log(
                 Status::Error,
                 &format!(
-                    "{F}: fmuGUID {:?} is not this binary's {}: the modelDescription.xml and the shared library come from different builds",
-                    args.guid,
+                    "{F}: fmuGUID {} is not this binary's {}: the modelDescription.xml and the shared library come from different builds",
+                    quoted(args.guid),
                     variables::GUID
                 ),
             );
@@ -202,6 +234,7 @@ impl Instance {
             logger,
             model: ModelState::start(),
             provisional: None,
+            max_substeps: MAX_SUBSTEPS_PER_STEP,
         })
     }
 
@@ -291,7 +324,14 @@ impl Instance {
         if let Err(s) = self.allowed(F, NOT_FATAL) {
             return s;
         }
-        self.trace(|| format!("{F}(loggingOn = {on}, categories = {categories:?})"));
+        self.trace(|| {
+            let names: Vec<String> = categories.iter().map(|c| format!("\"{c}\"")).collect();
+            format!(
+                "{F}(loggingOn = {}, categories = {})",
+                fmi_bool(on),
+                list(&names)
+            )
+        });
         match self.logger.set_debug_logging(on, categories) {
             Ok(()) => Status::Ok,
             Err(unknown) => self.refuse(
@@ -315,7 +355,23 @@ impl Instance {
         if let Err(s) = self.allowed(F, &[Instantiated]) {
             return s;
         }
-        self.trace(|| format!("{F}(tolerance = {tolerance:?}, startTime = {start_time}, stopTime = {stop_time:?})"));
+        self.trace(|| {
+            format!(
+                "{F}(tolerance = {}, startTime = {start_time}, stopTime = {})",
+                or_none(tolerance),
+                or_none(stop_time)
+            )
+        });
+        // A tolerance is refused rather than ignored: it is part of the FMU state, which must
+        // serialize into bytes that fmi2DeSerializeFMUstate takes back.
+        if let Some(tol) = tolerance {
+            if !(tol.is_finite() && tol >= 0.0) {
+                return self.refuse(
+                    Status::Error,
+                    format!("{F}: tolerance = {tol} refused: it must be finite and >= 0 (the FMU does not use it); nothing changed"),
+                );
+            }
+        }
         if !start_time.is_finite() {
             return self.refuse(
                 Status::Error,
@@ -390,26 +446,18 @@ impl Instance {
                 format!("{F}: the model is outside its domain with these parameters and inputs: {bad}; the instance stays in Initialization Mode"),
             );
         }
+        let mut simulation = simulation;
+        let mut input_notices = super::notices::InputNotices::default();
+        let mut raised: Vec<Notice> = simulation
+            .take_notices()
+            .into_iter()
+            .map(|(key, message)| (super::notices::category_of_key(&key), message))
+            .collect();
+        raised.extend(input_notices.check(simulation.inputs()));
         self.model.simulation = Some(simulation);
+        self.model.input_notices = input_notices;
         self.model.phase = StepComplete;
-        self.log_model_warnings(F)
-    }
-
-    /// Logs the model's new validity-envelope warnings; Warning if there were any.
-    fn log_model_warnings(&mut self, function: &str) -> Status {
-        let warnings = match self.model.simulation.as_mut() {
-            Some(s) => s.take_warnings(),
-            None => Vec::new(),
-        };
-        for w in &warnings {
-            self.logger
-                .log(Status::Warning, &format!("{function}: {w}"));
-        }
-        if warnings.is_empty() {
-            Status::Ok
-        } else {
-            Status::Warning
-        }
+        self.log_notices(F, raised)
     }
 
     /// `fmi2Terminate`.
@@ -516,7 +564,14 @@ impl Instance {
         if let Some(r) = unknown {
             return self.unknown(F, "Real", r);
         }
-        self.trace(|| format!("{F}(vr = {vr:?}) -> {value:?}"));
+        if let Some(k) = value.iter().position(|x| !x.is_finite()) {
+            let name = variables::lookup(BaseType::Real, vr[k]).map_or("?", |v| v.name);
+            return self.refuse(
+                Status::Error,
+                format!("{F}: '{name}' (vr {}) = {} is not finite (the model is outside its domain); the values are for debugging only", vr[k], value[k]),
+            );
+        }
+        self.trace(|| format!("{F}(vr = {}) -> {}", list(vr), list(value)));
         Status::Ok
     }
 
@@ -532,7 +587,7 @@ impl Instance {
                 None => return self.unknown(F, "Integer", r),
             }
         }
-        self.trace(|| format!("{F}(vr = {vr:?}) -> {value:?}"));
+        self.trace(|| format!("{F}(vr = {}) -> {}", list(vr), list(value)));
         Status::Ok
     }
 
@@ -548,7 +603,7 @@ impl Instance {
                 None => return self.unknown(F, "Boolean", r),
             }
         }
-        self.trace(|| format!("{F}(vr = {vr:?}) -> {value:?}"));
+        self.trace(|| format!("{F}(vr = {}) -> {}", list(vr), list(value)));
         Status::Ok
     }
 
@@ -562,7 +617,7 @@ impl Instance {
         if let Err(s) = self.allowed(function, phases) {
             return s;
         }
-        self.trace(|| format!("{function}(vr = {vr:?})"));
+        self.trace(|| format!("{function}(vr = {})", list(vr)));
         match vr.first() {
             None => Status::Ok,
             Some(&r) => self.refuse(
@@ -635,7 +690,7 @@ impl Instance {
         if let Err(s) = self.allowed(F, SET) {
             return s;
         }
-        self.trace(|| format!("{F}(vr = {vr:?}, value = {value:?})"));
+        self.trace(|| format!("{F}(vr = {}, value = {})", list(vr), list(value)));
         let (mut p, mut i) = (self.model.parameters, self.model.inputs);
         for (&r, &x) in vr.iter().zip(value) {
             let Some(v) = variables::lookup(BaseType::Real, r) else {
@@ -670,7 +725,7 @@ impl Instance {
         if let Err(s) = self.allowed(F, SET) {
             return s;
         }
-        self.trace(|| format!("{F}(vr = {vr:?}, value = {value:?})"));
+        self.trace(|| format!("{F}(vr = {}, value = {})", list(vr), list(value)));
         let (mut p, i) = (self.model.parameters, self.model.inputs);
         for (&r, &x) in vr.iter().zip(value) {
             let Some(v) = variables::lookup(BaseType::Integer, r) else {
@@ -708,7 +763,7 @@ impl Instance {
         if let Err(s) = self.allowed(F, SET) {
             return s;
         }
-        self.trace(|| format!("{F}(vr = {vr:?}, value = {value:?})"));
+        self.trace(|| format!("{F}(vr = {}, value = {})", list(vr), list(value)));
         let (mut p, i) = (self.model.parameters, self.model.inputs);
         for (&r, &x) in vr.iter().zip(value) {
             let Some(v) = variables::lookup(BaseType::Boolean, r) else {
@@ -726,79 +781,6 @@ impl Instance {
     }
 
     // --- stepping and status ---------------------------------------------------------------
-
-    /// `fmi2DoStep`.
-    pub fn do_step(&mut self, t: f64, h: f64, no_set_prior: bool) -> Status {
-        const F: &str = "fmi2DoStep";
-        if let Err(s) = self.allowed(F, &[StepComplete]) {
-            return s;
-        }
-        self.trace(|| format!("{F}(currentCommunicationPoint = {t}, communicationStepSize = {h}, noSetFMUStatePriorToCurrentPoint = {no_set_prior})"));
-        if !(h.is_finite() && h > 0.0) {
-            return self.refuse(
-                Status::Error,
-                format!("{F}: communicationStepSize = {h} refused: it must be finite and > 0"),
-            );
-        }
-        let stop = self.model.experiment.stop_time;
-        let Some(now) = self.model.simulation.as_ref().map(Simulation::time) else {
-            return self.refuse(
-                Status::Error,
-                format!("{F}: no simulation in Step Complete"),
-            );
-        };
-        if !(t.is_finite() && close(t, now)) {
-            return self.refuse(
-                Status::Error,
-                format!("{F}: currentCommunicationPoint = {t} does not continue the last step, which ended at t = {now}"),
-            );
-        }
-        let target = t + h;
-        if let Some(stop) = stop {
-            if target > stop && !close(target, stop) {
-                return self.refuse(
-                    Status::Error,
-                    format!("{F}: the step from t = {t} by {h} ends at {target}, past stopTime = {stop}"),
-                );
-            }
-        }
-        // Step to t + h itself, so that the time does not drift from the importer's clock.
-        let step = target - now;
-        if step.is_nan() || step <= 0.0 {
-            return self.refuse(
-                Status::Error,
-                format!(
-                    "{F}: communicationStepSize = {h} is below the time resolution at t = {now}"
-                ),
-            );
-        }
-        let inputs = self.model.inputs;
-        let outcome = self.model.simulation.as_mut().map(|sim| {
-            sim.set_inputs(inputs).map_err(|e| (false, e))?;
-            sim.step(step).map_err(|e| (true, e))?;
-            match non_finite_outputs(sim) {
-                None => Ok(()),
-                Some(bad) => Err((true, ModelError::Step(format!("non-finite outputs {bad}")))),
-            }
-        });
-        match outcome {
-            None | Some(Ok(())) => {}
-            Some(Err((false, e))) => {
-                return self.refuse(
-                    Status::Error,
-                    format!("{F}: input refused: {e}; the step was not taken, set a valid input and call {F} again"),
-                )
-            }
-            Some(Err((true, e))) => {
-                self.model.phase = Error;
-                return self.refuse(
-                    Status::Error,
-                    format!("{F}: the model failed in the step from t = {t} by {h}: {e}; the instance is in the Error state (fmi2Reset or fmi2SetFMUstate to go on)"),
-                );
-            }
-        }
-        self.log_model_warnings(F)
-    }
 
     /// Refuses a status kind this FMU does not answer.
     fn no_such_status(&mut self, function: &str, kind: u32) -> Status {
@@ -858,7 +840,7 @@ impl Instance {
         if let Err(s) = self.allowed(F, NOT_FATAL) {
             return s;
         }
-        self.trace(|| format!("{F}(phase = {:?})", state.phase));
+        self.trace(|| format!("{F}(phase = {})", state.phase.describe()));
         self.model = state.clone();
         self.provisional = None;
         Status::Ok

@@ -2,10 +2,13 @@
 //! `modelDescription.xml` and which of them are switched on.
 //!
 //! - Categories (exactly the description's `<LogCategories>`, checked by a test):
-//!   `logStatusWarning`, `logStatusDiscard`, `logStatusError`, `logStatusFatal`, `logFmiCalls`, and `logAll` (all of
-//!   them). A message always carries one of the first four: never a NULL category.
-//! - At `fmi2Instantiate` the three status categories are on (a non-OK status always comes with
-//!   its reason) and `logFmiCalls` is on exactly when `loggingOn` is true.
+//!   `logStatusWarning`, `logStatusDiscard`, `logStatusError`, `logStatusFatal`, `logFmiCalls`,
+//!   one category per kind of notice (`logNoticeRange`, `logNoticeIgnoredInput`,
+//!   `logNoticeCrankAngleJump`, `logNoticeRegime`, `logNoticeReversedRotation`), and `logAll`
+//!   (all of them). A message always carries one of them: never a NULL category.
+//! - At `fmi2Instantiate` the status and notice categories are on (a non-OK status always comes
+//!   with its reason, a notice is always told) and `logFmiCalls` is on exactly when `loggingOn` is
+//!   true.
 //!   `fmi2SetDebugLogging(c, on, 0, NULL)` switches every category to `on`; with a list, only the
 //!   listed ones (`logAll`: all). An unknown name refuses the whole call and changes nothing.
 //!   `fmi2Reset` keeps these settings: they belong to the importer, not to the model.
@@ -17,7 +20,7 @@ use super::types::{
     fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Discard, fmi2Error, fmi2Fatal, fmi2OK,
     fmi2Status, fmi2Warning,
 };
-use std::ffi::CString;
+use std::ffi::{CStr, CString};
 
 /// The statuses an FMI function returns.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -50,15 +53,28 @@ pub enum Category {
     StatusError,
     StatusFatal,
     FmiCalls,
+    NoticeRange,
+    NoticeIgnoredInput,
+    NoticeCrankAngleJump,
+    NoticeRegime,
+    NoticeReversedRotation,
 }
 
+/// How many categories there are (other than `logAll`).
+const COUNT: usize = 10;
+
 impl Category {
-    const ALL: [Category; 5] = [
+    pub const ALL: [Category; COUNT] = [
         Category::StatusWarning,
         Category::StatusDiscard,
         Category::StatusError,
         Category::StatusFatal,
         Category::FmiCalls,
+        Category::NoticeRange,
+        Category::NoticeIgnoredInput,
+        Category::NoticeCrankAngleJump,
+        Category::NoticeRegime,
+        Category::NoticeReversedRotation,
     ];
 
     /// The name in `<LogCategories>`.
@@ -69,6 +85,11 @@ impl Category {
             Category::StatusError => "logStatusError",
             Category::StatusFatal => "logStatusFatal",
             Category::FmiCalls => "logFmiCalls",
+            Category::NoticeRange => "logNoticeRange",
+            Category::NoticeIgnoredInput => "logNoticeIgnoredInput",
+            Category::NoticeCrankAngleJump => "logNoticeCrankAngleJump",
+            Category::NoticeRegime => "logNoticeRegime",
+            Category::NoticeReversedRotation => "logNoticeReversedRotation",
         }
     }
 
@@ -92,12 +113,17 @@ impl Category {
 pub const LOG_ALL: &str = "logAll";
 
 /// Every name `fmi2SetDebugLogging` accepts, in the description's order.
-pub const DECLARED_CATEGORIES: [&str; 6] = [
+pub const DECLARED_CATEGORIES: [&str; COUNT + 1] = [
     "logStatusWarning",
     "logStatusDiscard",
     "logStatusError",
     "logStatusFatal",
     "logFmiCalls",
+    "logNoticeRange",
+    "logNoticeIgnoredInput",
+    "logNoticeCrankAngleJump",
+    "logNoticeRegime",
+    "logNoticeReversedRotation",
     LOG_ALL,
 ];
 
@@ -120,16 +146,17 @@ impl Environment {
     }
 }
 
-/// A sink calling the importer's C logger with its `componentEnvironment` and the instance name
-/// (copied: the importer's strings are only valid during `fmi2Instantiate`).
+/// A sink calling the importer's C logger with its `componentEnvironment` and the instance name,
+/// byte for byte as given (copied: the importer's strings are only valid during
+/// `fmi2Instantiate`; no re-encoding, so a name that is not UTF-8 comes back unchanged).
 pub fn c_sink(
     logger: fmi2CallbackLogger,
     environment: fmi2ComponentEnvironment,
-    instance_name: &str,
+    instance_name: &CStr,
 ) -> Option<Sink> {
     let logger = logger?;
     let environment = Environment(environment);
-    let name = to_c_string(instance_name);
+    let name: CString = instance_name.to_owned();
     Some(Box::new(move |status, category, message| {
         let category = to_c_string(category);
         let message = to_c_string(message);
@@ -169,13 +196,13 @@ pub fn escape(s: &str) -> String {
 /// The logger of one instance.
 pub struct Logger {
     sink: Sink,
-    enabled: [bool; 5],
+    enabled: [bool; COUNT],
 }
 
 impl Logger {
     /// A logger with the categories of `fmi2Instantiate(…, loggingOn)`.
     pub fn new(sink: Sink, logging_on: bool) -> Logger {
-        let mut enabled = [true; 5];
+        let mut enabled = [true; COUNT];
         enabled[Category::FmiCalls.index()] = logging_on;
         Logger { sink, enabled }
     }
@@ -187,7 +214,11 @@ impl Logger {
 
     /// Logs `message` with `status` under the status's category, if that category is on.
     pub fn log(&mut self, status: Status, message: &str) {
-        let category = Category::of(status);
+        self.log_in(Category::of(status), status, message);
+    }
+
+    /// Logs `message` with `status` under `category`, if that category is on.
+    pub fn log_in(&mut self, category: Category, status: Status, message: &str) {
         if self.enabled(category) {
             (self.sink)(status, category.name(), &escape(message));
         }
@@ -203,7 +234,7 @@ impl Logger {
             return Err(unknown.clone());
         }
         if categories.is_empty() {
-            self.enabled = [on; 5];
+            self.enabled = [on; COUNT];
         }
         for name in categories {
             for c in Category::ALL {

@@ -8,9 +8,11 @@
 //! - [`instance`]: the instance and its state machine (safe Rust).
 //! - [`logger`]: log categories and the importer's logger callback.
 //! - [`state`]: the FMU state and its serialized form.
+//! - [`notices`]: the notices a call logs without refusing, and the `notice_status` parameter.
 
 pub mod abi;
 pub mod instance;
 pub mod logger;
+pub mod notices;
 pub mod state;
 pub mod types;

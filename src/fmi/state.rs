@@ -21,6 +21,7 @@
 //! times and values, valid parameters once initialized). Anything else is refused with a reason.
 
 use super::instance::Phase;
+use super::notices::InputNotices;
 use crate::model::params::{Inputs, Parameters};
 use crate::model::simulation::Simulation;
 use crate::variables::{self, BaseType, Causality};
@@ -29,7 +30,7 @@ use serde::{Deserialize, Serialize};
 /// The leading bytes of a serialized state.
 pub const MAGIC: [u8; 8] = *b"STIRLFMU";
 /// Bumped whenever [`ModelState`] or anything inside it changes shape.
-pub const FORMAT_VERSION: u32 = 1;
+pub const FORMAT_VERSION: u32 = 2;
 
 /// `fmi2SetupExperiment`'s arguments.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -66,6 +67,8 @@ pub struct ModelState {
     pub inputs: Inputs,
     /// The running simulation, from `fmi2ExitInitializationMode` on.
     pub simulation: Option<Simulation>,
+    /// The notices the FMU layer raised from the inputs (each is logged once).
+    pub input_notices: InputNotices,
 }
 
 impl ModelState {
@@ -77,6 +80,7 @@ impl ModelState {
             parameters: variables::start_parameters(),
             inputs: variables::start_inputs(),
             simulation: None,
+            input_notices: InputNotices::default(),
         }
     }
 
@@ -90,24 +94,10 @@ impl ModelState {
         if !e.start_time.is_finite() || !finite(e.stop_time) || !finite(e.tolerance) {
             return Err("a non-finite start time, stop time or tolerance".into());
         }
-        let outputs = Default::default();
-        for v in variables::VARIABLES
-            .iter()
-            .filter(|v| v.base == BaseType::Real)
-        {
-            if matches!(v.causality, Causality::Parameter | Causality::Input) {
-                let x = variables::get_real(
-                    v.value_reference,
-                    &self.parameters,
-                    &self.inputs,
-                    &outputs,
-                    0.0,
-                );
-                if !x.is_some_and(f64::is_finite) {
-                    return Err(format!("a non-finite value of {}", v.name));
-                }
-            }
+        if e.tolerance.is_some_and(|t| t < 0.0) || e.stop_time.is_some_and(|s| s < e.start_time) {
+            return Err("a negative tolerance or a stop time before the start time".into());
         }
+        check_values("", &self.parameters, &self.inputs)?;
         let initialized = matches!(self.phase, Phase::StepComplete | Phase::Terminated);
         match &self.simulation {
             None if initialized => Err(format!("phase {:?} without a simulation", self.phase)),
@@ -118,14 +108,72 @@ impl ModelState {
                 s.parameters()
                     .validate()
                     .map_err(|e| format!("invalid parameters: {e}"))?;
-                if !s.time().is_finite() {
-                    return Err("a non-finite simulation time".into());
-                }
-                Ok(())
+                check_simulation(s, self)
             }
             None => Ok(()),
         }
     }
+}
+
+/// Every Real parameter and input finite and within its declared min/max.
+fn check_values(whose: &str, parameters: &Parameters, inputs: &Inputs) -> Result<(), String> {
+    let outputs = Default::default();
+    for v in variables::VARIABLES
+        .iter()
+        .filter(|v| v.base == BaseType::Real)
+        .filter(|v| matches!(v.causality, Causality::Parameter | Causality::Input))
+    {
+        let x = variables::get_real(v.value_reference, parameters, inputs, &outputs, 0.0);
+        let Some(x) = x.filter(|x| x.is_finite()) else {
+            return Err(format!("a non-finite {whose}value of {}", v.name));
+        };
+        if v.min.is_some_and(|m| x < m) || v.max.is_some_and(|m| x > m) {
+            return Err(format!(
+                "{whose}{} = {x} outside its declared range {}..{}",
+                v.name,
+                v.min.unwrap_or(f64::NEG_INFINITY),
+                v.max.unwrap_or(f64::INFINITY)
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The shaft angle beyond which the crank-angle grid index (angle / substep) is no longer an
+/// exact integer in floating point: 2^53 substeps.
+fn max_shaft_angle(s: &Simulation) -> f64 {
+    9_007_199_254_740_992.0 * s.substep_angle()
+}
+
+/// The running simulation's own numbers: finite, in range and consistent with the rest.
+fn check_simulation(s: &Simulation, state: &ModelState) -> Result<(), String> {
+    if *s.parameters() != state.parameters {
+        return Err("the simulation's parameters differ from the parameters set".into());
+    }
+    check_values("simulation ", s.parameters(), s.inputs())?;
+    s.check_numbers()?;
+    let theta = s.crank_angle();
+    if theta.abs() > max_shaft_angle(s) {
+        return Err(format!(
+            "a shaft angle of {theta} rad, beyond the {:e} rad the grid resolves",
+            max_shaft_angle(s)
+        ));
+    }
+    let e = &state.experiment;
+    let tolerance = 1e-9 * s.time().abs().max(1.0);
+    if s.time() < e.start_time - tolerance || e.stop_time.is_some_and(|t| s.time() > t + tolerance)
+    {
+        return Err(format!(
+            "a simulation time {} s outside the experiment's {}..{} s",
+            s.time(),
+            e.start_time,
+            e.stop_time.unwrap_or(f64::INFINITY)
+        ));
+    }
+    if s.has_pending_notices() {
+        return Err("notices pending (a state is saved between calls, when none is)".into());
+    }
+    Ok(())
 }
 
 /// The serialized form of a state.
@@ -264,8 +312,8 @@ mod tests {
     fn other_versions_and_guids_are_refused_with_a_reason() {
         let bytes = serialize(&sample());
         let mut v2 = bytes.clone();
-        v2[8] = 2;
-        assert!(deserialize(&v2).unwrap_err().contains("format version 2"));
+        v2[8] = 3;
+        assert!(deserialize(&v2).unwrap_err().contains("format version 3"));
         let mut g = bytes.clone();
         g[17] ^= 1;
         assert!(deserialize(&g).unwrap_err().contains("GUID"));

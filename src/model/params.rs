@@ -315,6 +315,20 @@ pub enum CrankAngleSource {
     Integrated,
 }
 
+/// The status an FMU call returns when it logs a notice (FMU parameter `notice_status`). The
+/// model itself only raises notices; this is how strict the caller wants to be about them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum NoticeStatus {
+    /// Notices inform only (default).
+    Ok,
+    /// A call that logs a notice returns a warning.
+    Warning,
+    /// A call that logs a notice returns a discard.
+    Discard,
+    /// A call that logs a notice returns an error.
+    Error,
+}
+
 /// Every parameter of the model. Temperatures and speed are operating-point inputs
 /// ([`OperatingPoint`]), not parameters.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -346,6 +360,8 @@ pub struct Parameters {
     pub substeps: i32,
     /// Where the crank angle comes from.
     pub crank_angle_source: CrankAngleSource,
+    /// How a caller reports notices (not used by the physics).
+    pub notice_status: NoticeStatus,
 }
 
 /// Where the machine runs: the inputs of the FMU.

@@ -163,13 +163,21 @@ struct State {
     turned: f64,
     warned: BTreeSet<String>,
     pending_warnings: Vec<String>,
+    /// The key of each pending warning, in the same order (filled by `first_warning`). Not
+    /// serialized: a state is saved between calls, when nothing is pending.
+    #[serde(skip)]
+    pending_keys: Vec<String>,
 }
 
 impl State {
     /// Records the warning `key` as raised; true the first time. No allocation once raised (the
     /// check comes every step a driven crank angle or an operating point outside a range does).
     fn first_warning(&mut self, key: &str) -> bool {
-        !self.warned.contains(key) && self.warned.insert(key.to_string())
+        let first = !self.warned.contains(key) && self.warned.insert(key.to_string());
+        if first {
+            self.pending_keys.push(key.to_string());
+        }
+        first
     }
 
     /// At a revolution boundary: the averages of the revolution just closed (when it began at a
@@ -269,6 +277,7 @@ impl Simulation {
             turned: 0.0,
             warned: BTreeSet::new(),
             pending_warnings: Vec::new(),
+            pending_keys: Vec::new(),
         };
         let mut s = Simulation::assemble(state, model, constants);
         s.check_envelope();
@@ -466,5 +475,83 @@ impl Simulation {
             revolutions: self.state.turned / (2.0 * PI),
             gas_mass: self.constants.gas_mass,
         };
+    }
+}
+
+/// Additions for callers that bound and check the work (the FMU layer).
+impl Simulation {
+    /// The warnings raised since the last call, each with its key (what is out of range, or
+    /// `crank_angle_ignored`, `crank_angle_jump`); each key is raised once per simulation. A
+    /// warning without a recorded key (a restored state) has the key `""`.
+    pub fn take_notices(&mut self) -> Vec<(String, String)> {
+        let messages = std::mem::take(&mut self.state.pending_warnings);
+        let mut keys = std::mem::take(&mut self.state.pending_keys).into_iter();
+        messages
+            .into_iter()
+            .map(|m| (keys.next().unwrap_or_default(), m))
+            .collect()
+    }
+
+    /// Whether warnings are waiting to be taken.
+    pub fn has_pending_notices(&self) -> bool {
+        !self.state.pending_warnings.is_empty()
+    }
+
+    /// The keys of the warnings raised so far.
+    pub fn raised_notices(&self) -> impl Iterator<Item = &str> {
+        self.state.warned.iter().map(String::as_str)
+    }
+
+    /// The crank-angle substep \[rad\] of the integration grid.
+    pub fn substep_angle(&self) -> f64 {
+        2.0 * PI / self.constants.substeps as f64
+    }
+
+    /// How many grid points a step of `h` \[s\] evaluates at the speed in force (an upper bound,
+    /// in floating point so that it cannot overflow; 1, the end point, at rest).
+    pub fn substeps_in(&self, h: f64) -> f64 {
+        (self.state.inputs.speed.abs() * h / self.substep_angle()).ceil() + 1.0
+    }
+
+    /// The longest step \[s\] that crosses at most `n` grid substeps at the speed in force
+    /// (infinite at rest).
+    pub fn step_for_substeps(&self, n: f64) -> f64 {
+        (n - 1.0).max(0.0) * self.substep_angle() / self.state.inputs.speed.abs()
+    }
+
+    /// Checks that the simulation's own numbers are finite and consistent: time, shaft angle and
+    /// angle turned, the revolution under way, averages, totals and outputs. For restored states.
+    pub fn check_numbers(&self) -> Result<(), String> {
+        let s = &self.state;
+        let r = &s.revolution;
+        let scalars = [
+            ("time", s.time),
+            ("crank angle reached", s.theta),
+            ("angle turned", s.turned),
+            ("revolution duration", r.duration),
+            ("revolution indicated work", r.indicated_work),
+            ("revolution expansion heat", r.expansion_heat),
+            ("revolution compression heat", r.compression_heat),
+            ("revolution pressure time", r.pressure_time),
+        ];
+        if let Some((name, v)) = scalars.iter().find(|(_, v)| !v.is_finite()) {
+            return Err(format!("{name} = {v} is not finite"));
+        }
+        if !r.loss.all_finite() {
+            return Err("the losses of the revolution under way are not finite".into());
+        }
+        if r.duration < 0.0 {
+            return Err(format!("revolution duration = {} is negative", r.duration));
+        }
+        if !s.averages.all_finite() {
+            return Err("the cycle averages are not finite".into());
+        }
+        if !(s.totals.input.is_finite() && s.totals.net_cooling.is_finite()) {
+            return Err("the energy totals are not finite".into());
+        }
+        if !self.outputs.all_finite() {
+            return Err("the outputs at the restored angle are not finite".into());
+        }
+        Ok(())
     }
 }
