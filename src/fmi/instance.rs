@@ -36,6 +36,8 @@
 //! - fmi2GetRealStatus(fmi2LastSuccessfulTime) and fmi2GetBooleanStatus(fmi2Terminated) (true
 //!   once terminated) answer; every other kind returns fmi2Discard.
 
+#[cfg(test)]
+mod envelope_tests;
 mod step;
 
 pub use step::MAX_SUBSTEPS_PER_STEP;

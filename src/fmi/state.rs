@@ -141,7 +141,7 @@ fn check_values(whose: &str, parameters: &Parameters, inputs: &Inputs) -> Result
 
 /// The shaft angle beyond which the crank-angle grid index (angle / substep) is no longer an
 /// exact integer in floating point: 2^53 substeps.
-fn max_shaft_angle(s: &Simulation) -> f64 {
+pub(crate) fn max_shaft_angle(s: &Simulation) -> f64 {
     9_007_199_254_740_992.0 * s.substep_angle()
 }
 

@@ -13,6 +13,7 @@
 
 use super::{close, non_finite_outputs, Instance, Phase, Refused, Status};
 use crate::fmi::notices::{self, Notice};
+use crate::model::params::CrankAngleSource;
 use crate::model::simulation::Simulation;
 
 /// The most crank-angle substeps one `fmi2DoStep` marches (the bound of work per call).
@@ -63,6 +64,12 @@ impl Instance {
             status = status.max(self.refuse(Status::Discard, m));
         }
         status
+    }
+
+    /// Lowers the bound of work per call (tests that hit it cheaply).
+    #[cfg(test)]
+    pub fn set_max_substeps(&mut self, n: f64) {
+        self.max_substeps = n;
     }
 
     /// Checks the arguments; the length of the step to take from the simulation's time.
@@ -126,6 +133,19 @@ impl Instance {
         } else {
             step
         };
+        // The grid index of the path must stay an exact integer (and far from i64 overflow).
+        let start = match simulation.parameters().crank_angle_source {
+            CrankAngleSource::Input => simulation.inputs().crank_angle,
+            CrankAngleSource::Integrated => simulation.crank_angle(),
+        };
+        let end = start.abs() + simulation.inputs().speed.abs() * run;
+        let limit = crate::fmi::state::max_shaft_angle(simulation);
+        if end.is_nan() || end > limit {
+            return Err(self.refuse(
+                Status::Error,
+                format!("{F}: the shaft angle would reach {end:e} rad, beyond the {limit:e} rad the crank-angle grid resolves; the step was not taken"),
+            ));
+        }
         let failure = match simulation.step(run) {
             Err(e) => Some(e.to_string()),
             Ok(()) => non_finite_outputs(simulation).map(|bad| format!("non-finite outputs {bad}")),

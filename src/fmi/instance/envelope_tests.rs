@@ -1,0 +1,391 @@
+//! Regression tests of issue 11 in the FMI layer: notices that inform, bounded work per call,
+//! refusals without a trace, whole-or-refused states, no non-finite value behind an OK, C-style
+//! call traces.
+
+use super::super::logger::tests::{memory_sink, Record};
+use super::super::types;
+use super::*;
+use crate::model::params::{CrankAngleSource, NoticeStatus};
+use crate::model::presets;
+use std::sync::{Arc, Mutex};
+
+type Records = Arc<Mutex<Vec<Record>>>;
+
+fn instance() -> (Instance, Records) {
+    let (sink, records) = memory_sink();
+    let args = Instantiation {
+        instance_name: Some("envelope"),
+        fmu_type: fmi2CoSimulation,
+        guid: Some(variables::GUID),
+        resource_location: None,
+        logging_on: false,
+    };
+    (Instance::instantiate(args, sink).unwrap(), records)
+}
+
+fn vr(name: &str) -> u32 {
+    variables::by_name(name).unwrap().value_reference
+}
+
+/// An instance in Initialization Mode with the values of a built-in preset set.
+fn with_preset(name: &str) -> (Instance, Records) {
+    let (mut inst, records) = instance();
+    assert_eq!(inst.setup_experiment(None, 0.0, None), Status::Ok);
+    assert_eq!(inst.enter_initialization_mode(), Status::Ok);
+    let preset = presets::built_in(name).unwrap();
+    inst.model.parameters = preset.parameters;
+    inst.model.inputs = preset.inputs;
+    (inst, records)
+}
+
+fn in_category(records: &Records, category: &str) -> Vec<Record> {
+    records
+        .lock()
+        .unwrap()
+        .iter()
+        .filter(|r| r.1 == category)
+        .cloned()
+        .collect()
+}
+
+fn bytes(inst: &mut Instance) -> Vec<u8> {
+    state::serialize(&inst.get_state().unwrap())
+}
+
+/// The PPG-102 leaves two ranges at initialization (the helium fits' pressure and the
+/// regenerator Reynolds range): logged as notices, and by default fmi2OK (it was fmi2Warning).
+#[test]
+fn notices_inform_and_notice_status_escalates() {
+    for (choice, expected) in [
+        (NoticeStatus::Ok, Status::Ok),
+        (NoticeStatus::Warning, Status::Warning),
+        (NoticeStatus::Discard, Status::Discard),
+        (NoticeStatus::Error, Status::Error),
+    ] {
+        let (mut inst, records) = with_preset("ppg102");
+        inst.model.parameters.notice_status = choice;
+        assert_eq!(inst.exit_initialization_mode(), expected, "{choice:?}");
+        assert_eq!(inst.phase(), StepComplete, "a notice is not a refusal");
+        let notices = in_category(&records, "logNoticeRange");
+        assert!(notices.len() >= 2, "{notices:?}");
+        assert!(notices.iter().all(|r| r.0 == expected));
+        assert!(
+            in_category(&records, "logStatusWarning").is_empty(),
+            "notices are not warnings"
+        );
+        // Each notice is logged once: the next steps are quiet.
+        assert_eq!(inst.do_step(0.0, 0.01, false), Status::Ok);
+        assert_eq!(in_category(&records, "logNoticeRange").len(), notices.len());
+    }
+}
+
+#[test]
+fn notice_status_is_an_enumeration_parameter_settable_before_initialization() {
+    let (mut inst, _) = instance();
+    let v = vr("notice_status");
+    assert_eq!(inst.set_integer(&[v], &[2]), Status::Ok);
+    assert_eq!(inst.model.parameters.notice_status, NoticeStatus::Warning);
+    assert_eq!(inst.set_integer(&[v], &[5]), Status::Discard);
+    let mut x = [0];
+    inst.setup_experiment(None, 0.0, None);
+    inst.enter_initialization_mode();
+    assert_eq!(inst.get_integer(&[v], &mut x), Status::Ok);
+    assert_eq!(x, [2]);
+    assert_eq!(
+        variables::start_parameters().notice_status,
+        NoticeStatus::Ok
+    );
+}
+
+/// An ignored crank_angle input (integrated source) and a crank-angle jump (input source) are
+/// notices in their own categories, once each, with fmi2OK.
+#[test]
+fn crank_angle_notices_are_ok_and_once() {
+    let (mut inst, records) = with_preset("omega");
+    assert_eq!(inst.exit_initialization_mode(), Status::Ok);
+    for k in 0..3 {
+        let t = k as f64 * 0.01;
+        assert_eq!(inst.set_real(&[vr("crank_angle")], &[1.0 + t]), Status::Ok);
+        assert_eq!(inst.do_step(t, 0.01, false), Status::Ok);
+    }
+    let ignored = in_category(&records, "logNoticeIgnoredInput");
+    assert_eq!(ignored.len(), 1, "{ignored:?}");
+    assert_eq!(ignored[0].0, Status::Ok);
+
+    let (mut inst, records) = with_preset("omega");
+    inst.model.parameters.crank_angle_source = CrankAngleSource::Input;
+    assert_eq!(inst.exit_initialization_mode(), Status::Ok);
+    for k in 0..3 {
+        let t = k as f64 * 0.01;
+        assert_eq!(
+            inst.set_real(&[vr("crank_angle")], &[3.0 * k as f64]),
+            Status::Ok
+        );
+        assert_eq!(inst.do_step(t, 0.01, false), Status::Ok);
+    }
+    let jumps = in_category(&records, "logNoticeCrankAngleJump");
+    assert_eq!(jumps.len(), 1, "{jumps:?}");
+}
+
+/// The notices the FMU layer raises from the inputs go to their own categories with the
+/// status notice_status chooses (end to end once the model runs at T_cold >= T_hot and at
+/// negative speed: those are the physics' part of issue 11).
+#[test]
+fn regime_and_reversed_rotation_notices_have_their_categories() {
+    let (mut inst, records) = with_preset("omega");
+    inst.model.parameters.notice_status = NoticeStatus::Warning;
+    let mut inputs = inst.model.inputs;
+    inputs.T_cold = inputs.T_hot;
+    inputs.speed = -1.0;
+    let raised = inst.model.input_notices.check(&inputs);
+    assert_eq!(inst.log_notices("fmi2DoStep", raised), Status::Warning);
+    assert_eq!(in_category(&records, "logNoticeRegime").len(), 1);
+    assert_eq!(in_category(&records, "logNoticeReversedRotation").len(), 1);
+}
+
+/// A doStep refused after the inputs were looked at leaves no trace: before, the ignored-input
+/// notice was recorded first and the state grew from 1216 to 1401 bytes.
+#[test]
+fn a_refused_step_leaves_the_state_byte_identical() {
+    let (mut inst, records) = with_preset("omega");
+    assert_eq!(inst.exit_initialization_mode(), Status::Ok);
+    assert_eq!(inst.do_step(0.0, 0.01, false), Status::Ok);
+    let before = bytes(&mut inst);
+    // A changed crank_angle (ignored: a notice on the way) and a temperature the model refuses
+    // (set directly: no set call would accept it).
+    inst.model.inputs.crank_angle = 2.0;
+    inst.model.inputs.T_cold = -5.0;
+    assert_eq!(inst.do_step(0.01, 0.01, false), Status::Error);
+    assert!(last_message(&records).contains("input refused"));
+    assert!(in_category(&records, "logNoticeIgnoredInput").is_empty());
+    inst.model.inputs = presets::built_in("omega").unwrap().inputs;
+    assert_eq!(bytes(&mut inst), before);
+    for (t, h) in [
+        (0.5, 0.01),
+        (0.01, -1.0),
+        (0.01, f64::NAN),
+        (f64::INFINITY, 0.01),
+    ] {
+        assert_eq!(inst.do_step(t, h, false), Status::Error);
+        assert_eq!(bytes(&mut inst), before, "doStep({t}, {h})");
+    }
+    assert_eq!(inst.do_step(0.01, 0.01, false), Status::Ok);
+}
+
+fn last_message(records: &Records) -> String {
+    records.lock().unwrap().last().unwrap().2.clone()
+}
+
+/// Substeps marched by the instance so far (from the angle turned: the model's own count).
+fn substeps_done(inst: &Instance) -> f64 {
+    let s = inst.model.simulation.as_ref().unwrap();
+    s.outputs().revolutions.abs() * 2.0 * std::f64::consts::PI / s.substep_angle()
+}
+
+/// A step that needs more substeps than the bound stops at the bound with fmi2Discard and the
+/// time reached; the instance goes on from there.
+#[test]
+fn work_per_call_is_bounded() {
+    let (mut inst, records) = with_preset("omega");
+    assert_eq!(inst.exit_initialization_mode(), Status::Ok);
+    inst.set_max_substeps(5_000.0);
+    for (speed, h) in [(188.5, 1e9), (1e4, 1e9), (1e12, 1.0)] {
+        let before = substeps_done(&inst);
+        let t = inst.time();
+        assert_eq!(inst.set_real(&[vr("speed")], &[speed]), Status::Ok);
+        let status = inst.do_step(t, h, false);
+        let reached = inst.get_real_status(types::fmi2LastSuccessfulTime).unwrap();
+        assert_eq!(status, Status::Discard, "speed {speed}, h {h}");
+        assert!(last_message(&records).contains("bound of work per call"));
+        assert!(reached > t && reached < t + h, "{t} {reached}");
+        assert!(substeps_done(&inst) - before <= 5_000.0, "speed {speed}");
+        assert_eq!(inst.get_boolean_status(types::fmi2Terminated), Ok(false));
+        assert_eq!(inst.phase(), StepComplete);
+    }
+    // The importer may go on from the time reached, with a smaller step.
+    assert_eq!(inst.set_real(&[vr("speed")], &[188.5]), Status::Ok);
+    let t = inst.time();
+    assert_eq!(inst.do_step(t, 0.01, false), Status::Ok);
+    let mut x = [0.0];
+    assert_eq!(inst.get_real(&[vr("pressure")], &mut x), Status::Ok);
+    assert!(x[0].is_finite());
+}
+
+/// The default bound: one revolution of a 1e9 s step at 3000 rpm returns within it.
+#[test]
+fn the_default_bound_stops_a_huge_step() {
+    let (mut inst, _) = with_preset("omega");
+    assert_eq!(inst.exit_initialization_mode(), Status::Ok);
+    assert_eq!(inst.set_real(&[vr("speed")], &[314.159]), Status::Ok);
+    assert_eq!(inst.do_step(0.0, 1e9, false), Status::Discard);
+    assert!(substeps_done(&inst) <= MAX_SUBSTEPS_PER_STEP);
+}
+
+/// A driven crank angle far out (the grid index beyond 2^53) is refused, never marched (it
+/// looped for ever above about 1.6e17 rad).
+#[test]
+fn huge_crank_angles_do_not_hang() {
+    let (mut inst, _) = with_preset("omega");
+    inst.model.parameters.crank_angle_source = CrankAngleSource::Input;
+    assert_eq!(inst.exit_initialization_mode(), Status::Ok);
+    let before = bytes(&mut inst);
+    for theta in [1.6e17, 2e17, 1e300, -1e300] {
+        inst.model.inputs.crank_angle = theta;
+        assert_eq!(inst.do_step(0.0, 0.01, false), Status::Error, "{theta}");
+    }
+    inst.model.inputs.crank_angle = 0.0;
+    assert_eq!(bytes(&mut inst), before);
+}
+
+/// Replaces every occurrence of `old`'s bytes in a serialized state's payload by `new`'s and
+/// recomputes the checksum: a crafted state that passes the CRC.
+fn craft(bytes: &[u8], old: f64, new: f64) -> Vec<u8> {
+    let (old, new) = (old.to_le_bytes(), new.to_le_bytes());
+    let body = bytes.len() - 4;
+    let mut out = bytes[..body].to_vec();
+    let mut found = 0;
+    for i in 0..out.len().saturating_sub(7) {
+        if out[i..i + 8] == old {
+            out[i..i + 8].copy_from_slice(&new);
+            found += 1;
+        }
+    }
+    assert!(found > 0, "value not in the state");
+    let crc = crc32fast::hash(&out);
+    out.extend_from_slice(&crc.to_le_bytes());
+    out
+}
+
+/// States with a valid checksum but NaN or 1e300 in the simulation's own numbers are refused
+/// with a reason; everything accepted steps and reads out finitely.
+#[test]
+fn crafted_states_are_refused() {
+    let (mut inst, records) = with_preset("omega");
+    assert_eq!(inst.exit_initialization_mode(), Status::Ok);
+    for k in 0..30 {
+        assert_eq!(inst.do_step(k as f64 * 0.013, 0.013, false), Status::Ok);
+    }
+    let good = bytes(&mut inst);
+    let sim = inst.model.simulation.as_ref().unwrap();
+    let (theta, out) = (sim.crank_angle(), *sim.outputs());
+    let numbers = [
+        ("shaft angle", theta),
+        ("average", out.cycle.input_power),
+        ("average", out.cycle.COP),
+        ("total", out.energy.input),
+        ("total", out.energy.net_cooling),
+        ("time", sim.time()),
+    ];
+    for (what, x) in numbers {
+        for bad in [f64::NAN, f64::INFINITY, 1e300, -1e300] {
+            let crafted = craft(&good, x, bad);
+            let result = inst.deserialize(&crafted);
+            if what != "shaft angle" && bad.is_finite() {
+                // A huge but finite average, total or time is not refused as such (no
+                // physical bound is declared for them); accepted, it must step and read out
+                // finitely.
+                if let Ok(s) = result {
+                    check_steps_finitely(s);
+                }
+                continue;
+            }
+            assert!(result.is_err(), "{what} = {bad} accepted");
+            assert!(last_message(&records).contains("refused"));
+        }
+    }
+    assert!(inst.deserialize(&good).is_ok());
+}
+
+fn check_steps_finitely(state: ModelState) {
+    let (mut b, _) = instance();
+    assert_eq!(b.set_state(&state), Status::Ok);
+    let reals: Vec<u32> = variables::VARIABLES
+        .iter()
+        .filter(|v| v.base == BaseType::Real)
+        .map(|v| v.value_reference)
+        .collect();
+    let mut x = vec![0.0; reals.len()];
+    let t = b.time();
+    let step = b.do_step(t, 0.01, false);
+    if b.get_real(&reals, &mut x) == Status::Ok {
+        assert!(
+            x.iter().all(|v| v.is_finite()),
+            "after a step returning {step:?}"
+        );
+    }
+}
+
+/// fmi2SetupExperiment refuses a non-finite tolerance: such a state could not be restored.
+#[test]
+fn non_finite_tolerances_are_refused() {
+    for tol in [f64::NAN, f64::INFINITY, -1.0] {
+        let (mut inst, records) = instance();
+        let before = bytes(&mut inst);
+        assert_eq!(inst.setup_experiment(Some(tol), 0.0, None), Status::Error);
+        assert!(last_message(&records).contains("tolerance"));
+        assert_eq!(bytes(&mut inst), before);
+    }
+    let (mut inst, _) = instance();
+    assert_eq!(inst.setup_experiment(Some(1e-6), 0.0, None), Status::Ok);
+    let b = bytes(&mut inst);
+    assert!(inst.deserialize(&b).is_ok());
+}
+
+/// Values inside the declared ranges that break the model (speed 1e200, T_hot 1e100, T_cold
+/// 5e-324) never give a non-finite value with fmi2OK, before or after the failed step.
+#[test]
+fn no_non_finite_value_behind_an_ok() {
+    let reals: Vec<u32> = variables::VARIABLES
+        .iter()
+        .filter(|v| v.base == BaseType::Real)
+        .map(|v| v.value_reference)
+        .collect();
+    for (name, x) in [("speed", 1e200), ("T_hot", 1e100), ("T_cold", 5e-324)] {
+        let (mut inst, _) = with_preset("omega");
+        assert_eq!(inst.exit_initialization_mode(), Status::Ok);
+        let set = inst.set_real(&[vr(name)], &[x]);
+        let step = inst.do_step(0.0, 0.01, false);
+        let mut out = vec![0.0; reals.len()];
+        let got = inst.get_real(&reals, &mut out);
+        if got == Status::Ok {
+            assert!(
+                out.iter().all(|v| v.is_finite()),
+                "{name} = {x}: {set:?} {step:?}"
+            );
+        }
+    }
+}
+
+/// Call traces print values as a C/FMI user reads them, not Rust's Option and Debug forms.
+#[test]
+fn call_traces_read_like_c() {
+    let (sink, records) = memory_sink();
+    let args = Instantiation {
+        instance_name: Some("trace"),
+        fmu_type: fmi2CoSimulation,
+        guid: Some(variables::GUID),
+        resource_location: None,
+        logging_on: true,
+    };
+    let mut inst = Instance::instantiate(args, sink).unwrap();
+    inst.setup_experiment(None, 0.0, Some(1.0));
+    inst.set_real(&[vr("speed")], &[200.0]);
+    let log: Vec<String> = records
+        .lock()
+        .unwrap()
+        .iter()
+        .map(|r| r.2.clone())
+        .collect();
+    let all = log.join("\n");
+    assert!(all.contains("instanceName = \"trace\""), "{all}");
+    assert!(all.contains("fmuResourceLocation = NULL"), "{all}");
+    assert!(all.contains("loggingOn = fmi2True"), "{all}");
+    assert!(
+        all.contains("tolerance = (none), startTime = 0, stopTime = 1)"),
+        "{all}"
+    );
+    assert!(all.contains("value = {200})"), "{all}");
+    for rust in ["None", "Some(", "1.0", "[", "true"] {
+        assert!(!all.contains(rust), "{rust} in {all}");
+    }
+}
