@@ -78,6 +78,15 @@ unsafe fn state_box<'a>(s: fmi2FMUstate) -> Option<&'a mut StateBox> {
     }
 }
 
+/// The instance behind a handle of ours (the property tests reach inside).
+///
+/// SAFETY (caller): as for [`component`].
+#[cfg(test)]
+pub(crate) unsafe fn instance_of<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
+    // SAFETY: forwarded to the caller.
+    unsafe { component(c) }.map(|c| &mut c.instance)
+}
+
 fn new_state(state: ModelState) -> fmi2FMUstate {
     Box::into_raw(Box::new(StateBox {
         magic: STATE_MAGIC,

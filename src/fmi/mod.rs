@@ -14,5 +14,7 @@ pub mod abi;
 pub mod instance;
 pub mod logger;
 pub mod notices;
+#[cfg(test)]
+mod properties;
 pub mod state;
 pub mod types;

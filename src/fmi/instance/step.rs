@@ -72,6 +72,15 @@ impl Instance {
         self.max_substeps = n;
     }
 
+    /// Crank-angle substeps marched since the start (from the angle turned: the model's own
+    /// count), for tests of the bound.
+    #[cfg(test)]
+    pub fn substeps_marched(&self) -> f64 {
+        self.model.simulation.as_ref().map_or(0.0, |s| {
+            s.outputs().revolutions.abs() * 2.0 * std::f64::consts::PI / s.substep_angle()
+        })
+    }
+
     /// Checks the arguments; the length of the step to take from the simulation's time.
     fn check_step(&mut self, t: f64, h: f64) -> Result<f64, Refused> {
         const F: &str = "fmi2DoStep";
