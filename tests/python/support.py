@@ -24,7 +24,9 @@ ROOT = Path(__file__).resolve().parents[2]
 FMU = Path(os.environ.get("STIRLING_FMU", ROOT / "target" / "fmu" / "StirlingCryocooler.fmu"))
 
 OK, WARNING, DISCARD, ERROR, FATAL, PENDING = range(6)
-DECLARED_CATEGORIES = {"logStatusWarning", "logStatusDiscard", "logStatusError", "logStatusFatal", "logFmiCalls", "logAll"}
+DECLARED_CATEGORIES = {"logStatusWarning", "logStatusDiscard", "logStatusError", "logStatusFatal", "logFmiCalls",
+                       "logNoticeRange", "logNoticeIgnoredInput", "logNoticeCrankAngleJump", "logNoticeRegime",
+                       "logNoticeReversedRotation", "logAll"}
 
 if not FMU.exists():
     raise RuntimeError(f"{FMU} is missing: run scripts/build-fmu (scripts/test does) first")

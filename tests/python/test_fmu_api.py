@@ -21,6 +21,7 @@ from fmpy.fmi2 import (
 from support import (
     CYCLE,
     DECLARED_CATEGORIES,
+    ENUMS,
     DISCARD,
     ERROR,
     MD,
@@ -244,19 +245,31 @@ def test_outputs_in_initialization_mode_are_those_after_it():
     s.free()
 
 
-def test_a_correlation_range_warning_comes_once():
+def test_a_correlation_range_notice_comes_once_and_informs():
     s = Slave()
     assert status_of(s.fmu.setupExperiment, None, 0.0, None) == OK
     assert status_of(s.fmu.enterInitializationMode) == OK
     assert s.set(T_cold=30.0) == OK
-    assert status_of(s.fmu.exitInitializationMode) == WARNING
-    warnings = s.messages(WARNING, "logStatusWarning")
-    assert len(warnings) == 1 and "T_cold" in warnings[0], s.log
+    assert status_of(s.fmu.exitInitializationMode) == OK, "a notice does not change the status"
+    notices = s.messages(OK, "logNoticeRange")
+    assert len(notices) == 1 and "T_cold" in notices[0], s.log
     statuses = [s.step(k * H, H) for k in range(20)]
     assert set(statuses) == {OK}
     assert s.set(T_cold=35.0) == OK
-    assert s.step(20 * H, H) == OK, "the same reason is warned once per simulation"
-    assert len(s.messages(WARNING)) == 1
+    assert s.step(20 * H, H) == OK, "the same reason is told once per simulation"
+    assert len(s.messages(category="logNoticeRange")) == 1
+    assert not s.messages(WARNING)
+    s.free()
+
+
+def test_notice_status_escalates_notices():
+    s = Slave()
+    assert status_of(s.fmu.setupExperiment, None, 0.0, None) == OK
+    assert status_of(s.fmu.enterInitializationMode) == OK
+    assert s.set(T_cold=30.0, notice_status=ENUMS["NoticeStatus"]["warning"]) == OK
+    assert status_of(s.fmu.exitInitializationMode) == WARNING
+    assert len(s.messages(WARNING, "logNoticeRange")) == 1, s.log
+    assert s.step(0.0, H) == OK, "the instance goes on"
     s.free()
 
 
