@@ -6,7 +6,12 @@
 //! - Phases: Instantiated → (fmi2SetupExperiment) fmi2EnterInitializationMode → Initialization
 //!   Mode → fmi2ExitInitializationMode → Step Complete → fmi2Terminate → Terminated;
 //!   fmi2Reset from any phase but Fatal → Instantiated with every start value.
-//!   `fmi2DoStep` never returns Discard or Pending, so stepFailed and stepInProgress never occur.
+//!   `fmi2DoStep` never returns Pending (stepInProgress never occurs); it returns Discard when
+//!   the bound of work per call stopped it short ([`step`]), and the instance then stays in Step
+//!   Complete (not stepFailed) so that the importer can go on from the time reached.
+//! - Notices (a range left, an ignored or jumping crank_angle, T_cold ≥ T_hot, reversed
+//!   rotation) are logged once each in their own category and return the status the
+//!   `notice_status` parameter chooses, fmi2OK by default ([`super::notices`]).
 //! - A *refused* call (a call in a phase where it is not allowed, a NULL pointer, an unknown value
 //!   reference, a non-finite or out-of-range value, a step that does not continue the last one,
 //!   invalid parameters at fmi2ExitInitializationMode) returns fmi2Error (fmi2Discard for a value
@@ -16,7 +21,8 @@
 //! - The outputs are checked after initialization and after every step: a model outside its
 //!   domain (non-finite outputs) refuses fmi2ExitInitializationMode (staying in Initialization
 //!   Mode) or fails the step; an OK status never comes with a NaN or infinite output.
-//! - Only a failure inside the model's step moves the instance to the Error phase, where
+//! - Only a failure inside the model's step moves the instance to the Error phase (with the
+//!   simulation as it was before that step), where
 //!   fmi2Reset, fmi2SetFMUstate, the other state functions, fmi2SetDebugLogging, fmi2FreeInstance
 //!   and (for debugging) the getters are allowed. A panic moves it to Fatal: only
 //!   fmi2FreeInstance remains.

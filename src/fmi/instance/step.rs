@@ -3,7 +3,7 @@
 //! recorded on the way), and its work is bounded.
 //!
 //! - Bounded work: one call marches at most [`MAX_SUBSTEPS_PER_STEP`] crank-angle substeps
-//!   (about 55 ns each on the 2-core development machine, so about 0.1 s a call at most). A
+//!   (measured 0.13 to 0.21 s for such a call on the 2-core development machine). A
 //!   longer step is taken up to the time the bound allows and returns fmi2Discard:
 //!   `fmi2GetRealStatus(fmi2LastSuccessfulTime)` gives the time reached (FMI 2.0 §4.2.3),
 //!   `fmi2GetBooleanStatus(fmi2Terminated)` stays false and the instance stays in Step Complete,
