@@ -4,8 +4,9 @@
 //! - no fmi2DoStep marches more crank-angle substeps than the bound (counted from the angle the
 //!   model turned, not from wall time);
 //! - an fmi2OK fmi2GetReal never comes with a non-finite value;
-//! - a refused call (fmi2Discard or fmi2Error that is neither a notice, nor the substep bound,
-//!   nor a failure of the model) leaves the serialized state byte-identical;
+//! - a refused call (fmi2Discard or fmi2Error with its reason logged, other than the substep
+//!   bound and a failure of the model, which are work done) leaves the serialized state
+//!   byte-identical;
 //! - nothing panics (no fmi2Fatal).
 //!
 //! The case count is small enough for the valgrind memcheck of `scripts/test`;
@@ -314,12 +315,15 @@ fn run(c: fmi2Component, env: *mut Env, call: &Call) -> Result<(), TestCaseError
     if inst.get_real(&v, &mut out) == super::logger::Status::Ok {
         prop_assert!(out.iter().all(|x| x.is_finite()), "after {:?}", call);
     }
-    let worked = log.iter().any(|(_, category, message)| {
-        category.starts_with("logNotice")
-            || message.contains("bound of work per call")
-            || message.contains("the model failed")
-    });
-    let refused = (status == fmi2Discard || status == fmi2Error) && !worked;
+    // A refusal logs its reason under logStatusDiscard or logStatusError; the bound of work and
+    // a failure of the model log there too but are work done, and a notice escalated by
+    // notice_status logs under its logNotice* category.
+    let refused = (status == fmi2Discard || status == fmi2Error)
+        && log.iter().any(|(_, category, message)| {
+            (category == "logStatusDiscard" || category == "logStatusError")
+                && !message.contains("bound of work per call")
+                && !message.contains("the model failed")
+        });
     if refused {
         let after = serialized(c);
         prop_assert!(
@@ -337,7 +341,7 @@ fn cases() -> u32 {
     std::env::var("PROPTEST_CASES")
         .ok()
         .and_then(|s| s.parse().ok())
-        .unwrap_or(64)
+        .unwrap_or(256)
 }
 
 proptest! {
