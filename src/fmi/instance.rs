@@ -69,7 +69,7 @@ pub enum Phase {
 }
 
 impl Phase {
-    fn describe(self) -> &'static str {
+    pub(crate) fn describe(self) -> &'static str {
         match self {
             Phase::Instantiated => "Instantiated",
             Phase::InitializationMode => "Initialization Mode",

@@ -100,9 +100,12 @@ impl ModelState {
         check_values("", &self.parameters, &self.inputs)?;
         let initialized = matches!(self.phase, Phase::StepComplete | Phase::Terminated);
         match &self.simulation {
-            None if initialized => Err(format!("phase {:?} without a simulation", self.phase)),
+            None if initialized => Err(format!(
+                "phase {} without a simulation",
+                self.phase.describe()
+            )),
             Some(_) if matches!(self.phase, Phase::Instantiated | Phase::InitializationMode) => {
-                Err(format!("phase {:?} with a simulation", self.phase))
+                Err(format!("phase {} with a simulation", self.phase.describe()))
             }
             Some(s) => {
                 s.parameters()
