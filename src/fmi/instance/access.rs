@@ -1,0 +1,308 @@
+//! The getters and setters of an instance (`fmi2GetXxx`, `fmi2SetXxx`): a set is checked whole
+//! (value reference, causality, phase, finiteness, declared range, enumeration item) before
+//! anything is committed; a get never returns a non-finite Real with fmi2OK.
+
+use super::*;
+
+impl Instance {
+    // --- getters ---------------------------------------------------------------------------
+
+    /// The current time: the simulation's once initialized, the start time before.
+    pub(super) fn time(&self) -> f64 {
+        match &self.model.simulation {
+            Some(s) => s.time(),
+            None => self.model.experiment.start_time,
+        }
+    }
+
+    /// Makes outputs available before initialization (a provisional simulation).
+    pub(super) fn ensure_outputs(&mut self, function: &str) -> Result<(), Refused> {
+        if self.model.simulation.is_some() || self.provisional.is_some() {
+            return Ok(());
+        }
+        match Simulation::new(
+            self.model.parameters,
+            self.model.inputs,
+            self.model.experiment.start_time,
+        ) {
+            Ok(s) => match non_finite_outputs(&s) {
+                None => {
+                    self.provisional = Some(s);
+                    Ok(())
+                }
+                Some(bad) => Err(self.refuse(
+                    Status::Error,
+                    format!("{function}: the model is outside its domain with the values set so far: {bad}"),
+                )),
+            },
+            Err(e) => Err(self.refuse(
+                Status::Error,
+                format!(
+                    "{function}: the outputs cannot be computed from the values set so far: {e}"
+                ),
+            )),
+        }
+    }
+
+    pub(super) fn unknown(&mut self, function: &str, base: &str, vr: u32) -> Refused {
+        self.refuse(
+            Status::Error,
+            format!("{function}: unknown {base} value reference {vr}"),
+        )
+    }
+
+    /// `fmi2GetReal`.
+    pub fn get_real(&mut self, vr: &[u32], value: &mut [f64]) -> Status {
+        const F: &str = "fmi2GetReal";
+        if let Err(s) = self.allowed(F, GET) {
+            return s;
+        }
+        let wants_outputs = vr.iter().any(|&r| {
+            variables::lookup(BaseType::Real, r).is_some_and(|v| v.causality == Causality::Output)
+        });
+        if wants_outputs {
+            if let Err(s) = self.ensure_outputs(F) {
+                return s;
+            }
+        }
+        let time = self.time();
+        let none = Outputs::default();
+        let outputs = match (&self.model.simulation, &self.provisional) {
+            (Some(s), _) | (None, Some(s)) => s.outputs(),
+            (None, None) => &none,
+        };
+        let mut unknown = None;
+        for (k, &r) in vr.iter().enumerate() {
+            match variables::get_real(r, &self.model.parameters, &self.model.inputs, outputs, time)
+            {
+                Some(x) => value[k] = x,
+                None => {
+                    unknown = Some(r);
+                    break;
+                }
+            }
+        }
+        if let Some(r) = unknown {
+            return self.unknown(F, "Real", r);
+        }
+        if let Some(k) = value.iter().position(|x| !x.is_finite()) {
+            let name = variables::lookup(BaseType::Real, vr[k]).map_or("?", |v| v.name);
+            return self.refuse(
+                Status::Error,
+                format!("{F}: '{name}' (vr {}) = {} is not finite (the model is outside its domain); the values are for debugging only", vr[k], value[k]),
+            );
+        }
+        self.trace(|| format!("{F}(vr = {}) -> {}", list(vr), list(value)));
+        Status::Ok
+    }
+
+    /// `fmi2GetInteger` (Integer and Enumeration variables).
+    pub fn get_integer(&mut self, vr: &[u32], value: &mut [i32]) -> Status {
+        const F: &str = "fmi2GetInteger";
+        if let Err(s) = self.allowed(F, GET) {
+            return s;
+        }
+        for (k, &r) in vr.iter().enumerate() {
+            match variables::get_integer(r, &self.model.parameters) {
+                Some(x) => value[k] = x,
+                None => return self.unknown(F, "Integer", r),
+            }
+        }
+        self.trace(|| format!("{F}(vr = {}) -> {}", list(vr), list(value)));
+        Status::Ok
+    }
+
+    /// `fmi2GetBoolean`: writes exactly 0 or 1.
+    pub fn get_boolean(&mut self, vr: &[u32], value: &mut [i32]) -> Status {
+        const F: &str = "fmi2GetBoolean";
+        if let Err(s) = self.allowed(F, GET) {
+            return s;
+        }
+        for (k, &r) in vr.iter().enumerate() {
+            match variables::get_boolean(r, &self.model.parameters) {
+                Some(x) => value[k] = i32::from(x),
+                None => return self.unknown(F, "Boolean", r),
+            }
+        }
+        self.trace(|| format!("{F}(vr = {}) -> {}", list(vr), list(value)));
+        Status::Ok
+    }
+
+    /// `fmi2GetString` and `fmi2SetString`: the FMU has no String variables.
+    pub fn string_access(&mut self, function: &str, vr: &[u32]) -> Status {
+        let phases = if function == "fmi2GetString" {
+            GET
+        } else {
+            SET
+        };
+        if let Err(s) = self.allowed(function, phases) {
+            return s;
+        }
+        self.trace(|| format!("{function}(vr = {})", list(vr)));
+        match vr.first() {
+            None => Status::Ok,
+            Some(&r) => self.refuse(
+                Status::Error,
+                format!("{function}: unknown String value reference {r}: the FMU has no String variables"),
+            ),
+        }
+    }
+
+    // --- setters ---------------------------------------------------------------------------
+
+    /// Whether `v` may be set now; a refusal names the variable and the rule.
+    pub(super) fn settable(&mut self, function: &str, v: &VariableInfo) -> Result<(), Refused> {
+        let why = match v.causality {
+            Causality::Output => Some("an output".to_string()),
+            Causality::Independent => Some("the independent variable".to_string()),
+            Causality::Parameter if self.model.phase == StepComplete => Some(format!(
+                "a {} parameter: it can only be set before fmi2ExitInitializationMode",
+                format!("{:?}", v.variability).to_lowercase()
+            )),
+            Causality::Parameter | Causality::Input => None,
+        };
+        match why {
+            None => Ok(()),
+            Some(why) => Err(self.refuse(
+                Status::Error,
+                format!(
+                    "{function}: '{}' (vr {}) is {why}; nothing was set",
+                    v.name, v.value_reference
+                ),
+            )),
+        }
+    }
+
+    /// A value outside the variable's declared min/max is refused with Discard.
+    pub(super) fn in_range(
+        &mut self,
+        function: &str,
+        v: &VariableInfo,
+        x: f64,
+    ) -> Result<(), Refused> {
+        let problem = match (v.min, v.max) {
+            (Some(min), _) if x < min => Some(format!("below its minimum {min}")),
+            (_, Some(max)) if x > max => Some(format!("above its maximum {max}")),
+            _ => None,
+        };
+        match problem {
+            None => Ok(()),
+            Some(p) => Err(self.refuse(
+                Status::Discard,
+                format!(
+                    "{function}: '{}' (vr {}) = {x} refused: {p}; nothing was set",
+                    v.name, v.value_reference
+                ),
+            )),
+        }
+    }
+
+    /// Commits a fully checked batch of values.
+    pub(super) fn commit(
+        &mut self,
+        parameters: crate::model::params::Parameters,
+        inputs: crate::model::params::Inputs,
+    ) {
+        if parameters != self.model.parameters || inputs != self.model.inputs {
+            self.provisional = None;
+        }
+        self.model.parameters = parameters;
+        self.model.inputs = inputs;
+    }
+
+    /// `fmi2SetReal`.
+    pub fn set_real(&mut self, vr: &[u32], value: &[f64]) -> Status {
+        const F: &str = "fmi2SetReal";
+        if let Err(s) = self.allowed(F, SET) {
+            return s;
+        }
+        self.trace(|| format!("{F}(vr = {}, value = {})", list(vr), list(value)));
+        let (mut p, mut i) = (self.model.parameters, self.model.inputs);
+        for (&r, &x) in vr.iter().zip(value) {
+            let Some(v) = variables::lookup(BaseType::Real, r) else {
+                return self.unknown(F, "Real", r);
+            };
+            if let Err(s) = self.settable(F, v) {
+                return s;
+            }
+            if !x.is_finite() {
+                return self.refuse(
+                    Status::Error,
+                    format!(
+                        "{F}: '{}' (vr {r}) = {x} refused: not a finite number; nothing was set",
+                        v.name
+                    ),
+                );
+            }
+            if let Err(s) = self.in_range(F, v, x) {
+                return s;
+            }
+            if variables::set_real(r, &mut p, &mut i, x).is_none() {
+                return self.unknown(F, "Real", r);
+            }
+        }
+        self.commit(p, i);
+        Status::Ok
+    }
+
+    /// `fmi2SetInteger` (Integer and Enumeration variables).
+    pub fn set_integer(&mut self, vr: &[u32], value: &[i32]) -> Status {
+        const F: &str = "fmi2SetInteger";
+        if let Err(s) = self.allowed(F, SET) {
+            return s;
+        }
+        self.trace(|| format!("{F}(vr = {}, value = {})", list(vr), list(value)));
+        let (mut p, i) = (self.model.parameters, self.model.inputs);
+        for (&r, &x) in vr.iter().zip(value) {
+            let Some(v) = variables::lookup(BaseType::Integer, r) else {
+                return self.unknown(F, "Integer", r);
+            };
+            if let Err(s) = self.settable(F, v) {
+                return s;
+            }
+            if let Err(s) = self.in_range(F, v, f64::from(x)) {
+                return s;
+            }
+            match variables::set_integer(r, &mut p, x) {
+                Ok(()) => {}
+                Err(SetError::NoSuchItem { type_name, allowed }) => {
+                    let allowed: Vec<String> = allowed.iter().map(i32::to_string).collect();
+                    return self.refuse(
+                        Status::Discard,
+                        format!(
+                            "{F}: '{}' (vr {r}) = {x} refused: not an item of {type_name} (allowed: {}); nothing was set",
+                            v.name,
+                            allowed.join(", ")
+                        ),
+                    );
+                }
+                Err(SetError::Unknown) => return self.unknown(F, "Integer", r),
+            }
+        }
+        self.commit(p, i);
+        Status::Ok
+    }
+
+    /// `fmi2SetBoolean`: any non-zero value is true.
+    pub fn set_boolean(&mut self, vr: &[u32], value: &[i32]) -> Status {
+        const F: &str = "fmi2SetBoolean";
+        if let Err(s) = self.allowed(F, SET) {
+            return s;
+        }
+        self.trace(|| format!("{F}(vr = {}, value = {})", list(vr), list(value)));
+        let (mut p, i) = (self.model.parameters, self.model.inputs);
+        for (&r, &x) in vr.iter().zip(value) {
+            let Some(v) = variables::lookup(BaseType::Boolean, r) else {
+                return self.unknown(F, "Boolean", r);
+            };
+            if let Err(s) = self.settable(F, v) {
+                return s;
+            }
+            if variables::set_boolean(r, &mut p, x != 0).is_none() {
+                return self.unknown(F, "Boolean", r);
+            }
+        }
+        self.commit(p, i);
+        Status::Ok
+    }
+}
