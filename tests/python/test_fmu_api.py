@@ -646,3 +646,18 @@ def test_parameters_that_pass_validation_but_overflow_are_refused():
     assert s.set(regenerator__wire_diameter=3.6e-5) == OK
     assert status_of(s.fmu.exitInitializationMode) == OK
     s.free()
+
+
+def test_a_huge_step_stops_at_the_bound_of_work_and_the_instance_goes_on():
+    """1e9 s at 3000 rpm would take days: the step stops at the substep bound with fmi2Discard
+    and the time reached (FMI 2.0 section 4.2.3); the importer goes on from there."""
+    s = Slave()
+    assert s.start(values={"speed": 314.159}) == OK
+    assert s.step(0.0, 1e9) == DISCARD
+    reached = s.fmu.getRealStatus(fmi2LastSuccessfulTime)
+    assert 0.0 < reached < 1e9
+    assert s.fmu.getBooleanStatus(fmi2Terminated) == 0
+    assert any("bound of work per call" in m for m in s.messages(DISCARD, "logStatusDiscard")), s.log
+    assert s.step(reached, H) == OK
+    assert all(x == x and abs(x) != float("inf") for x in s.reals())
+    s.free()
