@@ -6,7 +6,12 @@
 //! - Phases: Instantiated → (fmi2SetupExperiment) fmi2EnterInitializationMode → Initialization
 //!   Mode → fmi2ExitInitializationMode → Step Complete → fmi2Terminate → Terminated;
 //!   fmi2Reset from any phase but Fatal → Instantiated with every start value.
-//!   `fmi2DoStep` never returns Discard or Pending, so stepFailed and stepInProgress never occur.
+//!   `fmi2DoStep` never returns Pending (stepInProgress never occurs); it returns Discard when
+//!   the bound of work per call stopped it short ([`step`]), and the instance then stays in Step
+//!   Complete (not stepFailed) so that the importer can go on from the time reached.
+//! - Notices (a range left, an ignored or jumping crank_angle, T_cold ≥ T_hot, reversed
+//!   rotation) are logged once each in their own category and return the status the
+//!   `notice_status` parameter chooses, fmi2OK by default ([`super::notices`]).
 //! - A *refused* call (a call in a phase where it is not allowed, a NULL pointer, an unknown value
 //!   reference, a non-finite or out-of-range value, a step that does not continue the last one,
 //!   invalid parameters at fmi2ExitInitializationMode) returns fmi2Error (fmi2Discard for a value
@@ -16,7 +21,8 @@
 //! - The outputs are checked after initialization and after every step: a model outside its
 //!   domain (non-finite outputs) refuses fmi2ExitInitializationMode (staying in Initialization
 //!   Mode) or fails the step; an OK status never comes with a NaN or infinite output.
-//! - Only a failure inside the model's step moves the instance to the Error phase, where
+//! - Only a failure inside the model's step moves the instance to the Error phase (with the
+//!   simulation as it was before that step), where
 //!   fmi2Reset, fmi2SetFMUstate, the other state functions, fmi2SetDebugLogging, fmi2FreeInstance
 //!   and (for debugging) the getters are allowed. A panic moves it to Fatal: only
 //!   fmi2FreeInstance remains.
@@ -36,11 +42,18 @@
 //! - fmi2GetRealStatus(fmi2LastSuccessfulTime) and fmi2GetBooleanStatus(fmi2Terminated) (true
 //!   once terminated) answer; every other kind returns fmi2Discard.
 
+mod access;
+#[cfg(test)]
+mod envelope_tests;
+mod step;
+
+pub use step::MAX_SUBSTEPS_PER_STEP;
+
 use super::logger::{Category, Logger, Sink, Status};
 use super::state::{self, Experiment, ModelState};
 use super::types::{fmi2CoSimulation, fmi2ModelExchange, fmi2Type};
 use crate::model::outputs::Outputs;
-use crate::model::simulation::{ModelError, Simulation};
+use crate::model::simulation::Simulation;
 use crate::variables::{self, BaseType, Causality, SetError, VariableInfo};
 use serde::{Deserialize, Serialize};
 
@@ -56,7 +69,7 @@ pub enum Phase {
 }
 
 impl Phase {
-    fn describe(self) -> &'static str {
+    pub(crate) fn describe(self) -> &'static str {
         match self {
             Phase::Instantiated => "Instantiated",
             Phase::InitializationMode => "Initialization Mode",
@@ -142,6 +155,33 @@ pub struct Instance {
     model: ModelState,
     /// Built on demand in Initialization Mode to answer output getters; dropped on any set.
     provisional: Option<Simulation>,
+    /// The most crank-angle substeps one fmi2DoStep marches ([`MAX_SUBSTEPS_PER_STEP`]).
+    max_substeps: f64,
+}
+
+/// An FMI Boolean as the C headers write it.
+fn fmi_bool(b: bool) -> &'static str {
+    if b {
+        "fmi2True"
+    } else {
+        "fmi2False"
+    }
+}
+
+/// An optional number as a C/FMI user reads it: the number, or `(none)`.
+fn or_none(x: Option<f64>) -> String {
+    x.map_or_else(|| "(none)".to_string(), |v| v.to_string())
+}
+
+/// An optional string as a C user reads it: quoted, or `NULL`.
+fn quoted(s: Option<&str>) -> String {
+    s.map_or_else(|| "NULL".to_string(), |s| format!("\"{s}\""))
+}
+
+/// A list of values as C writes an array initializer: `{1, 2.5}`.
+fn list<T: std::fmt::Display>(values: &[T]) -> String {
+    let items: Vec<String> = values.iter().map(T::to_string).collect();
+    format!("{{{}}}", items.join(", "))
 }
 
 /// What a refused call returns after logging.
@@ -158,8 +198,8 @@ impl Instance {
             logger.log(
                 Status::Ok,
                 &format!(
-                    "{F}(instanceName = {:?}, fmuType = {}, fmuGUID = {:?}, fmuResourceLocation = {:?}, loggingOn = {})",
-                    args.instance_name, args.fmu_type, args.guid, args.resource_location, args.logging_on
+                    "{F}(instanceName = {}, fmuType = {}, fmuGUID = {}, fmuResourceLocation = {}, loggingOn = {})",
+                    quoted(args.instance_name), args.fmu_type, quoted(args.guid), quoted(args.resource_location), fmi_bool(args.logging_on)
                 ),
             );
         }
@@ -189,8 +229,8 @@ impl Instance {
             logger.log(
                 Status::Error,
                 &format!(
-                    "{F}: fmuGUID {:?} is not this binary's {}: the modelDescription.xml and the shared library come from different builds",
-                    args.guid,
+                    "{F}: fmuGUID {} is not this binary's {}: the modelDescription.xml and the shared library come from different builds",
+                    quoted(args.guid),
                     variables::GUID
                 ),
             );
@@ -205,6 +245,7 @@ impl Instance {
             logger,
             model: ModelState::start(),
             provisional: None,
+            max_substeps: MAX_SUBSTEPS_PER_STEP,
         })
     }
 
@@ -294,7 +335,14 @@ impl Instance {
         if let Err(s) = self.allowed(F, NOT_FATAL) {
             return s;
         }
-        self.trace(|| format!("{F}(loggingOn = {on}, categories = {categories:?})"));
+        self.trace(|| {
+            let names: Vec<String> = categories.iter().map(|c| format!("\"{c}\"")).collect();
+            format!(
+                "{F}(loggingOn = {}, categories = {})",
+                fmi_bool(on),
+                list(&names)
+            )
+        });
         match self.logger.set_debug_logging(on, categories) {
             Ok(()) => Status::Ok,
             Err(unknown) => self.refuse(
@@ -318,7 +366,23 @@ impl Instance {
         if let Err(s) = self.allowed(F, &[Instantiated]) {
             return s;
         }
-        self.trace(|| format!("{F}(tolerance = {tolerance:?}, startTime = {start_time}, stopTime = {stop_time:?})"));
+        self.trace(|| {
+            format!(
+                "{F}(tolerance = {}, startTime = {start_time}, stopTime = {})",
+                or_none(tolerance),
+                or_none(stop_time)
+            )
+        });
+        // A tolerance is refused rather than ignored: it is part of the FMU state, which must
+        // serialize into bytes that fmi2DeSerializeFMUstate takes back.
+        if let Some(tol) = tolerance {
+            if !(tol.is_finite() && tol >= 0.0) {
+                return self.refuse(
+                    Status::Error,
+                    format!("{F}: tolerance = {tol} refused: it must be finite and >= 0 (the FMU does not use it); nothing changed"),
+                );
+            }
+        }
         if !start_time.is_finite() {
             return self.refuse(
                 Status::Error,
@@ -393,26 +457,11 @@ impl Instance {
                 format!("{F}: the model is outside its domain with these parameters and inputs: {bad}; the instance stays in Initialization Mode"),
             );
         }
+        let mut simulation = simulation;
+        let raised = simulation.take_notices();
         self.model.simulation = Some(simulation);
         self.model.phase = StepComplete;
-        self.log_model_warnings(F)
-    }
-
-    /// Logs the model's new validity-envelope warnings; Warning if there were any.
-    fn log_model_warnings(&mut self, function: &str) -> Status {
-        let warnings = match self.model.simulation.as_mut() {
-            Some(s) => s.take_warnings(),
-            None => Vec::new(),
-        };
-        for w in &warnings {
-            self.logger
-                .log(Status::Warning, &format!("{function}: {w}"));
-        }
-        if warnings.is_empty() {
-            Status::Ok
-        } else {
-            Status::Warning
-        }
+        self.log_notices(F, raised)
     }
 
     /// `fmi2Terminate`.
@@ -439,369 +488,7 @@ impl Instance {
         Status::Ok
     }
 
-    // --- getters ---------------------------------------------------------------------------
-
-    /// The current time: the simulation's once initialized, the start time before.
-    fn time(&self) -> f64 {
-        match &self.model.simulation {
-            Some(s) => s.time(),
-            None => self.model.experiment.start_time,
-        }
-    }
-
-    /// Makes outputs available before initialization (a provisional simulation).
-    fn ensure_outputs(&mut self, function: &str) -> Result<(), Refused> {
-        if self.model.simulation.is_some() || self.provisional.is_some() {
-            return Ok(());
-        }
-        match Simulation::new(
-            self.model.parameters,
-            self.model.inputs,
-            self.model.experiment.start_time,
-        ) {
-            Ok(s) => match non_finite_outputs(&s) {
-                None => {
-                    self.provisional = Some(s);
-                    Ok(())
-                }
-                Some(bad) => Err(self.refuse(
-                    Status::Error,
-                    format!("{function}: the model is outside its domain with the values set so far: {bad}"),
-                )),
-            },
-            Err(e) => Err(self.refuse(
-                Status::Error,
-                format!(
-                    "{function}: the outputs cannot be computed from the values set so far: {e}"
-                ),
-            )),
-        }
-    }
-
-    fn unknown(&mut self, function: &str, base: &str, vr: u32) -> Refused {
-        self.refuse(
-            Status::Error,
-            format!("{function}: unknown {base} value reference {vr}"),
-        )
-    }
-
-    /// `fmi2GetReal`.
-    pub fn get_real(&mut self, vr: &[u32], value: &mut [f64]) -> Status {
-        const F: &str = "fmi2GetReal";
-        if let Err(s) = self.allowed(F, GET) {
-            return s;
-        }
-        let wants_outputs = vr.iter().any(|&r| {
-            variables::lookup(BaseType::Real, r).is_some_and(|v| v.causality == Causality::Output)
-        });
-        if wants_outputs {
-            if let Err(s) = self.ensure_outputs(F) {
-                return s;
-            }
-        }
-        let time = self.time();
-        let none = Outputs::default();
-        let outputs = match (&self.model.simulation, &self.provisional) {
-            (Some(s), _) | (None, Some(s)) => s.outputs(),
-            (None, None) => &none,
-        };
-        let mut unknown = None;
-        for (k, &r) in vr.iter().enumerate() {
-            match variables::get_real(r, &self.model.parameters, &self.model.inputs, outputs, time)
-            {
-                Some(x) => value[k] = x,
-                None => {
-                    unknown = Some(r);
-                    break;
-                }
-            }
-        }
-        if let Some(r) = unknown {
-            return self.unknown(F, "Real", r);
-        }
-        self.trace(|| format!("{F}(vr = {vr:?}) -> {value:?}"));
-        Status::Ok
-    }
-
-    /// `fmi2GetInteger` (Integer and Enumeration variables).
-    pub fn get_integer(&mut self, vr: &[u32], value: &mut [i32]) -> Status {
-        const F: &str = "fmi2GetInteger";
-        if let Err(s) = self.allowed(F, GET) {
-            return s;
-        }
-        for (k, &r) in vr.iter().enumerate() {
-            match variables::get_integer(r, &self.model.parameters) {
-                Some(x) => value[k] = x,
-                None => return self.unknown(F, "Integer", r),
-            }
-        }
-        self.trace(|| format!("{F}(vr = {vr:?}) -> {value:?}"));
-        Status::Ok
-    }
-
-    /// `fmi2GetBoolean`: writes exactly 0 or 1.
-    pub fn get_boolean(&mut self, vr: &[u32], value: &mut [i32]) -> Status {
-        const F: &str = "fmi2GetBoolean";
-        if let Err(s) = self.allowed(F, GET) {
-            return s;
-        }
-        for (k, &r) in vr.iter().enumerate() {
-            match variables::get_boolean(r, &self.model.parameters) {
-                Some(x) => value[k] = i32::from(x),
-                None => return self.unknown(F, "Boolean", r),
-            }
-        }
-        self.trace(|| format!("{F}(vr = {vr:?}) -> {value:?}"));
-        Status::Ok
-    }
-
-    /// `fmi2GetString` and `fmi2SetString`: the FMU has no String variables.
-    pub fn string_access(&mut self, function: &str, vr: &[u32]) -> Status {
-        let phases = if function == "fmi2GetString" {
-            GET
-        } else {
-            SET
-        };
-        if let Err(s) = self.allowed(function, phases) {
-            return s;
-        }
-        self.trace(|| format!("{function}(vr = {vr:?})"));
-        match vr.first() {
-            None => Status::Ok,
-            Some(&r) => self.refuse(
-                Status::Error,
-                format!("{function}: unknown String value reference {r}: the FMU has no String variables"),
-            ),
-        }
-    }
-
-    // --- setters ---------------------------------------------------------------------------
-
-    /// Whether `v` may be set now; a refusal names the variable and the rule.
-    fn settable(&mut self, function: &str, v: &VariableInfo) -> Result<(), Refused> {
-        let why = match v.causality {
-            Causality::Output => Some("an output".to_string()),
-            Causality::Independent => Some("the independent variable".to_string()),
-            Causality::Parameter if self.model.phase == StepComplete => Some(format!(
-                "a {} parameter: it can only be set before fmi2ExitInitializationMode",
-                format!("{:?}", v.variability).to_lowercase()
-            )),
-            Causality::Parameter | Causality::Input => None,
-        };
-        match why {
-            None => Ok(()),
-            Some(why) => Err(self.refuse(
-                Status::Error,
-                format!(
-                    "{function}: '{}' (vr {}) is {why}; nothing was set",
-                    v.name, v.value_reference
-                ),
-            )),
-        }
-    }
-
-    /// A value outside the variable's declared min/max is refused with Discard.
-    fn in_range(&mut self, function: &str, v: &VariableInfo, x: f64) -> Result<(), Refused> {
-        let problem = match (v.min, v.max) {
-            (Some(min), _) if x < min => Some(format!("below its minimum {min}")),
-            (_, Some(max)) if x > max => Some(format!("above its maximum {max}")),
-            _ => None,
-        };
-        match problem {
-            None => Ok(()),
-            Some(p) => Err(self.refuse(
-                Status::Discard,
-                format!(
-                    "{function}: '{}' (vr {}) = {x} refused: {p}; nothing was set",
-                    v.name, v.value_reference
-                ),
-            )),
-        }
-    }
-
-    /// Commits a fully checked batch of values.
-    fn commit(
-        &mut self,
-        parameters: crate::model::params::Parameters,
-        inputs: crate::model::params::Inputs,
-    ) {
-        if parameters != self.model.parameters || inputs != self.model.inputs {
-            self.provisional = None;
-        }
-        self.model.parameters = parameters;
-        self.model.inputs = inputs;
-    }
-
-    /// `fmi2SetReal`.
-    pub fn set_real(&mut self, vr: &[u32], value: &[f64]) -> Status {
-        const F: &str = "fmi2SetReal";
-        if let Err(s) = self.allowed(F, SET) {
-            return s;
-        }
-        self.trace(|| format!("{F}(vr = {vr:?}, value = {value:?})"));
-        let (mut p, mut i) = (self.model.parameters, self.model.inputs);
-        for (&r, &x) in vr.iter().zip(value) {
-            let Some(v) = variables::lookup(BaseType::Real, r) else {
-                return self.unknown(F, "Real", r);
-            };
-            if let Err(s) = self.settable(F, v) {
-                return s;
-            }
-            if !x.is_finite() {
-                return self.refuse(
-                    Status::Error,
-                    format!(
-                        "{F}: '{}' (vr {r}) = {x} refused: not a finite number; nothing was set",
-                        v.name
-                    ),
-                );
-            }
-            if let Err(s) = self.in_range(F, v, x) {
-                return s;
-            }
-            if variables::set_real(r, &mut p, &mut i, x).is_none() {
-                return self.unknown(F, "Real", r);
-            }
-        }
-        self.commit(p, i);
-        Status::Ok
-    }
-
-    /// `fmi2SetInteger` (Integer and Enumeration variables).
-    pub fn set_integer(&mut self, vr: &[u32], value: &[i32]) -> Status {
-        const F: &str = "fmi2SetInteger";
-        if let Err(s) = self.allowed(F, SET) {
-            return s;
-        }
-        self.trace(|| format!("{F}(vr = {vr:?}, value = {value:?})"));
-        let (mut p, i) = (self.model.parameters, self.model.inputs);
-        for (&r, &x) in vr.iter().zip(value) {
-            let Some(v) = variables::lookup(BaseType::Integer, r) else {
-                return self.unknown(F, "Integer", r);
-            };
-            if let Err(s) = self.settable(F, v) {
-                return s;
-            }
-            if let Err(s) = self.in_range(F, v, f64::from(x)) {
-                return s;
-            }
-            match variables::set_integer(r, &mut p, x) {
-                Ok(()) => {}
-                Err(SetError::NoSuchItem { type_name, allowed }) => {
-                    let allowed: Vec<String> = allowed.iter().map(i32::to_string).collect();
-                    return self.refuse(
-                        Status::Discard,
-                        format!(
-                            "{F}: '{}' (vr {r}) = {x} refused: not an item of {type_name} (allowed: {}); nothing was set",
-                            v.name,
-                            allowed.join(", ")
-                        ),
-                    );
-                }
-                Err(SetError::Unknown) => return self.unknown(F, "Integer", r),
-            }
-        }
-        self.commit(p, i);
-        Status::Ok
-    }
-
-    /// `fmi2SetBoolean`: any non-zero value is true.
-    pub fn set_boolean(&mut self, vr: &[u32], value: &[i32]) -> Status {
-        const F: &str = "fmi2SetBoolean";
-        if let Err(s) = self.allowed(F, SET) {
-            return s;
-        }
-        self.trace(|| format!("{F}(vr = {vr:?}, value = {value:?})"));
-        let (mut p, i) = (self.model.parameters, self.model.inputs);
-        for (&r, &x) in vr.iter().zip(value) {
-            let Some(v) = variables::lookup(BaseType::Boolean, r) else {
-                return self.unknown(F, "Boolean", r);
-            };
-            if let Err(s) = self.settable(F, v) {
-                return s;
-            }
-            if variables::set_boolean(r, &mut p, x != 0).is_none() {
-                return self.unknown(F, "Boolean", r);
-            }
-        }
-        self.commit(p, i);
-        Status::Ok
-    }
-
     // --- stepping and status ---------------------------------------------------------------
-
-    /// `fmi2DoStep`.
-    pub fn do_step(&mut self, t: f64, h: f64, no_set_prior: bool) -> Status {
-        const F: &str = "fmi2DoStep";
-        if let Err(s) = self.allowed(F, &[StepComplete]) {
-            return s;
-        }
-        self.trace(|| format!("{F}(currentCommunicationPoint = {t}, communicationStepSize = {h}, noSetFMUStatePriorToCurrentPoint = {no_set_prior})"));
-        if !(h.is_finite() && h > 0.0) {
-            return self.refuse(
-                Status::Error,
-                format!("{F}: communicationStepSize = {h} refused: it must be finite and > 0"),
-            );
-        }
-        let stop = self.model.experiment.stop_time;
-        let Some(now) = self.model.simulation.as_ref().map(Simulation::time) else {
-            return self.refuse(
-                Status::Error,
-                format!("{F}: no simulation in Step Complete"),
-            );
-        };
-        if !(t.is_finite() && close(t, now)) {
-            return self.refuse(
-                Status::Error,
-                format!("{F}: currentCommunicationPoint = {t} does not continue the last step, which ended at t = {now}"),
-            );
-        }
-        let target = t + h;
-        if let Some(stop) = stop {
-            if target > stop && !close(target, stop) {
-                return self.refuse(
-                    Status::Error,
-                    format!("{F}: the step from t = {t} by {h} ends at {target}, past stopTime = {stop}"),
-                );
-            }
-        }
-        // Step to t + h itself, so that the time does not drift from the importer's clock.
-        let step = target - now;
-        if step.is_nan() || step <= 0.0 {
-            return self.refuse(
-                Status::Error,
-                format!(
-                    "{F}: communicationStepSize = {h} is below the time resolution at t = {now}"
-                ),
-            );
-        }
-        let inputs = self.model.inputs;
-        let outcome = self.model.simulation.as_mut().map(|sim| {
-            sim.set_inputs(inputs).map_err(|e| (false, e))?;
-            sim.step(step).map_err(|e| (true, e))?;
-            match non_finite_outputs(sim) {
-                None => Ok(()),
-                Some(bad) => Err((true, ModelError::Step(format!("non-finite outputs {bad}")))),
-            }
-        });
-        match outcome {
-            None | Some(Ok(())) => {}
-            Some(Err((false, e))) => {
-                return self.refuse(
-                    Status::Error,
-                    format!("{F}: input refused: {e}; the step was not taken, set a valid input and call {F} again"),
-                )
-            }
-            Some(Err((true, e))) => {
-                self.model.phase = Error;
-                return self.refuse(
-                    Status::Error,
-                    format!("{F}: the model failed in the step from t = {t} by {h}: {e}; the instance is in the Error state (fmi2Reset or fmi2SetFMUstate to go on)"),
-                );
-            }
-        }
-        self.log_model_warnings(F)
-    }
 
     /// Refuses a status kind this FMU does not answer.
     fn no_such_status(&mut self, function: &str, kind: u32) -> Status {
@@ -861,7 +548,7 @@ impl Instance {
         if let Err(s) = self.allowed(F, NOT_FATAL) {
             return s;
         }
-        self.trace(|| format!("{F}(phase = {:?})", state.phase));
+        self.trace(|| format!("{F}(phase = {})", state.phase.describe()));
         self.model = state.clone();
         self.provisional = None;
         Status::Ok
@@ -894,327 +581,4 @@ impl Instance {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::super::logger::tests::{memory_sink, Record};
-    use super::*;
-    use std::sync::{Arc, Mutex};
-
-    fn instance(logging_on: bool) -> (Instance, Arc<Mutex<Vec<Record>>>) {
-        let (sink, records) = memory_sink();
-        let args = Instantiation {
-            instance_name: Some("test"),
-            fmu_type: fmi2CoSimulation,
-            guid: Some(variables::GUID),
-            resource_location: None,
-            logging_on,
-        };
-        (
-            Instance::instantiate(args, sink).expect("instance"),
-            records,
-        )
-    }
-
-    fn last(records: &Arc<Mutex<Vec<Record>>>) -> Record {
-        records.lock().unwrap().last().cloned().expect("a message")
-    }
-
-    fn vr(name: &str) -> u32 {
-        variables::by_name(name).unwrap().value_reference
-    }
-
-    #[test]
-    fn instance_is_send() {
-        fn send<T: Send>() {}
-        send::<Instance>();
-    }
-
-    #[test]
-    fn instantiate_refuses_with_a_reason() {
-        let base = Instantiation {
-            instance_name: Some("x"),
-            fmu_type: fmi2CoSimulation,
-            guid: Some(variables::GUID),
-            resource_location: Some("file:///nowhere/resources/"),
-            logging_on: false,
-        };
-        let cases = [
-            (
-                Instantiation {
-                    guid: Some("{wrong}"),
-                    ..base
-                },
-                "different builds",
-            ),
-            (Instantiation { guid: None, ..base }, "different builds"),
-            (
-                Instantiation {
-                    fmu_type: fmi2ModelExchange,
-                    ..base
-                },
-                "Co-Simulation only",
-            ),
-            (
-                Instantiation {
-                    fmu_type: 7,
-                    ..base
-                },
-                "unknown fmuType 7",
-            ),
-            (
-                Instantiation {
-                    instance_name: Some(""),
-                    ..base
-                },
-                "instanceName",
-            ),
-            (
-                Instantiation {
-                    instance_name: None,
-                    ..base
-                },
-                "instanceName",
-            ),
-        ];
-        for (args, why) in cases {
-            let (sink, records) = memory_sink();
-            assert!(Instance::instantiate(args, sink).is_none());
-            let (status, category, message) = last(&records);
-            assert_eq!((status, category), (Status::Error, "logStatusError"));
-            assert!(message.contains(why), "{message}");
-        }
-        for location in [None, Some(""), Some("file:/a%20b"), Some("file:///x/")] {
-            let (sink, _) = memory_sink();
-            let args = Instantiation {
-                resource_location: location,
-                ..base
-            };
-            assert!(Instance::instantiate(args, sink).is_some(), "{location:?}");
-        }
-    }
-
-    #[test]
-    fn illegal_sequences_are_refused_and_change_nothing() {
-        let (mut inst, records) = instance(false);
-        assert_eq!(inst.do_step(0.0, 0.1, false), Status::Error);
-        assert!(last(&records).2.contains("illegal call sequence"));
-        assert_eq!(inst.exit_initialization_mode(), Status::Error);
-        assert_eq!(inst.terminate(), Status::Error);
-        let mut x = [0.0];
-        assert_eq!(
-            inst.get_real(&[vr("piston.diameter")], &mut x),
-            Status::Error
-        );
-        assert_eq!(inst.get_real_status(2), Err(Status::Error));
-        assert_eq!(inst.phase(), Instantiated);
-        assert_eq!(inst.setup_experiment(None, 0.0, Some(1.0)), Status::Ok);
-        assert_eq!(inst.enter_initialization_mode(), Status::Ok);
-        assert_eq!(inst.setup_experiment(None, 0.0, None), Status::Error);
-        assert_eq!(inst.enter_initialization_mode(), Status::Error);
-        assert_eq!(inst.phase(), InitializationMode);
-        assert_eq!(inst.get_real(&[vr("piston.diameter")], &mut x), Status::Ok);
-        assert_eq!(x[0], 0.014);
-    }
-
-    #[test]
-    fn enter_without_setup_warns() {
-        let (mut inst, records) = instance(false);
-        assert_eq!(inst.enter_initialization_mode(), Status::Warning);
-        assert_eq!(last(&records).1, "logStatusWarning");
-    }
-
-    #[test]
-    fn bad_values_are_refused_whole_and_named() {
-        let (mut inst, records) = instance(false);
-        let before = (inst.model.parameters, inst.model.inputs);
-        let d = vr("piston.diameter");
-        let speed = vr("speed");
-        assert_eq!(inst.set_real(&[d, speed], &[0.02, f64::NAN]), Status::Error);
-        let m = last(&records).2;
-        assert!(m.contains("'speed'") && m.contains("NaN"), "{m}");
-        assert_eq!(
-            (inst.model.parameters, inst.model.inputs),
-            before,
-            "all or nothing"
-        );
-        assert_eq!(inst.set_real(&[d], &[f64::INFINITY]), Status::Error);
-        assert_eq!(inst.set_real(&[d], &[-1.0]), Status::Discard);
-        assert!(last(&records).2.contains("below its minimum 0"));
-        assert_eq!(
-            inst.set_real(&[vr("regenerator.porosity")], &[1.5]),
-            Status::Discard
-        );
-        assert_eq!(inst.set_real(&[9999], &[1.0]), Status::Error);
-        assert!(last(&records)
-            .2
-            .contains("unknown Real value reference 9999"));
-        assert_eq!(inst.set_real(&[vr("pressure")], &[1.0]), Status::Error);
-        assert!(last(&records).2.contains("is an output"));
-        assert_eq!(inst.set_real(&[vr("time")], &[1.0]), Status::Error);
-        assert_eq!(inst.set_integer(&[vr("gas")], &[7]), Status::Discard);
-        assert!(last(&records)
-            .2
-            .contains("not an item of Species (allowed: 1, 2, 3)"));
-        assert_eq!(inst.set_integer(&[vr("substeps")], &[3]), Status::Discard);
-        assert_eq!(inst.set_integer(&[9999], &[3]), Status::Error);
-        assert_eq!(inst.set_boolean(&[9999], &[1]), Status::Error);
-        assert_eq!(inst.string_access("fmi2SetString", &[0]), Status::Error);
-        assert_eq!(inst.string_access("fmi2SetString", &[]), Status::Ok);
-        assert_eq!((inst.model.parameters, inst.model.inputs), before);
-        assert_eq!(inst.set_real(&[d, d], &[0.02, 0.03]), Status::Ok);
-        assert_eq!(inst.model.parameters.piston.diameter, 0.03);
-        assert_eq!(inst.set_boolean(&[vr("losses.pump")], &[-5]), Status::Ok);
-        assert!(inst.model.parameters.losses.pump);
-        assert_eq!(inst.set_boolean(&[vr("losses.pump")], &[0]), Status::Ok);
-        assert!(!inst.model.parameters.losses.pump);
-    }
-
-    #[test]
-    fn reset_restores_every_start_value() {
-        let (mut inst, _) = instance(false);
-        assert_eq!(inst.setup_experiment(None, 3.0, Some(5.0)), Status::Ok);
-        assert_eq!(
-            inst.set_real(&[vr("piston.diameter"), vr("T_cold")], &[0.02, 60.0]),
-            Status::Ok
-        );
-        assert_eq!(inst.set_boolean(&[vr("losses.shuttle")], &[0]), Status::Ok);
-        assert_eq!(inst.enter_initialization_mode(), Status::Ok);
-        assert_eq!(inst.reset(), Status::Ok);
-        let fresh = ModelState::start();
-        assert_eq!(inst.model.phase, Instantiated);
-        assert_eq!(inst.model.experiment, fresh.experiment);
-        assert_eq!(inst.model.parameters, fresh.parameters);
-        assert_eq!(inst.model.inputs, fresh.inputs);
-        assert!(inst.model.simulation.is_none() && inst.provisional.is_none());
-    }
-
-    #[test]
-    fn debug_logging_controls_call_traces_and_refuses_unknown_categories() {
-        let (mut inst, records) = instance(false);
-        inst.reset();
-        assert!(records.lock().unwrap().is_empty());
-        assert_eq!(
-            inst.set_debug_logging(true, &["logFmiCalls".into()]),
-            Status::Ok
-        );
-        inst.reset();
-        assert_eq!(
-            last(&records),
-            (Status::Ok, "logFmiCalls", "fmi2Reset()".into())
-        );
-        assert_eq!(
-            inst.set_debug_logging(true, &["bogus%s".into()]),
-            Status::Error
-        );
-        let (_, category, message) = last(&records);
-        assert_eq!(category, "logStatusError");
-        assert!(message.contains("'bogus%%s'"), "escaped: {message}");
-    }
-
-    #[test]
-    fn a_panic_leaves_the_instance_fatal() {
-        let (mut inst, records) = instance(false);
-        inst.panicked("fmi2DoStep", "boom");
-        assert_eq!(last(&records).0, Status::Fatal);
-        assert_eq!(last(&records).1, "logStatusFatal");
-        assert_eq!(inst.reset(), Status::Error);
-        assert!(last(&records).2.contains("only fmi2FreeInstance"));
-        assert_eq!(inst.get_state().err(), Some(Status::Error));
-    }
-
-    fn initialized() -> (Instance, Arc<Mutex<Vec<Record>>>) {
-        let (mut inst, records) = instance(false);
-        assert_eq!(inst.setup_experiment(None, 0.0, None), Status::Ok);
-        assert_eq!(inst.enter_initialization_mode(), Status::Ok);
-        assert_eq!(inst.exit_initialization_mode(), Status::Ok);
-        (inst, records)
-    }
-
-    fn all_reals(inst: &mut Instance) -> Vec<u64> {
-        let vrs: Vec<u32> = variables::VARIABLES
-            .iter()
-            .filter(|v| v.base == BaseType::Real)
-            .map(|v| v.value_reference)
-            .collect();
-        let mut out = vec![0.0; vrs.len()];
-        assert_eq!(inst.get_real(&vrs, &mut out), Status::Ok);
-        out.iter().map(|x| x.to_bits()).collect()
-    }
-
-    #[test]
-    fn serialized_state_continues_bit_identically() {
-        let (mut a, _) = initialized();
-        for k in 0..7 {
-            assert_eq!(a.do_step(k as f64 * 0.013, 0.013, false), Status::Ok);
-        }
-        let bytes = state::serialize(&a.get_state().unwrap());
-        let mut expected = Vec::new();
-        for k in 7..14 {
-            assert_eq!(a.do_step(k as f64 * 0.013, 0.013, false), Status::Ok);
-            expected.push(all_reals(&mut a));
-        }
-        let (mut b, _) = instance(false);
-        let restored = b.deserialize(&bytes).unwrap();
-        assert_eq!(b.set_state(&restored), Status::Ok);
-        assert_eq!(b.phase(), StepComplete);
-        let mut got = Vec::new();
-        for k in 7..14 {
-            assert_eq!(b.do_step(k as f64 * 0.013, 0.013, false), Status::Ok);
-            got.push(all_reals(&mut b));
-        }
-        assert_eq!(got, expected);
-    }
-
-    #[test]
-    fn invalid_parameters_keep_initialization_mode() {
-        let (mut inst, records) = instance(false);
-        inst.setup_experiment(None, 0.0, None);
-        inst.enter_initialization_mode();
-        // Inside the declared ranges but inconsistent: an inner diameter above the outer one.
-        let inner = vr("regenerator.inner_diameter");
-        assert_eq!(inst.set_real(&[inner], &[0.005]), Status::Ok);
-        let mut x = [0.0];
-        assert_eq!(inst.get_real(&[vr("pressure")], &mut x), Status::Error);
-        assert!(last(&records)
-            .2
-            .contains("regenerator.inner_diameter = 0.005"));
-        assert_eq!(inst.exit_initialization_mode(), Status::Error);
-        let m = last(&records).2;
-        assert!(
-            m.contains("regenerator.inner_diameter = 0.005 is invalid: allowed < 0.0031"),
-            "{m}"
-        );
-        assert_eq!(inst.phase(), InitializationMode);
-        assert_eq!(inst.set_real(&[inner], &[0.0]), Status::Ok);
-        assert_eq!(inst.exit_initialization_mode(), Status::Ok);
-    }
-
-    #[test]
-    fn do_step_lands_on_the_importers_clock() {
-        let (mut inst, _) = initialized();
-        let h = 0.1;
-        let mut t = 0.0;
-        for _ in 0..10 {
-            assert_eq!(inst.do_step(t, h, false), Status::Ok);
-            t += h;
-        }
-        assert_eq!(
-            inst.time(),
-            t,
-            "t + h of the last call, not an accumulated sum"
-        );
-        assert_eq!(inst.do_step(t * (1.0 + 1e-10), h, false), Status::Ok);
-        assert_eq!(inst.do_step(t + h + 1e-6, h, false), Status::Error);
-    }
-
-    /// One instance's memory (reported in issue 4): the struct and the heap of its state.
-    #[test]
-    fn an_instance_is_small() {
-        let (mut inst, _) = initialized();
-        inst.do_step(0.0, 0.01, false);
-        let bytes = state::serialize(&inst.get_state().unwrap()).len();
-        let size = std::mem::size_of::<Instance>();
-        eprintln!("size_of::<Instance>() = {size} B, serialized state = {bytes} B");
-        assert!(size < 32 * 1024, "{size}");
-        assert!(bytes < 8 * 1024, "{bytes}");
-    }
-}
+mod tests;

@@ -9,10 +9,14 @@
 //! - [`logger`]: log categories and the importer's logger callback.
 //! - [`state`]: the FMU state and its serialized form.
 //! - [`resource_uri`]: the `fmuResourceLocation` URI as a directory path.
+//! - [`notices`]: the notices a call logs without refusing, and the `notice_status` parameter.
 
 pub mod abi;
 pub mod instance;
 pub mod logger;
+pub mod notices;
+#[cfg(test)]
+mod properties;
 pub mod resource_uri;
 pub mod state;
 pub mod types;

@@ -4,15 +4,11 @@ synthetic data are tested in tests/calibration.rs."""
 
 import json
 import subprocess
-import sys
 
 import pytest
 
+from stirling import ssv
 from support import ROOT
-
-sys.path.insert(0, str(ROOT / "scripts" / "lib"))
-
-from stirling import fmu  # noqa: E402
 
 OMEGA_DATA = ROOT / "modelDescription" / "calibration" / "omega-targets.csv"
 FIT = "regenerator.wire_diameter,friction.multiplier"
@@ -36,7 +32,7 @@ def test_omega_calibration_reproduces_the_preset(tmp_path):
     r = calibrate("--data", OMEGA_DATA, "--preset", "omega-uncalibrated", "--fit", FIT,
                   "--out", out, "--report", tmp_path)
     assert r.returncode == 0, r.stderr
-    ours, shipped = fmu.read_ssv(out), fmu.read_ssv(fmu.preset_path("omega"))
+    ours, shipped = ssv.read(out).values, ssv.read("omega").values
     # omega.ssv stores the fit to 4 significant digits: 0.05 % covers the rounding.
     for name in FIT.split(","):
         assert abs(ours[name] / shipped[name] - 1) < 5e-4, (name, ours[name], shipped[name])
@@ -61,7 +57,7 @@ def test_display_units_convert_to_si(tmp_path):
     r = calibrate("--data", data, "--preset", "omega-uncalibrated", "--fit", FIT, "--out", tmp_path / "a.ssv",
                   "--report", tmp_path, "--set", "speed[rpm]=1800")
     assert r.returncode == 0, r.stderr
-    ours, shipped = fmu.read_ssv(tmp_path / "a.ssv"), fmu.read_ssv(fmu.preset_path("omega"))
+    ours, shipped = ssv.read(tmp_path / "a.ssv").values, ssv.read("omega").values
     for name in FIT.split(","):
         assert abs(ours[name] / shipped[name] - 1) < 5e-4
     assert abs(ours["speed"] - shipped["speed"]) < 1e-12
@@ -77,10 +73,11 @@ def test_bounds_in_display_units_hold(tmp_path):
     assert wire["value"] == pytest.approx(34e-6, rel=1e-12) and wire["at_bound"]
 
 
+# The third row's 2000 K is above T_cold's declared maximum (1000 K): the FMU refuses it.
 POINTS = ("T_cold,speed[rpm],cycle.input_power[W]\n"
           "70,1800,1.30\n"
           "80,1800,1.36\n"
-          "300,1800,1.40\n")
+          "2000,1800,1.40\n")
 
 
 @pytest.mark.parametrize("args, data, expected", [

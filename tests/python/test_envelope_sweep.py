@@ -4,17 +4,15 @@ The sweeps: T_cold from its minimum past T_hot to its maximum and back, T_hot li
 speed from +3000 rpm through 0 to -1000 rpm and back, with the declared extremes of speed, and
 the crank angle across its range (driven, crank_angle_source = input).
 
-Statuses: no step may fail (Discard, Error or Fatal). The regime and validity notices these
-inputs raise are logged; the FMU is to return fmi2OK for them by default. Until the FMI layer
-does (its part of issue #11), a step that logged a notice may return fmi2Warning: the assertion
-accepts Warning only on a step that logged a message of that status.
+Statuses: every call returns fmi2OK. The regime and validity notices these inputs raise are
+logged (each once, in its logNotice* category) and by default do not change the status.
 """
 
 import math
 
 import numpy as np
 
-from support import ENUMS, OK, VARS, WARNING, Slave
+from support import ENUMS, OK, VARS, Slave
 
 RPM = math.pi / 30.0
 H = 0.005
@@ -54,7 +52,7 @@ def sweeps():
 
 def run(rows, source, angles=None):
     s = Slave()
-    assert s.start(values={"crank_angle_source": source}) in (OK, WARNING), s.log[-3:]
+    assert s.start(values={"crank_angle_source": source}) == OK, s.log[-3:]
     t = 0.0
     outputs = [n for n, v in VARS.items() if v.causality == "output"]
     for k, row in enumerate(rows):
@@ -64,13 +62,15 @@ def run(rows, source, angles=None):
         assert s.set_values(values) == OK, (values, s.log[-3:])
         logged = len(s.log)
         status = s.step(t, H)
-        new = [st for st, _, _ in s.log[logged:]]
-        assert status == OK or (status == WARNING and WARNING in new), (k, values, status, s.log[logged:])
+        assert status == OK, (k, values, status, s.log[logged:])
         t += H
         got = dict(zip(outputs, s.get(*outputs)))
         bad = {n: x for n, x in got.items() if not math.isfinite(x)}
         assert not bad, (k, values, bad)
     assert s.get("time") == np.float64(t) or abs(s.get("time") - t) < 1e-9
+    categories = [c for _, c, _ in s.log]
+    for notice in ("logNoticeRegime", "logNoticeReversedRotation"):
+        assert categories.count(notice) == 1, (notice, [r for r in s.log if r[1] == notice])
     s.free()
 
 

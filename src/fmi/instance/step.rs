@@ -1,0 +1,169 @@
+//! `fmi2DoStep` and the notices of a call. A refused step leaves no trace (not even a notice
+//! recorded on the way): the arguments, the inputs and the step are all checked before anything
+//! changes ([`Simulation::advance`]), and the step's work is bounded.
+//!
+//! - Bounded work: one call marches at most [`MAX_SUBSTEPS_PER_STEP`] crank-angle substeps
+//!   (measured 0.13 to 0.21 s for such a call on the 2-core development machine). A
+//!   longer step is taken up to the time the bound allows and returns fmi2Discard:
+//!   `fmi2GetRealStatus(fmi2LastSuccessfulTime)` gives the time reached (FMI 2.0 §4.2.3),
+//!   `fmi2GetBooleanStatus(fmi2Terminated)` stays false and the instance stays in Step Complete,
+//!   so the importer may go on from the time reached (or restore a state) with smaller steps.
+//! - A failure of the model inside the step (non-finite outputs) moves the instance to the Error
+//!   phase (the standard's: only fmi2Reset, fmi2SetFMUstate or fmi2FreeInstance go on from
+//!   there); its non-finite outputs read with fmi2Error, never with fmi2OK.
+
+use super::{close, non_finite_outputs, Instance, Phase, Refused, Status};
+use crate::fmi::notices;
+use crate::model::envelope::Notice;
+use crate::model::simulation::{ModelError, Simulation};
+
+/// The most crank-angle substeps one `fmi2DoStep` marches (the bound of work per call).
+pub const MAX_SUBSTEPS_PER_STEP: f64 = 1.0e6;
+
+impl Instance {
+    /// `fmi2DoStep`.
+    pub fn do_step(&mut self, t: f64, h: f64, no_set_prior: bool) -> Status {
+        const F: &str = "fmi2DoStep";
+        if let Err(s) = self.allowed(F, &[Phase::StepComplete]) {
+            return s;
+        }
+        self.trace(|| format!("{F}(currentCommunicationPoint = {t}, communicationStepSize = {h}, noSetFMUStatePriorToCurrentPoint = {})", super::fmi_bool(no_set_prior)));
+        let step = match self.check_step(t, h) {
+            Ok(step) => step,
+            Err(s) => return s,
+        };
+        let (raised, stopped_at) = match self.take_step(step) {
+            Ok(done) => done,
+            Err(s) => return s,
+        };
+        let mut status = self.log_notices(F, raised);
+        if let Some(reached) = stopped_at {
+            let m = format!("{F}: the step from t = {t} by {h} needs more than {} crank-angle substeps, the bound of work per call: it stopped at t = {reached} (fmi2GetRealStatus(fmi2LastSuccessfulTime)); go on from there, or with smaller steps", self.max_substeps);
+            status = status.max(self.refuse(Status::Discard, m));
+        }
+        status
+    }
+
+    /// Lowers the bound of work per call (tests that hit it cheaply).
+    #[cfg(test)]
+    pub fn set_max_substeps(&mut self, n: f64) {
+        self.max_substeps = n;
+    }
+
+    /// Crank-angle substeps marched since the start (from the angle turned: the model's own
+    /// count), for tests of the bound.
+    #[cfg(test)]
+    pub fn substeps_marched(&self) -> f64 {
+        self.model.simulation.as_ref().map_or(0.0, |s| {
+            s.outputs().revolutions.abs() * 2.0 * std::f64::consts::PI / s.substep_angle()
+        })
+    }
+
+    /// Checks the arguments; the length of the step to take from the simulation's time.
+    fn check_step(&mut self, t: f64, h: f64) -> Result<f64, Refused> {
+        const F: &str = "fmi2DoStep";
+        if !(h.is_finite() && h > 0.0) {
+            return Err(self.refuse(
+                Status::Error,
+                format!("{F}: communicationStepSize = {h} refused: it must be finite and > 0"),
+            ));
+        }
+        let now = self.time();
+        if !(t.is_finite() && close(t, now)) {
+            return Err(self.refuse(
+                Status::Error,
+                format!("{F}: currentCommunicationPoint = {t} does not continue the last step, which ended at t = {now}"),
+            ));
+        }
+        let target = t + h;
+        if let Some(stop) = self.model.experiment.stop_time {
+            if target > stop && !close(target, stop) {
+                return Err(self.refuse(
+                    Status::Error,
+                    format!("{F}: the step from t = {t} by {h} ends at {target}, past stopTime = {stop}"),
+                ));
+            }
+        }
+        // Step to t + h itself, so that the time does not drift from the importer's clock.
+        let step = target - now;
+        if !(step.is_finite() && step > 0.0) {
+            return Err(self.refuse(
+                Status::Error,
+                format!(
+                    "{F}: communicationStepSize = {h} is below the time resolution at t = {now}"
+                ),
+            ));
+        }
+        Ok(step)
+    }
+
+    /// Sets the inputs and steps the simulation by at most `step`; the notices raised and the
+    /// time reached when the bound stopped it short. A refusal is logged here and changes
+    /// nothing; a model failure moves the instance to the Error phase.
+    fn take_step(&mut self, step: f64) -> Result<(Vec<Notice>, Option<f64>), Refused> {
+        const F: &str = "fmi2DoStep";
+        let inputs = self.model.inputs;
+        let max_substeps = self.max_substeps;
+        let Some(simulation) = self.model.simulation.as_mut() else {
+            return Err(self.refuse(
+                Status::Error,
+                format!("{F}: no simulation in Step Complete"),
+            ));
+        };
+        let t = simulation.time();
+        let (run, bounded) = bounded_run(simulation, inputs.speed, step, max_substeps);
+        let failure = match simulation.advance(inputs, run) {
+            Err(ModelError::Parameter(e)) => {
+                return Err(self.refuse(
+                    Status::Error,
+                    format!("{F}: input refused: {e}; the step was not taken, set a valid input and call {F} again"),
+                ))
+            }
+            Err(ModelError::Step(e)) => {
+                return Err(self.refuse(
+                    Status::Error,
+                    format!("{F}: {e}; the step was not taken"),
+                ))
+            }
+            Ok(()) => non_finite_outputs(simulation).map(|bad| format!("non-finite outputs {bad}")),
+        };
+        let raised = simulation.take_notices();
+        let reached = simulation.time();
+        if let Some(e) = failure {
+            self.model.phase = Phase::Error;
+            return Err(self.refuse(
+                Status::Error,
+                format!("{F}: the model failed in the step from t = {t} by {step}: {e}; the instance is in the Error state (fmi2Reset or fmi2SetFMUstate to go on)"),
+            ));
+        }
+        Ok((raised, bounded.then_some(reached)))
+    }
+
+    /// Logs each notice in its category with the status `notice_status` chooses; that status
+    /// when there was a notice, fmi2OK otherwise.
+    pub(super) fn log_notices(&mut self, function: &str, raised: Vec<Notice>) -> Status {
+        if raised.is_empty() {
+            return Status::Ok;
+        }
+        let status = notices::status_of(self.model.parameters.notice_status);
+        for notice in raised {
+            let category = notices::category_of(&notice);
+            self.logger
+                .log_in(category, status, &format!("{function}: {}", notice.message));
+        }
+        status
+    }
+}
+
+/// The part of a step of `step` \[s\] at `speed` \[rad/s\] that marches at most `max_substeps`
+/// grid substeps, and whether the bound shortened it. In floating point, so it cannot overflow.
+fn bounded_run(simulation: &Simulation, speed: f64, step: f64, max_substeps: f64) -> (f64, bool) {
+    let substep = simulation.substep_angle();
+    let needed = (speed.abs() * step / substep).ceil() + 1.0;
+    if needed > max_substeps {
+        let run = (max_substeps - 1.0).max(0.0) * substep / speed.abs();
+        (run.min(step), true)
+    } else {
+        (step, false)
+    }
+}
