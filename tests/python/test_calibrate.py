@@ -10,9 +10,8 @@ import pytest
 
 from support import ROOT
 
-sys.path.insert(0, str(ROOT / "scripts" / "lib"))
 
-from stirling import fmu  # noqa: E402
+from stirling import ssv
 
 OMEGA_DATA = ROOT / "modelDescription" / "calibration" / "omega-targets.csv"
 FIT = "regenerator.wire_diameter,friction.multiplier"
@@ -36,7 +35,7 @@ def test_omega_calibration_reproduces_the_preset(tmp_path):
     r = calibrate("--data", OMEGA_DATA, "--preset", "omega-uncalibrated", "--fit", FIT,
                   "--out", out, "--report", tmp_path)
     assert r.returncode == 0, r.stderr
-    ours, shipped = fmu.read_ssv(out), fmu.read_ssv(fmu.preset_path("omega"))
+    ours, shipped = ssv.read(out).values, ssv.read("omega").values
     # omega.ssv stores the fit to 4 significant digits: 0.05 % covers the rounding.
     for name in FIT.split(","):
         assert abs(ours[name] / shipped[name] - 1) < 5e-4, (name, ours[name], shipped[name])
@@ -61,7 +60,7 @@ def test_display_units_convert_to_si(tmp_path):
     r = calibrate("--data", data, "--preset", "omega-uncalibrated", "--fit", FIT, "--out", tmp_path / "a.ssv",
                   "--report", tmp_path, "--set", "speed[rpm]=1800")
     assert r.returncode == 0, r.stderr
-    ours, shipped = fmu.read_ssv(tmp_path / "a.ssv"), fmu.read_ssv(fmu.preset_path("omega"))
+    ours, shipped = ssv.read(tmp_path / "a.ssv").values, ssv.read("omega").values
     for name in FIT.split(","):
         assert abs(ours[name] / shipped[name] - 1) < 5e-4
     assert abs(ours["speed"] - shipped["speed"]) < 1e-12
@@ -80,7 +79,7 @@ def test_bounds_in_display_units_hold(tmp_path):
 POINTS = ("T_cold,speed[rpm],cycle.input_power[W]\n"
           "70,1800,1.30\n"
           "80,1800,1.36\n"
-          "300,1800,1.40\n")
+          "1200,1800,1.40\n")
 
 
 @pytest.mark.parametrize("args, data, expected", [

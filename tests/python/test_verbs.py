@@ -59,7 +59,7 @@ def test_speed_0_runs_and_reports_the_parasitic_leak(tmp_path):
 
 
 def test_a_value_the_fmu_refuses_is_its_reason_in_one_line(tmp_path):
-    line = one_line_error(verb("run", "--set", "T_cold=400", out=tmp_path), "T_cold", "T_hot")
+    line = one_line_error(verb("run", "--set", "T_cold=2000", out=tmp_path), "T_cold", "maximum 1000")
     assert line.startswith("run: the FMU refused")
 
 

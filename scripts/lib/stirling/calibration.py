@@ -28,7 +28,7 @@ from pathlib import Path
 import numpy as np
 
 from . import units
-from .description import SOURCE, variables
+from . import description as desc
 from .figures import plt
 from .fmu import ROOT
 
@@ -36,7 +36,7 @@ REPORT = ROOT / "report" / "calibration"
 
 
 def _types() -> dict[str, str]:
-    return {v["name"]: v["type"] for v in variables()}
+    return {v.name: v.type for v in desc.read().variables}
 
 
 def _unit(name: str, wanted: str | None) -> units.Unit:
@@ -47,7 +47,7 @@ def _unit(name: str, wanted: str | None) -> units.Unit:
         if wanted == "%":
             return units.Unit("%", 100.0)
         raise SystemExit(f"{name}: a ratio takes no unit or [%], not [{wanted}]")
-    return units.unit(name, wanted, SOURCE)
+    return units.unit(name, wanted)
 
 
 def _column(header: str):
@@ -113,7 +113,7 @@ def _si_value(spec: str, option: str) -> str:
     if wanted is None:
         return f"{name}={value.strip()}"
     try:
-        return f"{name}={units.unit(name, wanted, SOURCE).si(float(value))!r}"
+        return f"{name}={units.unit(name, wanted).si(float(value))!r}"
     except ValueError:
         raise SystemExit(f"calibrate: {option} {spec}: '{value}' is not a number") from None
 
@@ -122,7 +122,7 @@ def _fit_spec(spec: str) -> tuple[str, str, units.Unit | None]:
     """NAME[UNIT][=LOW:HIGH] -> (name, SI spec for the Rust tool, the unit asked for)."""
     left, sep, bounds = spec.partition("=")
     name, wanted = units.split(left)
-    unit = units.unit(name, wanted, SOURCE) if wanted is not None else None
+    unit = units.unit(name, wanted) if wanted is not None else None
     if not sep:
         return name, name, unit
     low, colon, high = bounds.partition(":")

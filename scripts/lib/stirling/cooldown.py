@@ -257,7 +257,7 @@ def main() -> None:
     parser.add_argument("--step", type=float, default=0.1, help="communication step (s), default 0.1")
     parser.add_argument("--t-hot", type=float, default=300.0, help="hot-end (radiator) temperature (K)")
     parser.add_argument("--out", type=Path, default=fmu.ROOT / "report", help="output folder")
-    parser.add_argument("--fmu", type=Path, default=fmu.FMU_PATH, help="the .fmu (default target/fmu/StirlingCryocooler.fmu)")
+    parser.add_argument("--fmu", type=Path, default=fmu.FMU_PATH, help="the .fmu (default: $STIRLING_FMU, the linux64 package the verb built, target/fmu/linux64/)")
     args = parser.parse_args()
     if not args.stop_time > 0 or not args.step > 0 or args.step > args.stop_time:
         raise UserError("--stop-time and --step must be positive times (s), the step no longer than the run")

@@ -30,7 +30,7 @@ def main(argv=None) -> None:
     parser.add_argument("--dashboard", action="store_true", help="serve the local cluster's dashboard on :8787")
     parser.add_argument("--progress", action=argparse.BooleanOptionalAction, default=None,
                         help="progress bar (default: on a terminal)")
-    parser.add_argument("--fmu", type=Path, default=fmu.FMU_PATH, help="the .fmu (default target/fmu/StirlingCryocooler.fmu)")
+    parser.add_argument("--fmu", type=Path, default=fmu.FMU_PATH, help="the .fmu (default: $STIRLING_FMU, the linux64 package the verb built, target/fmu/linux64/)")
     args = parser.parse_args(argv)
 
     started = time.perf_counter()

@@ -44,7 +44,7 @@ def arguments(argv=None):
                    help="one CSV row every S seconds (default: every step, at most 20 000 rows)")
     p.add_argument("--out", type=Path, default=fmu.ROOT / "report" / "run",
                    help="folder for the CSV and the PNG (default report/run)")
-    p.add_argument("--fmu", type=Path, default=fmu.FMU_PATH, help="the .fmu (default target/fmu/StirlingCryocooler.fmu)")
+    p.add_argument("--fmu", type=Path, default=fmu.FMU_PATH, help="the .fmu (default: $STIRLING_FMU, the linux64 package the verb built, target/fmu/linux64/)")
     return p.parse_args(argv)
 
 

@@ -120,7 +120,7 @@ def main(argv=None) -> None:
     parser.add_argument("--progress", action=argparse.BooleanOptionalAction, default=None,
                         help="progress bar (default: on a terminal, for more than 50 points)")
     parser.add_argument("--revolutions", type=int, default=2, help="revolutions simulated per point (default 2)")
-    parser.add_argument("--fmu", type=Path, default=fmu.FMU_PATH, help="the .fmu (default target/fmu/StirlingCryocooler.fmu)")
+    parser.add_argument("--fmu", type=Path, default=fmu.FMU_PATH, help="the .fmu (default: $STIRLING_FMU, the linux64 package the verb built, target/fmu/linux64/)")
     args = parser.parse_args(argv)
     if args.revolutions < 1:
         raise UserError("--revolutions must be at least 1")
