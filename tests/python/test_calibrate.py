@@ -4,11 +4,14 @@ synthetic data are tested in tests/calibration.rs."""
 
 import json
 import subprocess
+import sys
 
 import pytest
 
-from stirling import ssv
 from support import ROOT
+
+
+from stirling import ssv
 
 OMEGA_DATA = ROOT / "modelDescription" / "calibration" / "omega-targets.csv"
 FIT = "regenerator.wire_diameter,friction.multiplier"
@@ -73,11 +76,10 @@ def test_bounds_in_display_units_hold(tmp_path):
     assert wire["value"] == pytest.approx(34e-6, rel=1e-12) and wire["at_bound"]
 
 
-# The third row's 2000 K is above T_cold's declared maximum (1000 K): the FMU refuses it.
 POINTS = ("T_cold,speed[rpm],cycle.input_power[W]\n"
           "70,1800,1.30\n"
           "80,1800,1.36\n"
-          "2000,1800,1.40\n")
+          "1200,1800,1.40\n")
 
 
 @pytest.mark.parametrize("args, data, expected", [

@@ -28,7 +28,7 @@ from pathlib import Path
 import numpy as np
 
 from . import units
-from . import description
+from . import description as desc
 from .figures import plt
 from .fmu import ROOT
 
@@ -36,7 +36,7 @@ REPORT = ROOT / "report" / "calibration"
 
 
 def _types() -> dict[str, str]:
-    return {v.name: v.type for v in description.read().variables}
+    return {v.name: v.type for v in desc.read().variables}
 
 
 def _unit(name: str, wanted: str | None) -> units.Unit:
