@@ -3,7 +3,6 @@
 //! call traces.
 
 use super::super::logger::tests::{memory_sink, Record};
-use super::super::types;
 use super::*;
 use crate::model::params::{CrankAngleSource, NoticeStatus};
 use crate::model::presets;
@@ -15,7 +14,7 @@ fn instance() -> (Instance, Records) {
     let (sink, records) = memory_sink();
     let args = Instantiation {
         instance_name: Some("envelope"),
-        fmu_type: fmi2CoSimulation,
+        fmu_type: CO_SIMULATION,
         guid: Some(variables::GUID),
         resource_location: None,
         logging_on: false,
@@ -33,8 +32,8 @@ fn with_preset(name: &str) -> (Instance, Records) {
     assert_eq!(inst.setup_experiment(None, 0.0, None), Status::Ok);
     assert_eq!(inst.enter_initialization_mode(), Status::Ok);
     let preset = presets::built_in(name).unwrap();
-    inst.model.parameters = preset.parameters;
-    inst.model.inputs = preset.inputs;
+    inst.state.parameters = preset.parameters;
+    inst.state.inputs = preset.inputs;
     (inst, records)
 }
 
@@ -52,18 +51,21 @@ fn bytes(inst: &mut Instance) -> Vec<u8> {
     state::serialize(&inst.get_state().unwrap())
 }
 
+/// Each `notice_status` and the status a call that logs a notice returns with it.
+const ESCALATIONS: [(NoticeStatus, Status); 4] = [
+    (NoticeStatus::Ok, Status::Ok),
+    (NoticeStatus::Warning, Status::Warning),
+    (NoticeStatus::Discard, Status::Discard),
+    (NoticeStatus::Error, Status::Error),
+];
+
 /// The PPG-102 leaves two ranges at initialization (the helium fits' pressure and the
 /// regenerator Reynolds range): logged as notices, and by default fmi2OK (it was fmi2Warning).
 #[test]
 fn notices_inform_and_notice_status_escalates() {
-    for (choice, expected) in [
-        (NoticeStatus::Ok, Status::Ok),
-        (NoticeStatus::Warning, Status::Warning),
-        (NoticeStatus::Discard, Status::Discard),
-        (NoticeStatus::Error, Status::Error),
-    ] {
+    for (choice, expected) in ESCALATIONS {
         let (mut inst, records) = with_preset("ppg102");
-        inst.model.parameters.notice_status = choice;
+        inst.state.parameters.notice_status = choice;
         assert_eq!(inst.exit_initialization_mode(), expected, "{choice:?}");
         assert_eq!(inst.phase(), StepComplete, "a notice is not a refusal");
         let notices = in_category(&records, "logNoticeRange");
@@ -84,7 +86,7 @@ fn notice_status_is_an_enumeration_parameter_settable_before_initialization() {
     let (mut inst, _) = instance();
     let v = vr("notice_status");
     assert_eq!(inst.set_integer(&[v], &[2]), Status::Ok);
-    assert_eq!(inst.model.parameters.notice_status, NoticeStatus::Warning);
+    assert_eq!(inst.state.parameters.notice_status, NoticeStatus::Warning);
     assert_eq!(inst.set_integer(&[v], &[5]), Status::Discard);
     let mut x = [0];
     inst.setup_experiment(None, 0.0, None);
@@ -113,7 +115,7 @@ fn crank_angle_notices_are_ok_and_once() {
     assert_eq!(ignored[0].0, Status::Ok);
 
     let (mut inst, records) = with_preset("omega");
-    inst.model.parameters.crank_angle_source = CrankAngleSource::Input;
+    inst.state.parameters.crank_angle_source = CrankAngleSource::Input;
     assert_eq!(inst.exit_initialization_mode(), Status::Ok);
     for k in 0..3 {
         let t = k as f64 * 0.01;
@@ -132,19 +134,14 @@ fn crank_angle_notices_are_ok_and_once() {
 /// the FMI layer), with the status notice_status chooses; the step's work is kept either way.
 #[test]
 fn regime_and_reversed_rotation_notices_are_logged_once_end_to_end() {
-    for (choice, expected) in [
-        (NoticeStatus::Ok, Status::Ok),
-        (NoticeStatus::Warning, Status::Warning),
-        (NoticeStatus::Discard, Status::Discard),
-        (NoticeStatus::Error, Status::Error),
-    ] {
+    for (choice, expected) in ESCALATIONS {
         let (mut inst, records) = with_preset("omega");
-        inst.model.parameters.notice_status = choice;
+        inst.state.parameters.notice_status = choice;
         assert_eq!(inst.exit_initialization_mode(), Status::Ok);
         let (mut t, h) = (0.0, 0.01);
         assert_eq!(inst.do_step(t, h, false), Status::Ok);
         t += h;
-        let t_hot = inst.model.inputs.T_hot;
+        let t_hot = inst.state.inputs.T_hot;
         assert_eq!(inst.set_real(&[vr("T_cold")], &[t_hot + 5.0]), Status::Ok);
         assert_eq!(inst.do_step(t, h, false), expected, "{choice:?}");
         t += h;
@@ -181,12 +178,12 @@ fn a_refused_step_leaves_the_state_byte_identical() {
     let before = bytes(&mut inst);
     // A changed crank_angle (ignored: a notice on the way) and a temperature the model refuses
     // (set directly: no set call would accept it).
-    inst.model.inputs.crank_angle = 2.0;
-    inst.model.inputs.T_cold = -5.0;
+    inst.state.inputs.crank_angle = 2.0;
+    inst.state.inputs.T_cold = -5.0;
     assert_eq!(inst.do_step(0.01, 0.01, false), Status::Error);
     assert!(last_message(&records).contains("input refused"));
     assert!(in_category(&records, "logNoticeIgnoredInput").is_empty());
-    inst.model.inputs = presets::built_in("omega").unwrap().inputs;
+    inst.state.inputs = presets::built_in("omega").unwrap().inputs;
     assert_eq!(bytes(&mut inst), before);
     for (t, h) in [
         (0.5, 0.01),
@@ -206,7 +203,7 @@ fn last_message(records: &Records) -> String {
 
 /// Substeps marched by the instance so far (from the angle turned: the model's own count).
 fn substeps_done(inst: &Instance) -> f64 {
-    let s = inst.model.simulation.as_ref().unwrap();
+    let s = inst.state.simulation.as_ref().unwrap();
     s.outputs().revolutions.abs() * 2.0 * std::f64::consts::PI / s.substep_angle()
 }
 
@@ -222,12 +219,12 @@ fn work_per_call_is_bounded() {
         let t = inst.time();
         assert_eq!(inst.set_real(&[vr("speed")], &[speed]), Status::Ok);
         let status = inst.do_step(t, h, false);
-        let reached = inst.get_real_status(types::fmi2LastSuccessfulTime).unwrap();
+        let reached = inst.get_real_status(LAST_SUCCESSFUL_TIME).unwrap();
         assert_eq!(status, Status::Discard, "speed {speed}, h {h}");
         assert!(last_message(&records).contains("bound of work per call"));
         assert!(reached > t && reached < t + h, "{t} {reached}");
         assert!(substeps_done(&inst) - before <= 5_000.0, "speed {speed}");
-        assert_eq!(inst.get_boolean_status(types::fmi2Terminated), Ok(false));
+        assert_eq!(inst.get_boolean_status(TERMINATED), Ok(false));
         assert_eq!(inst.phase(), StepComplete);
     }
     // The importer may go on from the time reached, with a smaller step.
@@ -254,14 +251,14 @@ fn the_default_bound_stops_a_huge_step() {
 #[test]
 fn huge_crank_angles_do_not_hang() {
     let (mut inst, _) = with_preset("omega");
-    inst.model.parameters.crank_angle_source = CrankAngleSource::Input;
+    inst.state.parameters.crank_angle_source = CrankAngleSource::Input;
     assert_eq!(inst.exit_initialization_mode(), Status::Ok);
     let before = bytes(&mut inst);
     for theta in [1.6e17, 2e17, 1e300, -1e300] {
-        inst.model.inputs.crank_angle = theta;
+        inst.state.inputs.crank_angle = theta;
         assert_eq!(inst.do_step(0.0, 0.01, false), Status::Error, "{theta}");
     }
-    inst.model.inputs.crank_angle = 0.0;
+    inst.state.inputs.crank_angle = 0.0;
     assert_eq!(bytes(&mut inst), before);
 }
 
@@ -294,7 +291,7 @@ fn crafted_states_are_refused() {
         assert_eq!(inst.do_step(k as f64 * 0.013, 0.013, false), Status::Ok);
     }
     let good = bytes(&mut inst);
-    let sim = inst.model.simulation.as_ref().unwrap();
+    let sim = inst.state.simulation.as_ref().unwrap();
     let (theta, out) = (sim.crank_angle(), *sim.outputs());
     let numbers = [
         ("shaft angle", theta),
@@ -324,7 +321,7 @@ fn crafted_states_are_refused() {
     assert!(inst.deserialize(&good).is_ok());
 }
 
-fn check_steps_finitely(state: ModelState) {
+fn check_steps_finitely(state: InstanceState) {
     let (mut b, _) = instance();
     assert_eq!(b.set_state(&state), Status::Ok);
     let reals: Vec<u32> = variables::VARIABLES
@@ -390,7 +387,7 @@ fn call_traces_read_like_c() {
     let (sink, records) = memory_sink();
     let args = Instantiation {
         instance_name: Some("trace"),
-        fmu_type: fmi2CoSimulation,
+        fmu_type: CO_SIMULATION,
         guid: Some(variables::GUID),
         resource_location: None,
         logging_on: true,

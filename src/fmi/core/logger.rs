@@ -1,4 +1,4 @@
-//! The instance's logger: the importer's `fmi2CallbackLogger`, the log categories of
+//! The instance's logger: a sink for the importer's logger callback (made by the shell), the log categories of
 //! `modelDescription.xml` and which of them are switched on.
 //!
 //! - Categories (exactly the description's `<LogCategories>`, checked by a test):
@@ -16,32 +16,20 @@
 //!   written `%%` (importers run `vsnprintf` on it) and `#` is written `##` (FMI 2.0 §2.1.5:
 //!   `#r<vr>#` references a variable). Status `fmi2Pending` is never logged.
 
-use super::types::{
-    fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Discard, fmi2Error, fmi2Fatal, fmi2OK,
-    fmi2Status, fmi2Warning,
-};
-use std::ffi::{CStr, CString};
-
 /// The statuses an FMI function returns.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Status {
-    Ok,
-    Warning,
-    Discard,
-    Error,
-    Fatal,
+    Ok = 0,
+    Warning = 1,
+    Discard = 2,
+    Error = 3,
+    Fatal = 4,
 }
 
 impl Status {
-    /// The C value.
-    pub fn to_c(self) -> fmi2Status {
-        match self {
-            Status::Ok => fmi2OK,
-            Status::Warning => fmi2Warning,
-            Status::Discard => fmi2Discard,
-            Status::Error => fmi2Error,
-            Status::Fatal => fmi2Fatal,
-        }
+    /// The C value, the same in FMI 2 (`fmi2OK` = 0 … `fmi2Fatal` = 4) and FMI 3 (`fmi3OK` …).
+    pub fn to_c(self) -> u32 {
+        self as u32
     }
 }
 
@@ -129,56 +117,6 @@ pub const DECLARED_CATEGORIES: [&str; COUNT + 1] = [
 
 /// Where messages go: (status, category name, message already escaped for printf).
 pub type Sink = Box<dyn FnMut(Status, &'static str, &str) + Send>;
-
-/// The importer's `componentEnvironment`, an opaque pointer that is only handed back to the
-/// importer's own logger.
-struct Environment(fmi2ComponentEnvironment);
-
-// SAFETY: the FMU never dereferences the pointer; it passes it back to the importer's logger,
-// which FMI allows to be called from whichever thread calls into the instance (FMI 2.0 §2.1.3:
-// one instance is never called concurrently, but may be called from different threads).
-unsafe impl Send for Environment {}
-
-impl Environment {
-    /// The pointer (a method, so that closures capture the whole `Send` wrapper).
-    fn get(&self) -> fmi2ComponentEnvironment {
-        self.0
-    }
-}
-
-/// A sink calling the importer's C logger with its `componentEnvironment` and the instance name,
-/// byte for byte as given (copied: the importer's strings are only valid during
-/// `fmi2Instantiate`; no re-encoding, so a name that is not UTF-8 comes back unchanged).
-pub fn c_sink(
-    logger: fmi2CallbackLogger,
-    environment: fmi2ComponentEnvironment,
-    instance_name: &CStr,
-) -> Option<Sink> {
-    let logger = logger?;
-    let environment = Environment(environment);
-    let name: CString = instance_name.to_owned();
-    Some(Box::new(move |status, category, message| {
-        let category = to_c_string(category);
-        let message = to_c_string(message);
-        // SAFETY: `logger` is the importer's fmi2CallbackLogger, valid for the instance's life
-        // (FMI 2.0 §2.1.5); every string argument is a NUL-terminated copy that outlives the
-        // call; the message is a printf format with every `%` escaped, so no varargs are read.
-        unsafe {
-            logger(
-                environment.get(),
-                name.as_ptr(),
-                status.to_c(),
-                category.as_ptr(),
-                message.as_ptr(),
-            )
-        }
-    }))
-}
-
-/// A C string of `s`, with any NUL byte written as `\0`.
-fn to_c_string(s: &str) -> CString {
-    CString::new(s.replace('\0', "\\0")).expect("no NUL bytes left")
-}
 
 /// `s` as a printf format string that prints `s`, with `#` escaped as FMI requires.
 pub fn escape(s: &str) -> String {

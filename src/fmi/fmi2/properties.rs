@@ -13,6 +13,7 @@
 //! `PROPTEST_CASES` raises it for a longer search.
 
 use super::abi::*;
+use super::handles::instance_of;
 use super::types::*;
 use crate::variables::{self, BaseType, VARIABLES};
 use proptest::prelude::*;
@@ -45,23 +46,7 @@ extern "C" fn record(
 }
 
 fn callbacks(env: &mut Env) -> fmi2CallbackFunctions {
-    type Plain =
-        extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String);
-    // SAFETY: the FMU never passes varargs (its messages are escaped format strings), so a
-    // non-variadic callee reads exactly the arguments passed.
-    let logger: fmi2CallbackLogger = Some(unsafe {
-        std::mem::transmute::<
-            Plain,
-            unsafe extern "C" fn(
-                fmi2ComponentEnvironment,
-                fmi2String,
-                fmi2Status,
-                fmi2String,
-                fmi2String,
-                ...
-            ),
-        >(record)
-    });
+    let logger = super::tests::as_logger(record);
     fmi2CallbackFunctions {
         logger,
         allocateMemory: None,
@@ -312,7 +297,7 @@ fn run(c: fmi2Component, env: *mut Env, call: &Call) -> Result<(), TestCaseError
     // Every value readable with OK is finite.
     let v = vrs(BaseType::Real);
     let mut out = vec![0.0; v.len()];
-    if inst.get_real(&v, &mut out) == super::logger::Status::Ok {
+    if inst.get_real(&v, &mut out) == crate::fmi::core::logger::Status::Ok {
         prop_assert!(out.iter().all(|x| x.is_finite()), "after {:?}", call);
     }
     // A refusal logs its reason under logStatusDiscard or logStatusError; the bound of work and

@@ -8,7 +8,7 @@ fn instance(logging_on: bool) -> (Instance, Arc<Mutex<Vec<Record>>>) {
     let (sink, records) = memory_sink();
     let args = Instantiation {
         instance_name: Some("test"),
-        fmu_type: fmi2CoSimulation,
+        fmu_type: CO_SIMULATION,
         guid: Some(variables::GUID),
         resource_location: None,
         logging_on,
@@ -37,7 +37,7 @@ fn instance_is_send() {
 fn instantiate_refuses_with_a_reason() {
     let base = Instantiation {
         instance_name: Some("x"),
-        fmu_type: fmi2CoSimulation,
+        fmu_type: CO_SIMULATION,
         guid: Some(variables::GUID),
         resource_location: Some("file:///nowhere/resources/"),
         logging_on: false,
@@ -53,7 +53,7 @@ fn instantiate_refuses_with_a_reason() {
         (Instantiation { guid: None, ..base }, "different builds"),
         (
             Instantiation {
-                fmu_type: fmi2ModelExchange,
+                fmu_type: MODEL_EXCHANGE,
                 ..base
             },
             "Co-Simulation only",
@@ -130,14 +130,14 @@ fn enter_without_setup_warns() {
 #[test]
 fn bad_values_are_refused_whole_and_named() {
     let (mut inst, records) = instance(false);
-    let before = (inst.model.parameters, inst.model.inputs);
+    let before = (inst.state.parameters, inst.state.inputs);
     let d = vr("piston.diameter");
     let speed = vr("speed");
     assert_eq!(inst.set_real(&[d, speed], &[0.02, f64::NAN]), Status::Error);
     let m = last(&records).2;
     assert!(m.contains("'speed'") && m.contains("NaN"), "{m}");
     assert_eq!(
-        (inst.model.parameters, inst.model.inputs),
+        (inst.state.parameters, inst.state.inputs),
         before,
         "all or nothing"
     );
@@ -164,13 +164,13 @@ fn bad_values_are_refused_whole_and_named() {
     assert_eq!(inst.set_boolean(&[9999], &[1]), Status::Error);
     assert_eq!(inst.string_access("fmi2SetString", &[0]), Status::Error);
     assert_eq!(inst.string_access("fmi2SetString", &[]), Status::Ok);
-    assert_eq!((inst.model.parameters, inst.model.inputs), before);
+    assert_eq!((inst.state.parameters, inst.state.inputs), before);
     assert_eq!(inst.set_real(&[d, d], &[0.02, 0.03]), Status::Ok);
-    assert_eq!(inst.model.parameters.piston.diameter, 0.03);
+    assert_eq!(inst.state.parameters.piston.diameter, 0.03);
     assert_eq!(inst.set_boolean(&[vr("losses.pump")], &[-5]), Status::Ok);
-    assert!(inst.model.parameters.losses.pump);
+    assert!(inst.state.parameters.losses.pump);
     assert_eq!(inst.set_boolean(&[vr("losses.pump")], &[0]), Status::Ok);
-    assert!(!inst.model.parameters.losses.pump);
+    assert!(!inst.state.parameters.losses.pump);
 }
 
 #[test]
@@ -184,12 +184,12 @@ fn reset_restores_every_start_value() {
     assert_eq!(inst.set_boolean(&[vr("losses.shuttle")], &[0]), Status::Ok);
     assert_eq!(inst.enter_initialization_mode(), Status::Ok);
     assert_eq!(inst.reset(), Status::Ok);
-    let fresh = ModelState::start();
-    assert_eq!(inst.model.phase, Instantiated);
-    assert_eq!(inst.model.experiment, fresh.experiment);
-    assert_eq!(inst.model.parameters, fresh.parameters);
-    assert_eq!(inst.model.inputs, fresh.inputs);
-    assert!(inst.model.simulation.is_none() && inst.provisional.is_none());
+    let fresh = InstanceState::start();
+    assert_eq!(inst.state.phase, Instantiated);
+    assert_eq!(inst.state.experiment, fresh.experiment);
+    assert_eq!(inst.state.parameters, fresh.parameters);
+    assert_eq!(inst.state.inputs, fresh.inputs);
+    assert!(inst.state.simulation.is_none() && inst.provisional.is_none());
 }
 
 #[test]

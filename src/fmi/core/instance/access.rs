@@ -9,21 +9,21 @@ impl Instance {
 
     /// The current time: the simulation's once initialized, the start time before.
     pub(super) fn time(&self) -> f64 {
-        match &self.model.simulation {
+        match &self.state.simulation {
             Some(s) => s.time(),
-            None => self.model.experiment.start_time,
+            None => self.state.experiment.start_time,
         }
     }
 
     /// Makes outputs available before initialization (a provisional simulation).
     pub(super) fn ensure_outputs(&mut self, function: &str) -> Result<(), Refused> {
-        if self.model.simulation.is_some() || self.provisional.is_some() {
+        if self.state.simulation.is_some() || self.provisional.is_some() {
             return Ok(());
         }
         match Simulation::new(
-            self.model.parameters,
-            self.model.inputs,
-            self.model.experiment.start_time,
+            self.state.parameters,
+            self.state.inputs,
+            self.state.experiment.start_time,
         ) {
             Ok(s) => match non_finite_outputs(&s) {
                 None => {
@@ -54,7 +54,7 @@ impl Instance {
     /// `fmi2GetReal`.
     pub fn get_real(&mut self, vr: &[u32], value: &mut [f64]) -> Status {
         const F: &str = "fmi2GetReal";
-        if let Err(s) = self.allowed(F, GET) {
+        if let Err(s) = self.allowed(F) {
             return s;
         }
         let wants_outputs = vr.iter().any(|&r| {
@@ -67,13 +67,13 @@ impl Instance {
         }
         let time = self.time();
         let none = Outputs::default();
-        let outputs = match (&self.model.simulation, &self.provisional) {
+        let outputs = match (&self.state.simulation, &self.provisional) {
             (Some(s), _) | (None, Some(s)) => s.outputs(),
             (None, None) => &none,
         };
         let mut unknown = None;
         for (k, &r) in vr.iter().enumerate() {
-            match variables::get_real(r, &self.model.parameters, &self.model.inputs, outputs, time)
+            match variables::get_real(r, &self.state.parameters, &self.state.inputs, outputs, time)
             {
                 Some(x) => value[k] = x,
                 None => {
@@ -98,44 +98,57 @@ impl Instance {
 
     /// `fmi2GetInteger` (Integer and Enumeration variables).
     pub fn get_integer(&mut self, vr: &[u32], value: &mut [i32]) -> Status {
-        const F: &str = "fmi2GetInteger";
-        if let Err(s) = self.allowed(F, GET) {
-            return s;
-        }
-        for (k, &r) in vr.iter().enumerate() {
-            match variables::get_integer(r, &self.model.parameters) {
-                Some(x) => value[k] = x,
-                None => return self.unknown(F, "Integer", r),
-            }
-        }
-        self.trace(|| format!("{F}(vr = {}) -> {}", list(vr), list(value)));
-        Status::Ok
+        self.get_each(
+            "fmi2GetInteger",
+            "Integer",
+            vr,
+            value,
+            variables::get_integer,
+        )
     }
 
     /// `fmi2GetBoolean`: writes exactly 0 or 1.
     pub fn get_boolean(&mut self, vr: &[u32], value: &mut [i32]) -> Status {
-        const F: &str = "fmi2GetBoolean";
-        if let Err(s) = self.allowed(F, GET) {
+        self.get_each("fmi2GetBoolean", "Boolean", vr, value, |r, p| {
+            variables::get_boolean(r, p).map(i32::from)
+        })
+    }
+
+    /// A getter of parameter values: each of `vr` by `get`, or the first unknown refused.
+    fn get_each<T: Copy + std::fmt::Display>(
+        &mut self,
+        function: &str,
+        base: &str,
+        vr: &[u32],
+        value: &mut [T],
+        get: impl Fn(u32, &crate::model::params::Parameters) -> Option<T>,
+    ) -> Status {
+        if let Err(s) = self.allowed(function) {
             return s;
         }
         for (k, &r) in vr.iter().enumerate() {
-            match variables::get_boolean(r, &self.model.parameters) {
-                Some(x) => value[k] = i32::from(x),
-                None => return self.unknown(F, "Boolean", r),
+            match get(r, &self.state.parameters) {
+                Some(x) => value[k] = x,
+                None => return self.unknown(function, base, r),
             }
         }
-        self.trace(|| format!("{F}(vr = {}) -> {}", list(vr), list(value)));
+        self.trace(|| format!("{function}(vr = {}) -> {}", list(vr), list(value)));
         Status::Ok
     }
 
-    /// `fmi2GetString` and `fmi2SetString`: the FMU has no String variables.
-    pub fn string_access(&mut self, function: &str, vr: &[u32]) -> Status {
-        let phases = if function == "fmi2GetString" {
-            GET
-        } else {
-            SET
-        };
-        if let Err(s) = self.allowed(function, phases) {
+    /// `fmi2GetString`: the FMU has no String variables (the values are not touched).
+    pub fn get_string<T>(&mut self, vr: &[u32], _value: &mut [T]) -> Status {
+        self.string_access("fmi2GetString", vr)
+    }
+
+    /// `fmi2SetString`: the FMU has no String variables.
+    pub fn set_string<T>(&mut self, vr: &[u32], _value: &[T]) -> Status {
+        self.string_access("fmi2SetString", vr)
+    }
+
+    /// A String getter or setter: only an empty list is accepted.
+    pub(super) fn string_access(&mut self, function: &str, vr: &[u32]) -> Status {
+        if let Err(s) = self.allowed(function) {
             return s;
         }
         self.trace(|| format!("{function}(vr = {})", list(vr)));
@@ -155,7 +168,7 @@ impl Instance {
         let why = match v.causality {
             Causality::Output => Some("an output".to_string()),
             Causality::Independent => Some("the independent variable".to_string()),
-            Causality::Parameter if self.model.phase == StepComplete => Some(format!(
+            Causality::Parameter if self.state.phase == StepComplete => Some(format!(
                 "a {} parameter: it can only be set before fmi2ExitInitializationMode",
                 format!("{:?}", v.variability).to_lowercase()
             )),
@@ -197,34 +210,58 @@ impl Instance {
         }
     }
 
+    /// The start of a setter: allowed in this phase, and traced.
+    fn begin_set<T: std::fmt::Display>(
+        &mut self,
+        function: &str,
+        vr: &[u32],
+        value: &[T],
+    ) -> Result<(), Refused> {
+        self.allowed(function)?;
+        self.trace(|| format!("{function}(vr = {}, value = {})", list(vr), list(value)));
+        Ok(())
+    }
+
+    /// The variable `r` of type `base` (named `name`), if it exists and may be set now.
+    fn variable_to_set(
+        &mut self,
+        function: &str,
+        base: BaseType,
+        name: &str,
+        r: u32,
+    ) -> Result<&'static VariableInfo, Refused> {
+        let Some(v) = variables::lookup(base, r) else {
+            return Err(self.unknown(function, name, r));
+        };
+        self.settable(function, v)?;
+        Ok(v)
+    }
+
     /// Commits a fully checked batch of values.
     pub(super) fn commit(
         &mut self,
         parameters: crate::model::params::Parameters,
         inputs: crate::model::params::Inputs,
     ) {
-        if parameters != self.model.parameters || inputs != self.model.inputs {
+        if parameters != self.state.parameters || inputs != self.state.inputs {
             self.provisional = None;
         }
-        self.model.parameters = parameters;
-        self.model.inputs = inputs;
+        self.state.parameters = parameters;
+        self.state.inputs = inputs;
     }
 
     /// `fmi2SetReal`.
     pub fn set_real(&mut self, vr: &[u32], value: &[f64]) -> Status {
         const F: &str = "fmi2SetReal";
-        if let Err(s) = self.allowed(F, SET) {
+        if let Err(s) = self.begin_set(F, vr, value) {
             return s;
         }
-        self.trace(|| format!("{F}(vr = {}, value = {})", list(vr), list(value)));
-        let (mut p, mut i) = (self.model.parameters, self.model.inputs);
+        let (mut p, mut i) = (self.state.parameters, self.state.inputs);
         for (&r, &x) in vr.iter().zip(value) {
-            let Some(v) = variables::lookup(BaseType::Real, r) else {
-                return self.unknown(F, "Real", r);
+            let v = match self.variable_to_set(F, BaseType::Real, "Real", r) {
+                Ok(v) => v,
+                Err(s) => return s,
             };
-            if let Err(s) = self.settable(F, v) {
-                return s;
-            }
             if !x.is_finite() {
                 return self.refuse(
                     Status::Error,
@@ -248,18 +285,15 @@ impl Instance {
     /// `fmi2SetInteger` (Integer and Enumeration variables).
     pub fn set_integer(&mut self, vr: &[u32], value: &[i32]) -> Status {
         const F: &str = "fmi2SetInteger";
-        if let Err(s) = self.allowed(F, SET) {
+        if let Err(s) = self.begin_set(F, vr, value) {
             return s;
         }
-        self.trace(|| format!("{F}(vr = {}, value = {})", list(vr), list(value)));
-        let (mut p, i) = (self.model.parameters, self.model.inputs);
+        let (mut p, i) = (self.state.parameters, self.state.inputs);
         for (&r, &x) in vr.iter().zip(value) {
-            let Some(v) = variables::lookup(BaseType::Integer, r) else {
-                return self.unknown(F, "Integer", r);
+            let v = match self.variable_to_set(F, BaseType::Integer, "Integer", r) {
+                Ok(v) => v,
+                Err(s) => return s,
             };
-            if let Err(s) = self.settable(F, v) {
-                return s;
-            }
             if let Err(s) = self.in_range(F, v, f64::from(x)) {
                 return s;
             }
@@ -286,16 +320,12 @@ impl Instance {
     /// `fmi2SetBoolean`: any non-zero value is true.
     pub fn set_boolean(&mut self, vr: &[u32], value: &[i32]) -> Status {
         const F: &str = "fmi2SetBoolean";
-        if let Err(s) = self.allowed(F, SET) {
+        if let Err(s) = self.begin_set(F, vr, value) {
             return s;
         }
-        self.trace(|| format!("{F}(vr = {}, value = {})", list(vr), list(value)));
-        let (mut p, i) = (self.model.parameters, self.model.inputs);
+        let (mut p, i) = (self.state.parameters, self.state.inputs);
         for (&r, &x) in vr.iter().zip(value) {
-            let Some(v) = variables::lookup(BaseType::Boolean, r) else {
-                return self.unknown(F, "Boolean", r);
-            };
-            if let Err(s) = self.settable(F, v) {
+            if let Err(s) = self.variable_to_set(F, BaseType::Boolean, "Boolean", r) {
                 return s;
             }
             if variables::set_boolean(r, &mut p, x != 0).is_none() {

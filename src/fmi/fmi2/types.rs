@@ -13,7 +13,7 @@
 
 #![allow(non_camel_case_types, non_upper_case_globals, non_snake_case)]
 
-use std::os::raw::{c_char, c_int, c_uint, c_void};
+use libc::{c_char, c_int, c_uint, c_void};
 
 pub type fmi2Component = *mut c_void;
 pub type fmi2ComponentEnvironment = *mut c_void;

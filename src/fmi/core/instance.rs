@@ -1,5 +1,6 @@
 //! One FMU instance and its FMI 2.0 co-simulation state machine, in safe Rust: the C ABI
-//! ([`super::abi`]) only turns pointers into slices and strings and calls these methods.
+//! (a shell, such as [`crate::fmi::fmi2`]) only turns pointers into slices and strings and calls
+//! these methods.
 //!
 //! State machine (FMI 2.0.5 §4.2.4) and the choices made where the standard leaves room:
 //!
@@ -49,51 +50,15 @@ mod step;
 
 pub use step::MAX_SUBSTEPS_PER_STEP;
 
+pub use super::phase::Phase;
+
 use super::logger::{Category, Logger, Sink, Status};
-use super::state::{self, Experiment, ModelState};
-use super::types::{fmi2CoSimulation, fmi2ModelExchange, fmi2Type};
+use super::state::{self, Experiment, InstanceState};
 use crate::model::outputs::Outputs;
 use crate::model::simulation::Simulation;
 use crate::variables::{self, BaseType, Causality, SetError, VariableInfo};
-use serde::{Deserialize, Serialize};
-
-/// Where an instance is in the FMI 2.0 co-simulation state machine.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub enum Phase {
-    Instantiated,
-    InitializationMode,
-    StepComplete,
-    Terminated,
-    Error,
-    Fatal,
-}
-
-impl Phase {
-    pub(crate) fn describe(self) -> &'static str {
-        match self {
-            Phase::Instantiated => "Instantiated",
-            Phase::InitializationMode => "Initialization Mode",
-            Phase::StepComplete => "Step Complete",
-            Phase::Terminated => "Terminated",
-            Phase::Error => "Error",
-            Phase::Fatal => "Fatal",
-        }
-    }
-}
 
 use Phase::*;
-
-/// Every phase but Fatal.
-const NOT_FATAL: &[Phase] = &[
-    Instantiated,
-    InitializationMode,
-    StepComplete,
-    Terminated,
-    Error,
-];
-const GET: &[Phase] = &[InitializationMode, StepComplete, Terminated, Error];
-const SET: &[Phase] = &[Instantiated, InitializationMode, StepComplete];
-const STATUS: &[Phase] = &[StepComplete, Terminated];
 
 /// Relative tolerance of time comparisons (communication points, stop time).
 const TIME_TOLERANCE: f64 = 1e-9;
@@ -136,12 +101,23 @@ fn non_finite_outputs(sim: &Simulation) -> Option<String> {
     }
 }
 
+/// The `fmuType` value of a co-simulation instance (`fmi2CoSimulation`; an FMI 3 shell, whose
+/// `fmi3InstantiateCoSimulation` has no type argument, passes it too).
+pub const CO_SIMULATION: u32 = 1;
+/// The `fmuType` value of a model-exchange instance (`fmi2ModelExchange`), refused.
+pub const MODEL_EXCHANGE: u32 = 0;
+/// The status kind `fmi2LastSuccessfulTime`, answered by [`Instance::get_real_status`].
+pub const LAST_SUCCESSFUL_TIME: u32 = 2;
+/// The status kind `fmi2Terminated`, answered by [`Instance::get_boolean_status`].
+pub const TERMINATED: u32 = 3;
+
 /// The arguments of `fmi2Instantiate`, as safe values.
 #[derive(Clone, Copy, Debug)]
 pub struct Instantiation<'a> {
     /// None when the pointer was NULL.
     pub instance_name: Option<&'a str>,
-    pub fmu_type: fmi2Type,
+    /// The standard's `fmuType` value: [`CO_SIMULATION`], [`MODEL_EXCHANGE`] or another.
+    pub fmu_type: u32,
     pub guid: Option<&'a str>,
     pub resource_location: Option<&'a str>,
     pub logging_on: bool,
@@ -152,7 +128,8 @@ pub struct Instance {
     name: String,
     resource_location: Option<std::path::PathBuf>,
     logger: Logger,
-    model: ModelState,
+    /// Everything the FMU state (fmi2GetFMUstate) saves.
+    state: InstanceState,
     /// Built on demand in Initialization Mode to answer output getters; dropped on any set.
     provisional: Option<Simulation>,
     /// The most crank-angle substeps one fmi2DoStep marches ([`MAX_SUBSTEPS_PER_STEP`]).
@@ -213,8 +190,8 @@ impl Instance {
                 return None;
             }
         };
-        if args.fmu_type != fmi2CoSimulation {
-            let kind = if args.fmu_type == fmi2ModelExchange {
+        if args.fmu_type != CO_SIMULATION {
+            let kind = if args.fmu_type == MODEL_EXCHANGE {
                 "fmi2ModelExchange".to_string()
             } else {
                 format!("the unknown fmuType {}", args.fmu_type)
@@ -243,7 +220,7 @@ impl Instance {
                 &mut logger,
             ),
             logger,
-            model: ModelState::start(),
+            state: InstanceState::start(),
             provisional: None,
             max_substeps: MAX_SUBSTEPS_PER_STEP,
         })
@@ -266,7 +243,7 @@ impl Instance {
 
     /// The current phase.
     pub fn phase(&self) -> Phase {
-        self.model.phase
+        self.state.phase
     }
 
     /// Logs a message of `status` and returns the status.
@@ -283,9 +260,11 @@ impl Instance {
         }
     }
 
-    /// Ok when `function` may be called in the current phase; otherwise logs and refuses.
-    fn allowed(&mut self, function: &str, phases: &[Phase]) -> Result<(), Refused> {
-        let phase = self.model.phase;
+    /// Ok when `function` may be called in the current phase (the table of
+    /// [`super::phase::allowed_in`]); otherwise logs and refuses.
+    fn allowed(&mut self, function: &str) -> Result<(), Refused> {
+        let phase = self.state.phase;
+        let phases = super::phase::allowed_in(function);
         if phases.contains(&phase) {
             return Ok(());
         }
@@ -300,6 +279,13 @@ impl Instance {
             )
         };
         Err(self.refuse(Status::Error, message))
+    }
+
+    /// The start of a call without arguments: allowed in this phase, and traced.
+    fn begin(&mut self, function: &str) -> Result<(), Refused> {
+        self.allowed(function)?;
+        self.trace(|| format!("{function}()"));
+        Ok(())
     }
 
     /// A NULL pointer argument (the ABI found it).
@@ -319,7 +305,7 @@ impl Instance {
 
     /// After a panic in `function`: the instance becomes unusable.
     pub fn panicked(&mut self, function: &str, message: &str) {
-        self.model.phase = Fatal;
+        self.state.phase = Fatal;
         self.provisional = None;
         self.logger.log(
             Status::Fatal,
@@ -332,7 +318,7 @@ impl Instance {
     /// `fmi2SetDebugLogging`.
     pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Status {
         const F: &str = "fmi2SetDebugLogging";
-        if let Err(s) = self.allowed(F, NOT_FATAL) {
+        if let Err(s) = self.allowed(F) {
             return s;
         }
         self.trace(|| {
@@ -363,7 +349,7 @@ impl Instance {
         stop_time: Option<f64>,
     ) -> Status {
         const F: &str = "fmi2SetupExperiment";
-        if let Err(s) = self.allowed(F, &[Instantiated]) {
+        if let Err(s) = self.allowed(F) {
             return s;
         }
         self.trace(|| {
@@ -397,7 +383,7 @@ impl Instance {
                 );
             }
         }
-        self.model.experiment = Experiment {
+        self.state.experiment = Experiment {
             set_up: true,
             tolerance,
             start_time,
@@ -411,12 +397,11 @@ impl Instance {
     /// (start 0, no stop time) is used and a warning says so.
     pub fn enter_initialization_mode(&mut self) -> Status {
         const F: &str = "fmi2EnterInitializationMode";
-        if let Err(s) = self.allowed(F, &[Instantiated]) {
+        if let Err(s) = self.begin(F) {
             return s;
         }
-        self.trace(|| format!("{F}()"));
-        self.model.phase = InitializationMode;
-        if self.model.experiment.set_up {
+        self.state.phase = InitializationMode;
+        if self.state.experiment.set_up {
             Status::Ok
         } else {
             self.refuse(
@@ -431,16 +416,15 @@ impl Instance {
     /// Initialization Mode.
     pub fn exit_initialization_mode(&mut self) -> Status {
         const F: &str = "fmi2ExitInitializationMode";
-        if let Err(s) = self.allowed(F, &[InitializationMode]) {
+        if let Err(s) = self.begin(F) {
             return s;
         }
-        self.trace(|| format!("{F}()"));
         let simulation = match self.provisional.take() {
             Some(s) => s,
             None => match Simulation::new(
-                self.model.parameters,
-                self.model.inputs,
-                self.model.experiment.start_time,
+                self.state.parameters,
+                self.state.inputs,
+                self.state.experiment.start_time,
             ) {
                 Ok(s) => s,
                 Err(e) => {
@@ -459,19 +443,18 @@ impl Instance {
         }
         let mut simulation = simulation;
         let raised = simulation.take_notices();
-        self.model.simulation = Some(simulation);
-        self.model.phase = StepComplete;
+        self.state.simulation = Some(simulation);
+        self.state.phase = StepComplete;
         self.log_notices(F, raised)
     }
 
     /// `fmi2Terminate`.
     pub fn terminate(&mut self) -> Status {
         const F: &str = "fmi2Terminate";
-        if let Err(s) = self.allowed(F, &[StepComplete]) {
+        if let Err(s) = self.begin(F) {
             return s;
         }
-        self.trace(|| format!("{F}()"));
-        self.model.phase = Terminated;
+        self.state.phase = Terminated;
         Status::Ok
     }
 
@@ -479,11 +462,10 @@ impl Instance {
     /// settings are kept).
     pub fn reset(&mut self) -> Status {
         const F: &str = "fmi2Reset";
-        if let Err(s) = self.allowed(F, NOT_FATAL) {
+        if let Err(s) = self.begin(F) {
             return s;
         }
-        self.trace(|| format!("{F}()"));
-        self.model = ModelState::start();
+        self.state = InstanceState::start();
         self.provisional = None;
         Status::Ok
     }
@@ -500,7 +482,7 @@ impl Instance {
 
     /// `fmi2GetStatus`, `fmi2GetIntegerStatus`, `fmi2GetStringStatus`: no kind is answered.
     pub fn get_other_status(&mut self, function: &str, kind: u32) -> Status {
-        if let Err(s) = self.allowed(function, STATUS) {
+        if let Err(s) = self.allowed(function) {
             return s;
         }
         self.trace(|| format!("{function}(kind = {kind})"));
@@ -510,9 +492,9 @@ impl Instance {
     /// `fmi2GetRealStatus`: fmi2LastSuccessfulTime is the time the last step reached.
     pub fn get_real_status(&mut self, kind: u32) -> Result<f64, Status> {
         const F: &str = "fmi2GetRealStatus";
-        self.allowed(F, STATUS)?;
+        self.allowed(F)?;
         self.trace(|| format!("{F}(kind = {kind})"));
-        if kind == super::types::fmi2LastSuccessfulTime {
+        if kind == LAST_SUCCESSFUL_TIME {
             Ok(self.time())
         } else {
             Err(self.no_such_status(F, kind))
@@ -523,10 +505,10 @@ impl Instance {
     /// itself never asks to stop).
     pub fn get_boolean_status(&mut self, kind: u32) -> Result<bool, Status> {
         const F: &str = "fmi2GetBooleanStatus";
-        self.allowed(F, STATUS)?;
+        self.allowed(F)?;
         self.trace(|| format!("{F}(kind = {kind})"));
-        if kind == super::types::fmi2Terminated {
-            Ok(self.model.phase == Terminated)
+        if kind == TERMINATED {
+            Ok(self.state.phase == Terminated)
         } else {
             Err(self.no_such_status(F, kind))
         }
@@ -535,40 +517,37 @@ impl Instance {
     // --- FMU state -------------------------------------------------------------------------
 
     /// `fmi2GetFMUstate`: a copy of everything.
-    pub fn get_state(&mut self) -> Result<ModelState, Status> {
+    pub fn get_state(&mut self) -> Result<InstanceState, Status> {
         const F: &str = "fmi2GetFMUstate";
-        self.allowed(F, NOT_FATAL)?;
-        self.trace(|| format!("{F}()"));
-        Ok(self.model.clone())
+        self.begin(F)?;
+        Ok(self.state.clone())
     }
 
     /// `fmi2SetFMUstate`.
-    pub fn set_state(&mut self, state: &ModelState) -> Status {
+    pub fn set_state(&mut self, state: &InstanceState) -> Status {
         const F: &str = "fmi2SetFMUstate";
-        if let Err(s) = self.allowed(F, NOT_FATAL) {
+        if let Err(s) = self.allowed(F) {
             return s;
         }
         self.trace(|| format!("{F}(phase = {})", state.phase.describe()));
-        self.model = state.clone();
+        self.state = state.clone();
         self.provisional = None;
         Status::Ok
     }
 
     /// Checks that the state functions (free, size, serialize) may be called.
     pub fn state_function(&mut self, function: &str) -> Result<(), Status> {
-        self.allowed(function, NOT_FATAL)?;
-        self.trace(|| format!("{function}()"));
-        Ok(())
+        self.begin(function)
     }
 
     /// `fmi2SerializeFMUstate` / `fmi2SerializedFMUstateSize`: the bytes of a state.
-    pub fn serialize(&mut self, function: &str, state: &ModelState) -> Result<Vec<u8>, Status> {
+    pub fn serialize(&mut self, function: &str, state: &InstanceState) -> Result<Vec<u8>, Status> {
         self.state_function(function)?;
         Ok(state::serialize(state))
     }
 
     /// `fmi2DeSerializeFMUstate`.
-    pub fn deserialize(&mut self, bytes: &[u8]) -> Result<ModelState, Status> {
+    pub fn deserialize(&mut self, bytes: &[u8]) -> Result<InstanceState, Status> {
         const F: &str = "fmi2DeSerializeFMUstate";
         self.state_function(F)?;
         state::deserialize(bytes).map_err(|why| {

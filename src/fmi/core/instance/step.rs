@@ -13,7 +13,7 @@
 //!   there); its non-finite outputs read with fmi2Error, never with fmi2OK.
 
 use super::{close, non_finite_outputs, Instance, Phase, Refused, Status};
-use crate::fmi::notices;
+use crate::fmi::core::notices;
 use crate::model::envelope::Notice;
 use crate::model::simulation::{ModelError, Simulation};
 
@@ -24,7 +24,7 @@ impl Instance {
     /// `fmi2DoStep`.
     pub fn do_step(&mut self, t: f64, h: f64, no_set_prior: bool) -> Status {
         const F: &str = "fmi2DoStep";
-        if let Err(s) = self.allowed(F, &[Phase::StepComplete]) {
+        if let Err(s) = self.allowed(F) {
             return s;
         }
         self.trace(|| format!("{F}(currentCommunicationPoint = {t}, communicationStepSize = {h}, noSetFMUStatePriorToCurrentPoint = {})", super::fmi_bool(no_set_prior)));
@@ -54,7 +54,7 @@ impl Instance {
     /// count), for tests of the bound.
     #[cfg(test)]
     pub fn substeps_marched(&self) -> f64 {
-        self.model.simulation.as_ref().map_or(0.0, |s| {
+        self.state.simulation.as_ref().map_or(0.0, |s| {
             s.outputs().revolutions.abs() * 2.0 * std::f64::consts::PI / s.substep_angle()
         })
     }
@@ -76,7 +76,7 @@ impl Instance {
             ));
         }
         let target = t + h;
-        if let Some(stop) = self.model.experiment.stop_time {
+        if let Some(stop) = self.state.experiment.stop_time {
             if target > stop && !close(target, stop) {
                 return Err(self.refuse(
                     Status::Error,
@@ -102,9 +102,9 @@ impl Instance {
     /// nothing; a model failure moves the instance to the Error phase.
     fn take_step(&mut self, step: f64) -> Result<(Vec<Notice>, Option<f64>), Refused> {
         const F: &str = "fmi2DoStep";
-        let inputs = self.model.inputs;
+        let inputs = self.state.inputs;
         let max_substeps = self.max_substeps;
-        let Some(simulation) = self.model.simulation.as_mut() else {
+        let Some(simulation) = self.state.simulation.as_mut() else {
             return Err(self.refuse(
                 Status::Error,
                 format!("{F}: no simulation in Step Complete"),
@@ -130,7 +130,7 @@ impl Instance {
         let raised = simulation.take_notices();
         let reached = simulation.time();
         if let Some(e) = failure {
-            self.model.phase = Phase::Error;
+            self.state.phase = Phase::Error;
             return Err(self.refuse(
                 Status::Error,
                 format!("{F}: the model failed in the step from t = {t} by {step}: {e}; the instance is in the Error state (fmi2Reset or fmi2SetFMUstate to go on)"),
@@ -145,7 +145,7 @@ impl Instance {
         if raised.is_empty() {
             return Status::Ok;
         }
-        let status = notices::status_of(self.model.parameters.notice_status);
+        let status = notices::status_of(self.state.parameters.notice_status);
         for notice in raised {
             let category = notices::category_of(&notice);
             self.logger

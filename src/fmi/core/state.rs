@@ -1,7 +1,7 @@
 //! The FMU state: everything `fmi2GetFMUstate` saves and `fmi2SetFMUstate` restores, and its
 //! serialized form.
 //!
-//! A state is the instance's [`ModelState`]: the phase of the state machine, the experiment, the
+//! A state is the instance's [`InstanceState`]: the phase of the state machine, the experiment, the
 //! parameter and input values set, and the running [`Simulation`] (time, integrator state, cycle
 //! accumulators, warnings already raised). It holds no pointer, so it restores in another instance
 //! and another process. The logger settings are not part of it (they belong to the importer).
@@ -13,14 +13,14 @@
 //! | 8 | magic `STIRLFMU` |
 //! | 4 | format version ([`FORMAT_VERSION`]) |
 //! | 4 + n | length and bytes of the GUID of the build that wrote it |
-//! | 8 + m | length and bytes of the payload: the `ModelState` in postcard (serde) |
+//! | 8 + m | length and bytes of the payload: the `InstanceState` in postcard (serde) |
 //! | 4 | CRC-32 (IEEE) of everything before |
 //!
 //! Reading checks, in order: the size, the magic, the version, the GUID, the lengths, the checksum,
 //! that postcard decodes the payload exactly, and that the state is one the FMU can be in (finite
 //! times and values, valid parameters once initialized). Anything else is refused with a reason.
 
-use super::instance::Phase;
+use super::phase::Phase;
 use crate::model::params::{Inputs, Parameters};
 use crate::model::simulation::Simulation;
 use crate::variables::{self, BaseType, Causality};
@@ -28,7 +28,7 @@ use serde::{Deserialize, Serialize};
 
 /// The leading bytes of a serialized state.
 pub const MAGIC: [u8; 8] = *b"STIRLFMU";
-/// Bumped whenever [`ModelState`] or anything inside it changes shape.
+/// Bumped whenever [`InstanceState`] or anything inside it changes shape.
 pub const FORMAT_VERSION: u32 = 3;
 
 /// `fmi2SetupExperiment`'s arguments.
@@ -56,7 +56,7 @@ impl Experiment {
 
 /// Everything that makes up the FMU state.
 #[derive(Clone, Debug, Serialize, Deserialize)]
-pub struct ModelState {
+pub struct InstanceState {
     /// Where the instance is in the FMI state machine.
     pub phase: Phase,
     pub experiment: Experiment,
@@ -68,10 +68,10 @@ pub struct ModelState {
     pub simulation: Option<Simulation>,
 }
 
-impl ModelState {
+impl InstanceState {
     /// The state right after `fmi2Instantiate` (and `fmi2Reset`).
-    pub fn start() -> ModelState {
-        ModelState {
+    pub fn start() -> InstanceState {
+        InstanceState {
             phase: Phase::Instantiated,
             experiment: Experiment::DEFAULT,
             parameters: variables::start_parameters(),
@@ -145,7 +145,7 @@ pub(crate) fn max_shaft_angle(s: &Simulation) -> f64 {
 }
 
 /// The running simulation's own numbers: finite, in range and consistent with the rest.
-fn check_simulation(s: &Simulation, state: &ModelState) -> Result<(), String> {
+fn check_simulation(s: &Simulation, state: &InstanceState) -> Result<(), String> {
     if *s.parameters() != state.parameters {
         return Err("the simulation's parameters differ from the parameters set".into());
     }
@@ -176,7 +176,7 @@ fn check_simulation(s: &Simulation, state: &ModelState) -> Result<(), String> {
 }
 
 /// The serialized form of a state.
-pub fn serialize(state: &ModelState) -> Vec<u8> {
+pub fn serialize(state: &InstanceState) -> Vec<u8> {
     let payload = postcard::to_stdvec(state).expect("the model state is serializable");
     let guid = variables::GUID.as_bytes();
     let mut out = Vec::with_capacity(8 + 4 + 4 + guid.len() + 8 + payload.len() + 4);
@@ -219,7 +219,7 @@ impl<'a> Reader<'a> {
 }
 
 /// The state of a serialized form, or why it is refused.
-pub fn deserialize(bytes: &[u8]) -> Result<ModelState, String> {
+pub fn deserialize(bytes: &[u8]) -> Result<InstanceState, String> {
     let mut r = Reader(bytes);
     if r.take(MAGIC.len(), "the magic")? != MAGIC {
         return Err("not a serialized state of this FMU (wrong magic bytes)".into());
@@ -250,7 +250,7 @@ pub fn deserialize(bytes: &[u8]) -> Result<ModelState, String> {
     if crc32fast::hash(&bytes[..body_len]) != crc {
         return Err("checksum mismatch: the bytes were changed".into());
     }
-    let (state, rest): (ModelState, _) =
+    let (state, rest): (InstanceState, _) =
         postcard::take_from_bytes(payload).map_err(|e| format!("undecodable payload: {e}"))?;
     if !rest.is_empty() {
         return Err(format!("{} undecoded payload bytes", rest.len()));
@@ -265,8 +265,8 @@ pub fn deserialize(bytes: &[u8]) -> Result<ModelState, String> {
 mod tests {
     use super::*;
 
-    fn sample() -> ModelState {
-        let mut s = ModelState::start();
+    fn sample() -> InstanceState {
+        let mut s = InstanceState::start();
         s.phase = Phase::InitializationMode;
         s.experiment = Experiment {
             set_up: true,

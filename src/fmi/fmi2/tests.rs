@@ -1,8 +1,11 @@
 //! Unit tests of the C ABI: the signatures of the headers, NULL and foreign handles, panics, and
 //! random call sequences.
 
-use super::*;
+use super::abi::*;
+use super::handles::*;
+use super::types::*;
 use fmi_sys::fmi2 as h;
+use std::ptr;
 
 /// Every exported function has exactly the signature of the official headers (bindgen's
 /// `fmi2XxxTYPE`); fmi2Instantiate differs only in the nominal type of the callback struct,
@@ -82,12 +85,17 @@ extern "C" fn record(
     log.push((status, text(category), text(message)));
 }
 
-fn instantiate(log: &mut Log, guid: &str) -> fmi2Component {
-    type Plain =
-        extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String);
-    let logger: fmi2CallbackLogger = Some(unsafe {
+/// A logger written as a plain Rust function, for the tests.
+pub(super) type PlainLogger =
+    extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String);
+
+/// `f` as the standard's variadic `fmi2CallbackLogger`.
+pub(super) fn as_logger(f: PlainLogger) -> fmi2CallbackLogger {
+    // SAFETY: the FMU never passes varargs (its messages are escaped format strings), so a
+    // non-variadic callee reads exactly the arguments passed.
+    Some(unsafe {
         std::mem::transmute::<
-            Plain,
+            PlainLogger,
             unsafe extern "C" fn(
                 fmi2ComponentEnvironment,
                 fmi2String,
@@ -96,8 +104,12 @@ fn instantiate(log: &mut Log, guid: &str) -> fmi2Component {
                 fmi2String,
                 ...
             ),
-        >(record)
-    });
+        >(f)
+    })
+}
+
+fn instantiate(log: &mut Log, guid: &str) -> fmi2Component {
+    let logger = as_logger(record);
     let cb = fmi2CallbackFunctions {
         logger,
         allocateMemory: None,
@@ -454,7 +466,7 @@ fn random_call_sequences_never_crash() {
         }
         for (status, category, message) in &log {
             assert!(
-                super::super::logger::DECLARED_CATEGORIES.contains(&category.as_str()),
+                crate::fmi::core::logger::DECLARED_CATEGORIES.contains(&category.as_str()),
                 "{category}"
             );
             assert_ne!(*status, fmi2Pending);

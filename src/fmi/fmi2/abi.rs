@@ -1,0 +1,399 @@
+//! The exported C ABI: every FMI 2.0 function, common, co-simulation and (refusing with
+//! fmi2Error, since the description declares no `<ModelExchange>`) model exchange.
+//!
+//! This is the only `unsafe` code of the crate, with [`super::handles`]. Each function checks
+//! its pointers (NULL, and a magic number for instance and state handles), turns them into
+//! slices and strings, and calls the safe [`Instance`] inside `catch_unwind`: no panic crosses
+//! the C boundary. A panic returns fmi2Fatal with a logged message and leaves the instance in the
+//! Fatal state (`fmi2Instantiate` returns NULL). A NULL or foreign instance handle returns
+//! fmi2Error without a log (there is no logger to use).
+//!
+//! The functions that take an instance are written once each by [`fmi2_functions!`]: the
+//! signature of the standard and a body on the safe instance; `tests` checks every signature
+//! against `fmi-sys`' bindgen output of the official headers.
+//!
+//! # Safety
+//!
+//! Every function is `unsafe extern "C"`: the importer must pass pointers that are NULL or valid
+//! for the sizes given (`nvr` elements, `size` bytes), instance handles from `fmi2Instantiate`
+//! that were not freed, and state handles from this FMU. That is the FMI 2.0 contract; within it
+//! nothing here is undefined behaviour.
+
+#![allow(clippy::missing_safety_doc, non_snake_case)]
+
+use super::handles::{
+    arg, component, new_state, slice, slice_mut, state_box, string, with_instance, Component,
+    StateBox, COMPONENT_MAGIC,
+};
+use super::logger::c_sink;
+use super::types::*;
+use crate::fmi::core::instance::{Instance, Instantiation};
+use crate::fmi::core::logger::Status;
+use crate::fmi::core::state::InstanceState;
+use std::ffi::CStr;
+use std::panic;
+use std::ptr;
+
+/// Exported functions that take an `fmi2Component` first and return an `fmi2Status`: each is
+/// `fn NAME(arguments) |instance, NAME_STRING| body`, run by [`with_instance`].
+macro_rules! fmi2_functions {
+    ($(fn $name:ident($($arg:ident: $ty:ty),* $(,)?) |$inst:ident, $f:ident| $body:expr;)*) => {
+        $(
+            #[no_mangle]
+            pub unsafe extern "C" fn $name(c: fmi2Component, $($arg: $ty),*) -> fmi2Status {
+                const $f: &str = stringify!($name);
+                with_instance(c, $f, |$inst: &mut Instance| $body)
+            }
+        )*
+    };
+}
+
+/// The getters and setters, one line each: the value references and values as slices, then the
+/// instance's method of the same name.
+macro_rules! accessors {
+    ($($name:ident($value:ty, $slice:ident) => $method:ident;)*) => {
+        $(
+            #[no_mangle]
+            pub unsafe extern "C" fn $name(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: $value,
+            ) -> fmi2Status {
+                const F: &str = stringify!($name);
+                with_instance(c, F, |inst| {
+                    let vr = arg!(inst, F, unsafe { slice(vr, nvr) }, "vr");
+                    let value = arg!(inst, F, unsafe { $slice(value, nvr) }, "value");
+                    inst.$method(vr, value)
+                })
+            }
+        )*
+    };
+}
+
+accessors! {
+    fmi2GetReal(*mut fmi2Real, slice_mut) => get_real;
+    fmi2GetInteger(*mut fmi2Integer, slice_mut) => get_integer;
+    fmi2GetBoolean(*mut fmi2Boolean, slice_mut) => get_boolean;
+    fmi2GetString(*mut fmi2String, slice_mut) => get_string;
+    fmi2SetReal(*const fmi2Real, slice) => set_real;
+    fmi2SetInteger(*const fmi2Integer, slice) => set_integer;
+    fmi2SetBoolean(*const fmi2Boolean, slice) => set_boolean;
+    fmi2SetString(*const fmi2String, slice) => set_string;
+}
+
+const NO_ME: &str =
+    "the FMU implements Co-Simulation only (no <ModelExchange> in modelDescription.xml)";
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetTypesPlatform() -> *const libc::c_char {
+    c"default".as_ptr()
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetVersion() -> *const libc::c_char {
+    c"2.0".as_ptr()
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Instantiate(
+    instance_name: fmi2String,
+    fmu_type: fmi2Type,
+    fmu_guid: fmi2String,
+    fmu_resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    let made = panic::catch_unwind(|| {
+        if functions.is_null() || !functions.is_aligned() {
+            return ptr::null_mut();
+        }
+        // SAFETY: a valid fmi2CallbackFunctions by the FMI contract; copied, as the struct
+        // itself need only live during this call.
+        let functions = unsafe { *functions };
+        // SAFETY: NULL or NUL-terminated strings by the FMI contract; all copied.
+        let (name, guid, location) = unsafe {
+            (
+                string(instance_name),
+                string(fmu_guid),
+                string(fmu_resource_location),
+            )
+        };
+        // The name's own bytes go back to the logger, not the lossy UTF-8 copy.
+        let raw_name = if instance_name.is_null() {
+            c""
+        } else {
+            // SAFETY: non-NULL and NUL-terminated by the FMI contract; c_sink copies it.
+            unsafe { CStr::from_ptr(instance_name) }
+        };
+        let Some(sink) = c_sink(functions.logger, functions.componentEnvironment, raw_name) else {
+            return ptr::null_mut();
+        };
+        let args = Instantiation {
+            instance_name: name.as_deref(),
+            fmu_type,
+            guid: guid.as_deref(),
+            resource_location: location.as_deref(),
+            logging_on: logging_on != 0,
+        };
+        match Instance::instantiate(args, sink) {
+            Some(instance) => Box::into_raw(Box::new(Component {
+                magic: COMPONENT_MAGIC,
+                instance,
+            }))
+            .cast(),
+            None => ptr::null_mut(),
+        }
+    });
+    made.unwrap_or(ptr::null_mut())
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+    let _ = panic::catch_unwind(|| {
+        // SAFETY: NULL or a live handle by the FMI contract.
+        let Some(component) = (unsafe { component(c) }) else {
+            return;
+        };
+        component.instance.freed();
+        component.magic = 0;
+        // SAFETY: the handle came from Box::into_raw in fmi2Instantiate and is dropped once:
+        // its magic is cleared first, so a second free of the same handle is ignored.
+        drop(unsafe { Box::from_raw(c.cast::<Component>()) });
+    });
+}
+
+/// Puts a state made by `make` into `*fmu_state`: into the state box already there (FMI 2.0
+/// §2.1.8 lets an importer pass one back to be overwritten) or a new one.
+///
+/// SAFETY (caller): `fmu_state` is NULL or a valid `fmi2FMUstate*`.
+unsafe fn store_state(
+    inst: &mut Instance,
+    function: &'static str,
+    fmu_state: *mut fmi2FMUstate,
+    make: impl FnOnce(&mut Instance) -> Result<InstanceState, Status>,
+) -> Status {
+    if fmu_state.is_null() || !fmu_state.is_aligned() {
+        return inst.null_argument(function, "FMUstate");
+    }
+    // SAFETY: a valid fmi2FMUstate* by the FMI contract.
+    let current = unsafe { *fmu_state };
+    // SAFETY: *FMUstate is NULL or a state this FMU returned.
+    let existing = unsafe { state_box(current) };
+    if !current.is_null() && existing.is_none() {
+        return inst.invalid_argument(
+            function,
+            "*FMUstate is neither NULL nor a state of this FMU",
+        );
+    }
+    let state = match make(inst) {
+        Ok(s) => s,
+        Err(status) => return status,
+    };
+    match existing {
+        Some(b) => b.state = state,
+        // SAFETY: checked non-NULL and aligned above.
+        None => unsafe { *fmu_state = new_state(state) },
+    }
+    Status::Ok
+}
+
+/// The serialized bytes of the state behind `fmu_state`, or the refusal.
+///
+/// SAFETY (caller): `fmu_state` is NULL or a state handle of this FMU.
+unsafe fn serialized(
+    inst: &mut Instance,
+    function: &'static str,
+    fmu_state: fmi2FMUstate,
+) -> Result<Vec<u8>, Status> {
+    // SAFETY: NULL or a state of this FMU (checked by its magic).
+    let Some(b) = (unsafe { state_box(fmu_state) }) else {
+        return Err(inst.invalid_argument(function, "FMUstate is NULL or not a state of this FMU"));
+    };
+    inst.serialize(function, &b.state)
+}
+
+/// Writes the one value of a status getter.
+fn put<T>(out: &mut [T], x: T) -> Status {
+    out[0] = x;
+    Status::Ok
+}
+
+fmi2_functions! {
+    // --- logging, experiment, initialization, termination ------------------------------------
+    fn fmi2SetDebugLogging(logging_on: fmi2Boolean, n_categories: usize, categories: *const fmi2String)
+        |inst, F| {
+            let list = arg!(inst, F, unsafe { slice(categories, n_categories) }, "categories");
+            let mut names = Vec::with_capacity(list.len());
+            for (k, &p) in list.iter().enumerate() {
+                match unsafe { string(p) } {
+                    Some(name) => names.push(name),
+                    None => return inst.null_argument(F, &format!("categories[{k}]")),
+                }
+            }
+            inst.set_debug_logging(logging_on != 0, &names)
+        };
+    fn fmi2SetupExperiment(
+        tolerance_defined: fmi2Boolean,
+        tolerance: fmi2Real,
+        start_time: fmi2Real,
+        stop_time_defined: fmi2Boolean,
+        stop_time: fmi2Real,
+    ) |inst, _F| inst.setup_experiment(
+        (tolerance_defined != 0).then_some(tolerance),
+        start_time,
+        (stop_time_defined != 0).then_some(stop_time),
+    );
+    fn fmi2EnterInitializationMode() |inst, _F| inst.enter_initialization_mode();
+    fn fmi2ExitInitializationMode() |inst, _F| inst.exit_initialization_mode();
+    fn fmi2Terminate() |inst, _F| inst.terminate();
+    fn fmi2Reset() |inst, _F| inst.reset();
+
+    // --- FMU state ---------------------------------------------------------------------------
+    fn fmi2GetFMUstate(fmu_state: *mut fmi2FMUstate)
+        |inst, F| unsafe { store_state(inst, F, fmu_state, Instance::get_state) };
+    fn fmi2SetFMUstate(fmu_state: fmi2FMUstate) |inst, F| {
+        if fmu_state.is_null() {
+            return inst.null_argument(F, "FMUstate");
+        }
+        // SAFETY: a state this FMU returned, by the FMI contract (checked by its magic).
+        match unsafe { state_box(fmu_state) } {
+            Some(b) => inst.set_state(&b.state),
+            None => inst.invalid_argument(F, "FMUstate is not a state of this FMU"),
+        }
+    };
+    fn fmi2FreeFMUstate(fmu_state: *mut fmi2FMUstate) |inst, F| {
+        if fmu_state.is_null() || !fmu_state.is_aligned() {
+            return inst.null_argument(F, "FMUstate");
+        }
+        if let Err(status) = inst.state_function(F) {
+            return status;
+        }
+        // SAFETY: a valid fmi2FMUstate* by the FMI contract.
+        let current = unsafe { *fmu_state };
+        if current.is_null() {
+            return Status::Ok;
+        }
+        // SAFETY: a state this FMU returned (checked by its magic).
+        match unsafe { state_box(current) } {
+            Some(b) => {
+                b.magic = 0;
+                // SAFETY: made by Box::into_raw in new_state; freed once (magic cleared, and
+                // *FMUstate set to NULL).
+                unsafe {
+                    drop(Box::from_raw(current.cast::<StateBox>()));
+                    *fmu_state = ptr::null_mut();
+                }
+                Status::Ok
+            }
+            None => inst.invalid_argument(F, "*FMUstate is not a state of this FMU"),
+        }
+    };
+    fn fmi2SerializedFMUstateSize(fmu_state: fmi2FMUstate, size: *mut usize) |inst, F| {
+        if size.is_null() || !size.is_aligned() {
+            return inst.null_argument(F, "size");
+        }
+        match unsafe { serialized(inst, F, fmu_state) } {
+            Ok(bytes) => {
+                // SAFETY: checked non-NULL and aligned.
+                unsafe { *size = bytes.len() };
+                Status::Ok
+            }
+            Err(status) => status,
+        }
+    };
+    fn fmi2SerializeFMUstate(fmu_state: fmi2FMUstate, serialized_state: *mut fmi2Byte, size: usize)
+        |inst, F| {
+            let bytes = match unsafe { serialized(inst, F, fmu_state) } {
+                Ok(bytes) => bytes,
+                Err(status) => return status,
+            };
+            if size < bytes.len() {
+                return inst.invalid_argument(
+                    F,
+                    &format!("the buffer of {size} bytes is too small: the state needs {} (fmi2SerializedFMUstateSize)", bytes.len()),
+                );
+            }
+            let out = arg!(inst, F, unsafe { slice_mut(serialized_state.cast::<u8>(), bytes.len()) }, "serializedState");
+            out.copy_from_slice(&bytes);
+            Status::Ok
+        };
+    fn fmi2DeSerializeFMUstate(serialized_state: *const fmi2Byte, size: usize, fmu_state: *mut fmi2FMUstate)
+        |inst, F| {
+            let bytes = arg!(inst, F, unsafe { slice(serialized_state.cast::<u8>(), size) }, "serializedState");
+            // SAFETY: *FMUstate is NULL or a state to reuse (as fmpy does).
+            unsafe { store_state(inst, F, fmu_state, |inst| inst.deserialize(bytes)) }
+        };
+    fn fmi2GetDirectionalDerivative(
+        _v_unknown_ref: *const fmi2ValueReference,
+        _n_unknown: usize,
+        _v_known_ref: *const fmi2ValueReference,
+        _n_known: usize,
+        _dv_known: *const fmi2Real,
+        _dv_unknown: *mut fmi2Real,
+    ) |inst, F| inst.unsupported(F, "the FMU declares providesDirectionalDerivative = false");
+
+    // --- co-simulation -----------------------------------------------------------------------
+    fn fmi2SetRealInputDerivatives(
+        _vr: *const fmi2ValueReference,
+        _nvr: usize,
+        _order: *const fmi2Integer,
+        _value: *const fmi2Real,
+    ) |inst, F| inst.unsupported(F, "the FMU declares canInterpolateInputs = false");
+    fn fmi2GetRealOutputDerivatives(
+        _vr: *const fmi2ValueReference,
+        _nvr: usize,
+        _order: *const fmi2Integer,
+        _value: *mut fmi2Real,
+    ) |inst, F| inst.unsupported(F, "the FMU declares maxOutputDerivativeOrder = 0");
+    fn fmi2DoStep(
+        current_communication_point: fmi2Real,
+        communication_step_size: fmi2Real,
+        no_set_fmu_state_prior_to_current_point: fmi2Boolean,
+    ) |inst, _F| inst.do_step(
+        current_communication_point,
+        communication_step_size,
+        no_set_fmu_state_prior_to_current_point != 0,
+    );
+    fn fmi2CancelStep() |inst, F| inst.unsupported(
+        F,
+        "fmi2DoStep is never asynchronous (canRunAsynchronuously = false): no step is pending",
+    );
+    fn fmi2GetStatus(kind: fmi2StatusKind, value: *mut fmi2Status) |inst, F| {
+        arg!(inst, F, unsafe { slice_mut(value, 1) }, "value");
+        inst.get_other_status(F, kind)
+    };
+    fn fmi2GetRealStatus(kind: fmi2StatusKind, value: *mut fmi2Real) |inst, F| {
+        let out = arg!(inst, F, unsafe { slice_mut(value, 1) }, "value");
+        inst.get_real_status(kind).map_or_else(|s| s, |t| put(out, t))
+    };
+    fn fmi2GetIntegerStatus(kind: fmi2StatusKind, value: *mut fmi2Integer) |inst, F| {
+        arg!(inst, F, unsafe { slice_mut(value, 1) }, "value");
+        inst.get_other_status(F, kind)
+    };
+    fn fmi2GetBooleanStatus(kind: fmi2StatusKind, value: *mut fmi2Boolean) |inst, F| {
+        let out = arg!(inst, F, unsafe { slice_mut(value, 1) }, "value");
+        inst.get_boolean_status(kind).map_or_else(|s| s, |b| put(out, if b { fmi2True } else { fmi2False }))
+    };
+    fn fmi2GetStringStatus(kind: fmi2StatusKind, value: *mut fmi2String) |inst, F| {
+        arg!(inst, F, unsafe { slice_mut(value, 1) }, "value");
+        inst.get_other_status(F, kind)
+    };
+
+    // --- model exchange: exported (FMI 2.0.5 §2.3 wants every symbol) but not supported ------
+    fn fmi2EnterEventMode() |inst, F| inst.unsupported(F, NO_ME);
+    fn fmi2NewDiscreteStates(_event_info: *mut fmi2EventInfo) |inst, F| inst.unsupported(F, NO_ME);
+    fn fmi2EnterContinuousTimeMode() |inst, F| inst.unsupported(F, NO_ME);
+    fn fmi2CompletedIntegratorStep(
+        _no_set_fmu_state_prior_to_current_point: fmi2Boolean,
+        _enter_event_mode: *mut fmi2Boolean,
+        _terminate_simulation: *mut fmi2Boolean,
+    ) |inst, F| inst.unsupported(F, NO_ME);
+    fn fmi2SetTime(_time: fmi2Real) |inst, F| inst.unsupported(F, NO_ME);
+    fn fmi2SetContinuousStates(_x: *const fmi2Real, _nx: usize) |inst, F| inst.unsupported(F, NO_ME);
+    fn fmi2GetDerivatives(_derivatives: *mut fmi2Real, _nx: usize) |inst, F| inst.unsupported(F, NO_ME);
+    fn fmi2GetEventIndicators(_event_indicators: *mut fmi2Real, _ni: usize) |inst, F| inst.unsupported(F, NO_ME);
+    fn fmi2GetContinuousStates(_x: *mut fmi2Real, _nx: usize) |inst, F| inst.unsupported(F, NO_ME);
+    fn fmi2GetNominalsOfContinuousStates(_x_nominal: *mut fmi2Real, _nx: usize) |inst, F| inst.unsupported(F, NO_ME);
+}
