@@ -123,6 +123,30 @@ pub struct Instantiation<'a> {
     pub logging_on: bool,
 }
 
+/// The value references of every Real variable (the tests read them all at once).
+#[cfg(test)]
+pub(crate) fn real_value_references() -> Vec<u32> {
+    variables::VARIABLES
+        .iter()
+        .filter(|v| v.base == BaseType::Real)
+        .map(|v| v.value_reference)
+        .collect()
+}
+
+#[cfg(test)]
+impl Instantiation<'static> {
+    /// A co-simulation instance of this build named `name`, without resources (the tests').
+    pub(crate) fn named(name: &'static str, logging_on: bool) -> Self {
+        Instantiation {
+            instance_name: Some(name),
+            fmu_type: CO_SIMULATION,
+            guid: Some(variables::GUID),
+            resource_location: None,
+            logging_on,
+        }
+    }
+}
+
 /// An instance of the FMU.
 pub struct Instance {
     name: String,

@@ -245,15 +245,8 @@ fn run(c: fmi2Component, env: *mut Env, call: &Call) -> Result<(), TestCaseError
             }
             Call::DoStep { offset, h } => fmi2DoStep(c, time + offset, h, 0),
             Call::GetAllReals => {
-                let v = vrs(BaseType::Real);
-                let mut out = vec![0.0; v.len()];
-                let s = fmi2GetReal(c, v.as_ptr(), v.len(), out.as_mut_ptr());
-                if s == fmi2OK {
-                    prop_assert!(
-                        out.iter().all(|x| x.is_finite()),
-                        "OK with a non-finite value"
-                    );
-                }
+                let (s, finite) = super::tests::all_reals_finite(c);
+                prop_assert!(finite, "OK with a non-finite value");
                 s
             }
             Call::Terminate => fmi2Terminate(c),

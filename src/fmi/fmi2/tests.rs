@@ -108,6 +108,14 @@ pub(super) fn as_logger(f: PlainLogger) -> fmi2CallbackLogger {
     })
 }
 
+/// Every Real variable of `c` at once: the status and whether an OK came with only finite values.
+pub(super) fn all_reals_finite(c: fmi2Component) -> (fmi2Status, bool) {
+    let v = crate::fmi::core::instance::real_value_references();
+    let mut out = vec![0.0; v.len()];
+    let s = unsafe { fmi2GetReal(c, v.as_ptr(), v.len(), out.as_mut_ptr()) };
+    (s, s != fmi2OK || out.iter().all(|x| x.is_finite()))
+}
+
 fn instantiate(log: &mut Log, guid: &str) -> fmi2Component {
     let logger = as_logger(record);
     let cb = fmi2CallbackFunctions {
@@ -299,11 +307,6 @@ fn random_call_sequences_never_crash() {
         vrs(BaseType::Integer),
         vrs(BaseType::Boolean),
     );
-    let all_reals: Vec<u32> = VARIABLES
-        .iter()
-        .filter(|v| v.base == BaseType::Real)
-        .map(|v| v.value_reference)
-        .collect();
     let real_values = [
         f64::NAN,
         f64::INFINITY,
@@ -386,14 +389,8 @@ fn random_call_sequences_never_crash() {
                         fmi2SetBoolean(c, vr.as_ptr(), 1, v.as_ptr())
                     }
                     12 => {
-                        let mut v = vec![0.0; all_reals.len()];
-                        let s = fmi2GetReal(c, all_reals.as_ptr(), all_reals.len(), v.as_mut_ptr());
-                        if s == fmi2OK {
-                            assert!(
-                                v.iter().all(|x| x.is_finite()),
-                                "sequence {sequence}: {v:?}"
-                            );
-                        }
+                        let (s, finite) = all_reals_finite(c);
+                        assert!(finite, "sequence {sequence}: OK with a non-finite value");
                         s
                     }
                     13 => {

@@ -29,26 +29,18 @@ pub type fmi2Byte = c_char;
 pub const fmi2True: fmi2Boolean = 1;
 pub const fmi2False: fmi2Boolean = 0;
 
-/// `fmi2Status`.
-pub type fmi2Status = c_uint;
-pub const fmi2OK: fmi2Status = 0;
-pub const fmi2Warning: fmi2Status = 1;
-pub const fmi2Discard: fmi2Status = 2;
-pub const fmi2Error: fmi2Status = 3;
-pub const fmi2Fatal: fmi2Status = 4;
-pub const fmi2Pending: fmi2Status = 5;
+/// A C enumeration: its type and its enumerators.
+macro_rules! c_enum {
+    ($(#[$doc:meta])* $name:ident { $($item:ident = $value:literal),* $(,)? }) => {
+        $(#[$doc])*
+        pub type $name = c_uint;
+        $(pub const $item: $name = $value;)*
+    };
+}
 
-/// `fmi2Type`.
-pub type fmi2Type = c_uint;
-pub const fmi2ModelExchange: fmi2Type = 0;
-pub const fmi2CoSimulation: fmi2Type = 1;
-
-/// `fmi2StatusKind`.
-pub type fmi2StatusKind = c_uint;
-pub const fmi2DoStepStatus: fmi2StatusKind = 0;
-pub const fmi2PendingStatus: fmi2StatusKind = 1;
-pub const fmi2LastSuccessfulTime: fmi2StatusKind = 2;
-pub const fmi2Terminated: fmi2StatusKind = 3;
+c_enum! { /** `fmi2Status`. */ fmi2Status { fmi2OK = 0, fmi2Warning = 1, fmi2Discard = 2, fmi2Error = 3, fmi2Fatal = 4, fmi2Pending = 5 } }
+c_enum! { /** `fmi2Type`. */ fmi2Type { fmi2ModelExchange = 0, fmi2CoSimulation = 1 } }
+c_enum! { /** `fmi2StatusKind`. */ fmi2StatusKind { fmi2DoStepStatus = 0, fmi2PendingStatus = 1, fmi2LastSuccessfulTime = 2, fmi2Terminated = 3 } }
 
 /// `fmi2CallbackLogger`: C-variadic; the FMU formats its messages itself and passes no varargs.
 pub type fmi2CallbackLogger = Option<
@@ -168,47 +160,20 @@ mod tests {
         assert_eq!((fmi2True, fmi2False), (1, 0));
     }
 
+    /// Same size, alignment and field offsets as bindgen's struct of the header.
+    macro_rules! same_layout {
+        ($ours:ty, $theirs:ty, $($field:ident),*) => {
+            assert_eq!(size_of::<$ours>(), size_of::<$theirs>());
+            assert_eq!(align_of::<$ours>(), align_of::<$theirs>());
+            $(assert_eq!(offset_of!($ours, $field), offset_of!($theirs, $field));)*
+        };
+    }
+
     #[test]
     fn structs_have_the_headers_layout() {
-        type C = fmi2CallbackFunctions;
-        type HC = h::fmi2CallbackFunctions;
-        assert_eq!(size_of::<C>(), size_of::<HC>());
-        assert_eq!(align_of::<C>(), align_of::<HC>());
-        assert_eq!(offset_of!(C, logger), offset_of!(HC, logger));
-        assert_eq!(
-            offset_of!(C, allocateMemory),
-            offset_of!(HC, allocateMemory)
-        );
-        assert_eq!(offset_of!(C, freeMemory), offset_of!(HC, freeMemory));
-        assert_eq!(offset_of!(C, stepFinished), offset_of!(HC, stepFinished));
-        assert_eq!(
-            offset_of!(C, componentEnvironment),
-            offset_of!(HC, componentEnvironment)
-        );
-        type E = fmi2EventInfo;
-        type HE = h::fmi2EventInfo;
-        assert_eq!(size_of::<E>(), size_of::<HE>());
-        assert_eq!(align_of::<E>(), align_of::<HE>());
-        assert_eq!(
-            offset_of!(E, newDiscreteStatesNeeded),
-            offset_of!(HE, newDiscreteStatesNeeded)
-        );
-        assert_eq!(
-            offset_of!(E, terminateSimulation),
-            offset_of!(HE, terminateSimulation)
-        );
-        assert_eq!(
-            offset_of!(E, nominalsOfContinuousStatesChanged),
-            offset_of!(HE, nominalsOfContinuousStatesChanged)
-        );
-        assert_eq!(
-            offset_of!(E, valuesOfContinuousStatesChanged),
-            offset_of!(HE, valuesOfContinuousStatesChanged)
-        );
-        assert_eq!(
-            offset_of!(E, nextEventTimeDefined),
-            offset_of!(HE, nextEventTimeDefined)
-        );
-        assert_eq!(offset_of!(E, nextEventTime), offset_of!(HE, nextEventTime));
+        #[rustfmt::skip]
+        same_layout!(fmi2CallbackFunctions, h::fmi2CallbackFunctions, logger, allocateMemory, freeMemory, stepFinished, componentEnvironment);
+        #[rustfmt::skip]
+        same_layout!(fmi2EventInfo, h::fmi2EventInfo, newDiscreteStatesNeeded, terminateSimulation, nominalsOfContinuousStatesChanged, valuesOfContinuousStatesChanged, nextEventTimeDefined, nextEventTime);
     }
 }

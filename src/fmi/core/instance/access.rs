@@ -176,14 +176,23 @@ impl Instance {
         };
         match why {
             None => Ok(()),
-            Some(why) => Err(self.refuse(
-                Status::Error,
-                format!(
-                    "{function}: '{}' (vr {}) is {why}; nothing was set",
-                    v.name, v.value_reference
-                ),
-            )),
+            Some(why) => Err(self.refuse_set(Status::Error, function, v, format!("is {why}"))),
         }
+    }
+
+    /// Refuses setting `v` (`what` is wrong with it); nothing is set.
+    fn refuse_set(
+        &mut self,
+        status: Status,
+        function: &str,
+        v: &VariableInfo,
+        what: String,
+    ) -> Refused {
+        let (name, r) = (v.name, v.value_reference);
+        self.refuse(
+            status,
+            format!("{function}: '{name}' (vr {r}) {what}; nothing was set"),
+        )
     }
 
     /// A value outside the variable's declared min/max is refused with Discard.
@@ -200,41 +209,10 @@ impl Instance {
         };
         match problem {
             None => Ok(()),
-            Some(p) => Err(self.refuse(
-                Status::Discard,
-                format!(
-                    "{function}: '{}' (vr {}) = {x} refused: {p}; nothing was set",
-                    v.name, v.value_reference
-                ),
-            )),
+            Some(p) => {
+                Err(self.refuse_set(Status::Discard, function, v, format!("= {x} refused: {p}")))
+            }
         }
-    }
-
-    /// The start of a setter: allowed in this phase, and traced.
-    fn begin_set<T: std::fmt::Display>(
-        &mut self,
-        function: &str,
-        vr: &[u32],
-        value: &[T],
-    ) -> Result<(), Refused> {
-        self.allowed(function)?;
-        self.trace(|| format!("{function}(vr = {}, value = {})", list(vr), list(value)));
-        Ok(())
-    }
-
-    /// The variable `r` of type `base` (named `name`), if it exists and may be set now.
-    fn variable_to_set(
-        &mut self,
-        function: &str,
-        base: BaseType,
-        name: &str,
-        r: u32,
-    ) -> Result<&'static VariableInfo, Refused> {
-        let Some(v) = variables::lookup(base, r) else {
-            return Err(self.unknown(function, name, r));
-        };
-        self.settable(function, v)?;
-        Ok(v)
     }
 
     /// Commits a fully checked batch of values.
@@ -252,84 +230,86 @@ impl Instance {
 
     /// `fmi2SetReal`.
     pub fn set_real(&mut self, vr: &[u32], value: &[f64]) -> Status {
-        const F: &str = "fmi2SetReal";
-        if let Err(s) = self.begin_set(F, vr, value) {
-            return s;
-        }
-        let (mut p, mut i) = (self.state.parameters, self.state.inputs);
-        for (&r, &x) in vr.iter().zip(value) {
-            let v = match self.variable_to_set(F, BaseType::Real, "Real", r) {
-                Ok(v) => v,
-                Err(s) => return s,
-            };
+        self.set_each("fmi2SetReal", BaseType::Real, vr, value, |inst, v, x, p, i| {
             if !x.is_finite() {
-                return self.refuse(
+                return Err(inst.refuse(
                     Status::Error,
                     format!(
-                        "{F}: '{}' (vr {r}) = {x} refused: not a finite number; nothing was set",
-                        v.name
+                        "fmi2SetReal: '{}' (vr {}) = {x} refused: not a finite number; nothing was set",
+                        v.name, v.value_reference
                     ),
-                );
+                ));
             }
-            if let Err(s) = self.in_range(F, v, x) {
-                return s;
-            }
-            if variables::set_real(r, &mut p, &mut i, x).is_none() {
-                return self.unknown(F, "Real", r);
-            }
-        }
-        self.commit(p, i);
-        Status::Ok
+            inst.in_range("fmi2SetReal", v, x)?;
+            variables::set_real(v.value_reference, p, i, x)
+                .ok_or_else(|| inst.unknown("fmi2SetReal", "Real", v.value_reference))
+        })
     }
 
     /// `fmi2SetInteger` (Integer and Enumeration variables).
     pub fn set_integer(&mut self, vr: &[u32], value: &[i32]) -> Status {
         const F: &str = "fmi2SetInteger";
-        if let Err(s) = self.begin_set(F, vr, value) {
-            return s;
-        }
-        let (mut p, i) = (self.state.parameters, self.state.inputs);
-        for (&r, &x) in vr.iter().zip(value) {
-            let v = match self.variable_to_set(F, BaseType::Integer, "Integer", r) {
-                Ok(v) => v,
-                Err(s) => return s,
-            };
-            if let Err(s) = self.in_range(F, v, f64::from(x)) {
-                return s;
-            }
-            match variables::set_integer(r, &mut p, x) {
-                Ok(()) => {}
+        self.set_each(F, BaseType::Integer, vr, value, |inst, v, x, p, _| {
+            inst.in_range(F, v, f64::from(x))?;
+            let r = v.value_reference;
+            match variables::set_integer(r, p, x) {
+                Ok(()) => Ok(()),
                 Err(SetError::NoSuchItem { type_name, allowed }) => {
                     let allowed: Vec<String> = allowed.iter().map(i32::to_string).collect();
-                    return self.refuse(
+                    Err(inst.refuse(
                         Status::Discard,
                         format!(
                             "{F}: '{}' (vr {r}) = {x} refused: not an item of {type_name} (allowed: {}); nothing was set",
                             v.name,
                             allowed.join(", ")
                         ),
-                    );
+                    ))
                 }
-                Err(SetError::Unknown) => return self.unknown(F, "Integer", r),
+                Err(SetError::Unknown) => Err(inst.unknown(F, "Integer", r)),
             }
-        }
-        self.commit(p, i);
-        Status::Ok
+        })
     }
 
     /// `fmi2SetBoolean`: any non-zero value is true.
     pub fn set_boolean(&mut self, vr: &[u32], value: &[i32]) -> Status {
         const F: &str = "fmi2SetBoolean";
-        if let Err(s) = self.begin_set(F, vr, value) {
+        self.set_each(F, BaseType::Boolean, vr, value, |inst, v, x, p, _| {
+            let r = v.value_reference;
+            variables::set_boolean(r, p, x != 0).ok_or_else(|| inst.unknown(F, "Boolean", r))
+        })
+    }
+
+    /// A setter: allowed in this phase and traced; each value checked by `set` on copies of the
+    /// parameters and inputs, which are committed only when every value passed (all or nothing).
+    fn set_each<T: Copy + std::fmt::Display>(
+        &mut self,
+        function: &str,
+        base: BaseType,
+        vr: &[u32],
+        value: &[T],
+        mut set: impl FnMut(
+            &mut Self,
+            &'static VariableInfo,
+            T,
+            &mut crate::model::params::Parameters,
+            &mut crate::model::params::Inputs,
+        ) -> Result<(), Refused>,
+    ) -> Status {
+        if let Err(s) = self.allowed(function) {
             return s;
         }
-        let (mut p, i) = (self.state.parameters, self.state.inputs);
+        self.trace(|| format!("{function}(vr = {}, value = {})", list(vr), list(value)));
+        let (mut p, mut i) = (self.state.parameters, self.state.inputs);
+        let name = format!("{base:?}");
         for (&r, &x) in vr.iter().zip(value) {
-            if let Err(s) = self.variable_to_set(F, BaseType::Boolean, "Boolean", r) {
+            let Some(v) = variables::lookup(base, r) else {
+                return self.unknown(function, &name, r);
+            };
+            if let Err(s) = self.settable(function, v) {
                 return s;
             }
-            if variables::set_boolean(r, &mut p, x != 0).is_none() {
-                return self.unknown(F, "Boolean", r);
+            if let Err(s) = set(self, v, x, &mut p, &mut i) {
+                return s;
             }
         }
         self.commit(p, i);

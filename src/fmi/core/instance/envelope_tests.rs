@@ -12,13 +12,7 @@ type Records = Arc<Mutex<Vec<Record>>>;
 
 fn instance() -> (Instance, Records) {
     let (sink, records) = memory_sink();
-    let args = Instantiation {
-        instance_name: Some("envelope"),
-        fmu_type: CO_SIMULATION,
-        guid: Some(variables::GUID),
-        resource_location: None,
-        logging_on: false,
-    };
+    let args = Instantiation::named("envelope", false);
     (Instance::instantiate(args, sink).unwrap(), records)
 }
 
@@ -324,11 +318,7 @@ fn crafted_states_are_refused() {
 fn check_steps_finitely(state: InstanceState) {
     let (mut b, _) = instance();
     assert_eq!(b.set_state(&state), Status::Ok);
-    let reals: Vec<u32> = variables::VARIABLES
-        .iter()
-        .filter(|v| v.base == BaseType::Real)
-        .map(|v| v.value_reference)
-        .collect();
+    let reals = real_value_references();
     let mut x = vec![0.0; reals.len()];
     let t = b.time();
     let step = b.do_step(t, 0.01, false);
@@ -360,11 +350,7 @@ fn non_finite_tolerances_are_refused() {
 /// 5e-324) never give a non-finite value with fmi2OK, before or after the failed step.
 #[test]
 fn no_non_finite_value_behind_an_ok() {
-    let reals: Vec<u32> = variables::VARIABLES
-        .iter()
-        .filter(|v| v.base == BaseType::Real)
-        .map(|v| v.value_reference)
-        .collect();
+    let reals = real_value_references();
     for (name, x) in [("speed", 1e200), ("T_hot", 1e100), ("T_cold", 5e-324)] {
         let (mut inst, _) = with_preset("omega");
         assert_eq!(inst.exit_initialization_mode(), Status::Ok);
@@ -385,13 +371,7 @@ fn no_non_finite_value_behind_an_ok() {
 #[test]
 fn call_traces_read_like_c() {
     let (sink, records) = memory_sink();
-    let args = Instantiation {
-        instance_name: Some("trace"),
-        fmu_type: CO_SIMULATION,
-        guid: Some(variables::GUID),
-        resource_location: None,
-        logging_on: true,
-    };
+    let args = Instantiation::named("trace", true);
     let mut inst = Instance::instantiate(args, sink).unwrap();
     inst.setup_experiment(None, 0.0, Some(1.0));
     inst.set_real(&[vr("speed")], &[200.0]);

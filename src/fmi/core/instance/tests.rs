@@ -6,13 +6,7 @@ use std::sync::{Arc, Mutex};
 
 fn instance(logging_on: bool) -> (Instance, Arc<Mutex<Vec<Record>>>) {
     let (sink, records) = memory_sink();
-    let args = Instantiation {
-        instance_name: Some("test"),
-        fmu_type: CO_SIMULATION,
-        guid: Some(variables::GUID),
-        resource_location: None,
-        logging_on,
-    };
+    let args = Instantiation::named("test", logging_on);
     (
         Instance::instantiate(args, sink).expect("instance"),
         records,
@@ -36,11 +30,8 @@ fn instance_is_send() {
 #[test]
 fn instantiate_refuses_with_a_reason() {
     let base = Instantiation {
-        instance_name: Some("x"),
-        fmu_type: CO_SIMULATION,
-        guid: Some(variables::GUID),
         resource_location: Some("file:///nowhere/resources/"),
-        logging_on: false,
+        ..Instantiation::named("x", false)
     };
     let cases = [
         (
@@ -235,11 +226,7 @@ fn initialized() -> (Instance, Arc<Mutex<Vec<Record>>>) {
 }
 
 fn all_reals(inst: &mut Instance) -> Vec<u64> {
-    let vrs: Vec<u32> = variables::VARIABLES
-        .iter()
-        .filter(|v| v.base == BaseType::Real)
-        .map(|v| v.value_reference)
-        .collect();
+    let vrs = real_value_references();
     let mut out = vec![0.0; vrs.len()];
     assert_eq!(inst.get_real(&vrs, &mut out), Status::Ok);
     out.iter().map(|x| x.to_bits()).collect()

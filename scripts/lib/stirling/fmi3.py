@@ -1,0 +1,112 @@
+"""The FMI 3.0 model description, generated from the FMI 2.0 one (the single source of the
+variables, modelDescription/modelDescription.xml), so that the two cannot drift.
+
+The mapping (FMI 3.0 §2.4): Real -> Float64, Integer -> Int32, Boolean -> Boolean, Enumeration ->
+Enumeration (its SimpleType -> EnumerationType); names, descriptions, causality, variability,
+initial, units, display units, min, max and start are copied as they are. FMI 3 has one value
+reference space where FMI 2 has one per type: Integer and Enumeration references move by 100 000,
+Boolean ones by 200 000 (Real ones stay). The guid
+becomes the instantiationToken; the CoSimulation capabilities are renamed to FMI 3's (no
+intermediate update, no event mode); ModelStructure lists Output and InitialUnknown by value
+reference instead of index.
+
+    python -m stirling.fmi3 FMI2_XML > FMI3_XML
+"""
+
+from __future__ import annotations
+
+import sys
+import xml.etree.ElementTree as ET
+
+# FMI 2.0 numbers value references per type (Integer and Enumeration share theirs); FMI 3.0 has
+# one space for all variables (§2.4.7). Each FMI 2 space is moved by its offset here.
+VR_OFFSET = {"Real": 0, "Integer": 100_000, "Enumeration": 100_000, "Boolean": 200_000}
+TYPES = {"Real": "Float64", "Integer": "Int32", "Boolean": "Boolean", "Enumeration": "Enumeration"}
+ATTRIBUTES = ("declaredType", "unit", "displayUnit", "relativeQuantity", "min", "max", "nominal", "unbounded", "start")
+CAPABILITIES = {
+    "canHandleVariableCommunicationStepSize": "canHandleVariableCommunicationStepSize",
+    "canGetAndSetFMUstate": "canGetAndSetFMUState",
+    "canSerializeFMUstate": "canSerializeFMUState",
+    "providesDirectionalDerivative": "providesDirectionalDerivatives",
+    "canBeInstantiatedOnlyOncePerProcess": "canBeInstantiatedOnlyOncePerProcess",
+    "needsExecutionTool": "needsExecutionTool",
+    "maxOutputDerivativeOrder": "maxOutputDerivativeOrder",
+}
+
+
+def convert(fmi2_xml: str | bytes) -> str:
+    """The FMI 3.0 modelDescription.xml of an FMI 2.0 one."""
+    src = ET.fromstring(fmi2_xml)
+    if src.get("fmiVersion") != "2.0":
+        raise ValueError(f"not an FMI 2.0 description (fmiVersion {src.get('fmiVersion')!r})")
+    root = ET.Element("fmiModelDescription", {"fmiVersion": "3.0"})
+    for key in ("modelName", "description", "author", "version", "copyright", "license", "generationTool",
+                "generationDateAndTime", "variableNamingConvention"):
+        if src.get(key) is not None:
+            root.set(key, src.get(key))
+    root.set("instantiationToken", src.get("guid"))
+    cs2 = src.find("CoSimulation")
+    cs = ET.SubElement(root, "CoSimulation", {"modelIdentifier": cs2.get("modelIdentifier")})
+    for old, new in CAPABILITIES.items():
+        if cs2.get(old) is not None:
+            cs.set(new, cs2.get(old))
+    cs.set("canReturnEarlyAfterIntermediateUpdate", "false")
+    cs.set("hasEventMode", "false")
+    units = src.find("UnitDefinitions")
+    if units is not None:
+        root.append(units)
+    types = src.find("TypeDefinitions")
+    if types is not None:
+        out = ET.SubElement(root, "TypeDefinitions")
+        for simple in types.findall("SimpleType"):
+            enum = simple.find("Enumeration")
+            if enum is None:
+                raise ValueError(f"SimpleType {simple.get('name')}: only enumerations are converted")
+            t = ET.SubElement(out, "EnumerationType", {"name": simple.get("name")})
+            if simple.get("description"):
+                t.set("description", simple.get("description"))
+            for item in enum.findall("Item"):
+                t.append(item)
+    for tag in ("LogCategories", "DefaultExperiment"):
+        if src.find(tag) is not None:
+            root.append(src.find(tag))
+    variables = ET.SubElement(root, "ModelVariables")
+    by_index = {}
+    for index, sv in enumerate(src.find("ModelVariables").findall("ScalarVariable"), start=1):
+        (typed,) = [c for c in sv if c.tag in TYPES]
+        v = ET.SubElement(variables, TYPES[typed.tag])
+        vr = int(sv.get("valueReference"))
+        if vr >= min(o for o in VR_OFFSET.values() if o > 0):
+            raise ValueError(f"{sv.get('name')}: value reference {vr} does not fit below the type offsets")
+        for key in ("name", "description", "causality", "variability", "initial"):
+            if sv.get(key) is not None:
+                v.set(key, sv.get(key))
+        v.set("valueReference", str(vr + VR_OFFSET[typed.tag]))
+        for key in ATTRIBUTES:
+            if typed.get(key) is not None:
+                v.set(key, typed.get(key))
+        if typed.tag == "Real" and sv.get("causality") == "independent":
+            v.attrib.pop("start", None)
+        by_index[index] = v.get("valueReference")
+    structure = ET.SubElement(root, "ModelStructure")
+    s2 = src.find("ModelStructure")
+    for group, tag in (("Outputs", "Output"), ("InitialUnknowns", "InitialUnknown")):
+        for unknown in s2.findall(f"{group}/Unknown") if s2 is not None else []:
+            ET.SubElement(structure, tag, {"valueReference": by_index[int(unknown.get("index"))]})
+    ET.indent(root, space="  ")
+    body = ET.tostring(root, encoding="unicode")
+    return ('<?xml version="1.0" encoding="UTF-8"?>\n'
+            "<!-- Generated from the FMI 2.0 modelDescription.xml by stirling.fmi3: do not edit. -->\n"
+            + body + "\n")
+
+
+def main(argv=None) -> None:
+    args = sys.argv[1:] if argv is None else argv
+    if len(args) != 1:
+        raise SystemExit("usage: python -m stirling.fmi3 FMI2_XML > FMI3_XML")
+    with open(args[0], "rb") as f:
+        sys.stdout.write(convert(f.read()))
+
+
+if __name__ == "__main__":
+    main()
