@@ -6,7 +6,12 @@
 //!   one table of allowed calls per phase, stepping with bounded work, notices, logging, the
 //!   FMU state and its serialized form.
 //! - [`fmi2`]: the FMI 2.0 shell: the C types of the standard's headers and every exported
-//!   `fmi2…` function, the only `unsafe` code of the crate.
+//!   `fmi2…` function.
+//! - [`fmi3`]: the FMI 3.0 co-simulation shell, on the same core.
+//! - `handles`: the instance and state handles and C arrays, shared by the shells; with the
+//!   shells the only `unsafe` code of the crate.
 
 pub mod core;
 pub mod fmi2;
+pub mod fmi3;
+mod handles;

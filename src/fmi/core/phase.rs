@@ -79,7 +79,8 @@ const ALLOWED: &[(&str, &[Phase])] = &[
     ("GetStringStatus", STATUS),
 ];
 
-/// The phases in which `function` (with or without its `fmi2`/`fmi3` prefix) may be called;
+/// The phases in which `function` (with or without its `fmi2`/`fmi3` prefix; in any case, as FMI 2
+/// writes `FMUstate` and `DeSerialize` where FMI 3 writes `FMUState` and `Deserialize`) may be called;
 /// none for a call the table does not know (a programming error, caught by a test).
 pub fn allowed_in(function: &str) -> &'static [Phase] {
     let call = function
@@ -88,7 +89,7 @@ pub fn allowed_in(function: &str) -> &'static [Phase] {
         .unwrap_or(function);
     ALLOWED
         .iter()
-        .find(|(name, _)| *name == call)
+        .find(|(name, _)| name.eq_ignore_ascii_case(call))
         .map_or(&[], |(_, phases)| phases)
 }
 
@@ -111,5 +112,6 @@ mod tests {
             assert_eq!(allowed_in(&format!("fmi2{name}")), *phases);
         }
         assert!(allowed_in("fmi2NoSuchCall").is_empty());
+        assert_eq!(allowed_in("fmi3DeserializeFMUState"), NOT_FATAL);
     }
 }

@@ -8,7 +8,7 @@
 //! Fatal state (`fmi2Instantiate` returns NULL). A NULL or foreign instance handle returns
 //! fmi2Error without a log (there is no logger to use).
 //!
-//! The functions that take an instance are written once each by [`fmi2_functions!`]: the
+//! The functions that take an instance are written once each by `exported!`: the
 //! signature of the standard and a body on the safe instance; `tests` checks every signature
 //! against `fmi-sys`' bindgen output of the official headers.
 //!
@@ -21,32 +21,17 @@
 
 #![allow(clippy::missing_safety_doc, non_snake_case)]
 
-use super::handles::{
-    arg, component, new_state, slice, slice_mut, state_box, string, with_instance, Component,
-    StateBox, COMPONENT_MAGIC,
-};
 use super::logger::c_sink;
 use super::types::*;
 use crate::fmi::core::instance::{Instance, Instantiation};
 use crate::fmi::core::logger::Status;
-use crate::fmi::core::state::InstanceState;
+use crate::fmi::handles::{
+    arg, component, exported, serialized, slice, slice_mut, state_box, store_state, string,
+    with_instance, Component, StateBox, COMPONENT_MAGIC,
+};
 use std::ffi::CStr;
 use std::panic;
 use std::ptr;
-
-/// Exported functions that take an `fmi2Component` first and return an `fmi2Status`: each is
-/// `fn NAME(arguments) |instance, NAME_STRING| body`, run by [`with_instance`].
-macro_rules! fmi2_functions {
-    ($(fn $name:ident($($arg:ident: $ty:ty),* $(,)?) |$inst:ident, $f:ident| $body:expr;)*) => {
-        $(
-            #[no_mangle]
-            pub unsafe extern "C" fn $name(c: fmi2Component, $($arg: $ty),*) -> fmi2Status {
-                const $f: &str = stringify!($name);
-                with_instance(c, $f, |$inst: &mut Instance| $body)
-            }
-        )*
-    };
-}
 
 /// The getters and setters, one line each: the value references and values as slices, then the
 /// instance's method of the same name.
@@ -164,63 +149,14 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
     });
 }
 
-/// Puts a state made by `make` into `*fmu_state`: into the state box already there (FMI 2.0
-/// §2.1.8 lets an importer pass one back to be overwritten) or a new one.
-///
-/// SAFETY (caller): `fmu_state` is NULL or a valid `fmi2FMUstate*`.
-unsafe fn store_state(
-    inst: &mut Instance,
-    function: &'static str,
-    fmu_state: *mut fmi2FMUstate,
-    make: impl FnOnce(&mut Instance) -> Result<InstanceState, Status>,
-) -> Status {
-    if fmu_state.is_null() || !fmu_state.is_aligned() {
-        return inst.null_argument(function, "FMUstate");
-    }
-    // SAFETY: a valid fmi2FMUstate* by the FMI contract.
-    let current = unsafe { *fmu_state };
-    // SAFETY: *FMUstate is NULL or a state this FMU returned.
-    let existing = unsafe { state_box(current) };
-    if !current.is_null() && existing.is_none() {
-        return inst.invalid_argument(
-            function,
-            "*FMUstate is neither NULL nor a state of this FMU",
-        );
-    }
-    let state = match make(inst) {
-        Ok(s) => s,
-        Err(status) => return status,
-    };
-    match existing {
-        Some(b) => b.state = state,
-        // SAFETY: checked non-NULL and aligned above.
-        None => unsafe { *fmu_state = new_state(state) },
-    }
-    Status::Ok
-}
-
-/// The serialized bytes of the state behind `fmu_state`, or the refusal.
-///
-/// SAFETY (caller): `fmu_state` is NULL or a state handle of this FMU.
-unsafe fn serialized(
-    inst: &mut Instance,
-    function: &'static str,
-    fmu_state: fmi2FMUstate,
-) -> Result<Vec<u8>, Status> {
-    // SAFETY: NULL or a state of this FMU (checked by its magic).
-    let Some(b) = (unsafe { state_box(fmu_state) }) else {
-        return Err(inst.invalid_argument(function, "FMUstate is NULL or not a state of this FMU"));
-    };
-    inst.serialize(function, &b.state)
-}
-
 /// Writes the one value of a status getter.
 fn put<T>(out: &mut [T], x: T) -> Status {
     out[0] = x;
     Status::Ok
 }
 
-fmi2_functions! {
+exported! {
+    fmi2Component, fmi2Status;
     // --- logging, experiment, initialization, termination ------------------------------------
     fn fmi2SetDebugLogging(logging_on: fmi2Boolean, n_categories: usize, categories: *const fmi2String)
         |inst, F| {

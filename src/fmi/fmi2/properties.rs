@@ -13,8 +13,8 @@
 //! `PROPTEST_CASES` raises it for a longer search.
 
 use super::abi::*;
-use super::handles::instance_of;
 use super::types::*;
+use crate::fmi::handles::instance_of;
 use crate::variables::{self, BaseType, VARIABLES};
 use proptest::prelude::*;
 use std::ffi::CStr;

@@ -2,8 +2,8 @@
 //! random call sequences.
 
 use super::abi::*;
-use super::handles::*;
 use super::types::*;
+use crate::fmi::handles::*;
 use fmi_sys::fmi2 as h;
 use std::ptr;
 

@@ -8,7 +8,7 @@ impl Instance {
     // --- getters ---------------------------------------------------------------------------
 
     /// The current time: the simulation's once initialized, the start time before.
-    pub(super) fn time(&self) -> f64 {
+    pub fn time(&self) -> f64 {
         match &self.state.simulation {
             Some(s) => s.time(),
             None => self.state.experiment.start_time,

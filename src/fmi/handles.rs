@@ -1,11 +1,12 @@
-//! The handles and pointers of the C ABI: what an `fmi2Component` and an `fmi2FMUstate` point
-//! to (checked by a magic number), C arrays and strings as slices and strings, and
+//! The handles and pointers of the C ABI, the same in every shell: what an instance handle
+//! (`fmi2Component`, `fmi3Instance`) and a state handle (`fmi2FMUstate`, `fmi3FMUState`) point to
+//! (checked by a magic number), C arrays and strings as slices and strings, and
 //! [`with_instance`], which runs a call on the safe [`Instance`] inside `catch_unwind`.
 
-use super::types::*;
 use crate::fmi::core::instance::Instance;
 use crate::fmi::core::logger::Status;
 use crate::fmi::core::state::InstanceState;
+use libc::{c_char, c_uint, c_void};
 use std::any::Any;
 use std::ffi::CStr;
 use std::panic::{self, AssertUnwindSafe};
@@ -13,26 +14,26 @@ use std::ptr;
 
 /// What an `fmi2Component` points to.
 #[repr(C)]
-pub(super) struct Component {
-    pub(super) magic: u64,
-    pub(super) instance: Instance,
+pub(crate) struct Component {
+    pub(crate) magic: u64,
+    pub(crate) instance: Instance,
 }
 
 /// What an `fmi2FMUstate` points to.
 #[repr(C)]
-pub(super) struct StateBox {
-    pub(super) magic: u64,
-    pub(super) state: InstanceState,
+pub(crate) struct StateBox {
+    pub(crate) magic: u64,
+    pub(crate) state: InstanceState,
 }
 
-pub(super) const COMPONENT_MAGIC: u64 = u64::from_le_bytes(*b"StirlCmp");
-pub(super) const STATE_MAGIC: u64 = u64::from_le_bytes(*b"StirlSta");
+pub(crate) const COMPONENT_MAGIC: u64 = u64::from_le_bytes(*b"StirlCmp");
+pub(crate) const STATE_MAGIC: u64 = u64::from_le_bytes(*b"StirlSta");
 
 /// The `T` behind a handle, if its leading magic number is `magic`.
 ///
 /// SAFETY (caller): `p` is NULL or a live pointer to a `#[repr(C)]` `T` whose first field is
 /// its `u64` magic (a [`Component`] or a [`StateBox`]) made by this FMU.
-unsafe fn by_magic<'a, T>(p: *mut std::ffi::c_void, magic: u64) -> Option<&'a mut T> {
+unsafe fn by_magic<'a, T>(p: *mut c_void, magic: u64) -> Option<&'a mut T> {
     let p = p.cast::<T>();
     if p.is_null() || !p.is_aligned() {
         return None;
@@ -50,7 +51,7 @@ unsafe fn by_magic<'a, T>(p: *mut std::ffi::c_void, magic: u64) -> Option<&'a mu
 /// The component behind a handle, if it is one of ours.
 ///
 /// SAFETY (caller): `c` is NULL or a pointer returned by `fmi2Instantiate` and not yet freed.
-pub(super) unsafe fn component<'a>(c: fmi2Component) -> Option<&'a mut Component> {
+pub(crate) unsafe fn component<'a>(c: *mut c_void) -> Option<&'a mut Component> {
     // SAFETY: forwarded to the caller.
     unsafe { by_magic(c, COMPONENT_MAGIC) }
 }
@@ -58,7 +59,7 @@ pub(super) unsafe fn component<'a>(c: fmi2Component) -> Option<&'a mut Component
 /// The state behind a handle, if it is one of ours.
 ///
 /// SAFETY (caller): `s` is NULL or a pointer returned by this FMU's state functions, not freed.
-pub(super) unsafe fn state_box<'a>(s: fmi2FMUstate) -> Option<&'a mut StateBox> {
+pub(crate) unsafe fn state_box<'a>(s: *mut c_void) -> Option<&'a mut StateBox> {
     // SAFETY: forwarded to the caller.
     unsafe { by_magic(s, STATE_MAGIC) }
 }
@@ -67,12 +68,12 @@ pub(super) unsafe fn state_box<'a>(s: fmi2FMUstate) -> Option<&'a mut StateBox> 
 ///
 /// SAFETY (caller): as for [`component`].
 #[cfg(test)]
-pub(crate) unsafe fn instance_of<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
+pub(crate) unsafe fn instance_of<'a>(c: *mut c_void) -> Option<&'a mut Instance> {
     // SAFETY: forwarded to the caller.
     unsafe { component(c) }.map(|c| &mut c.instance)
 }
 
-pub(super) fn new_state(state: InstanceState) -> fmi2FMUstate {
+pub(crate) fn new_state(state: InstanceState) -> *mut c_void {
     Box::into_raw(Box::new(StateBox {
         magic: STATE_MAGIC,
         state,
@@ -88,7 +89,7 @@ fn sliceable<T>(p: *const T, n: usize) -> bool {
 /// `n` elements at `p`; None for a NULL pointer with n > 0 or an impossible length.
 ///
 /// SAFETY (caller): `p` is NULL or valid for reading `n` elements.
-pub(super) unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+pub(crate) unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     match n {
         0 => Some(&[]),
         // SAFETY: checked; validity for n elements is the caller's contract.
@@ -100,7 +101,7 @@ pub(super) unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
 /// As [`slice`], writable.
 ///
 /// SAFETY (caller): `p` is NULL or valid for writing `n` elements.
-pub(super) unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+pub(crate) unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
     match n {
         0 => Some(&mut []),
         // SAFETY: checked; validity for n elements is the caller's contract.
@@ -112,7 +113,7 @@ pub(super) unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]
 /// A copy of a C string (invalid UTF-8 replaced); None for NULL.
 ///
 /// SAFETY (caller): `s` is NULL or a NUL-terminated string.
-pub(super) unsafe fn string(s: fmi2String) -> Option<String> {
+pub(crate) unsafe fn string(s: *const c_char) -> Option<String> {
     if s.is_null() {
         None
     } else {
@@ -132,14 +133,14 @@ fn panic_message(payload: &(dyn Any + Send)) -> String {
 }
 
 /// Runs `f` on the instance of `c`, catching any panic.
-pub(super) fn with_instance(
-    c: fmi2Component,
+pub(crate) fn with_instance(
+    c: *mut c_void,
     function: &'static str,
     f: impl FnOnce(&mut Instance) -> Status,
-) -> fmi2Status {
+) -> c_uint {
     // SAFETY: `c` is, by the FMI contract, NULL or a live handle of this FMU.
     let Some(component) = (unsafe { component(c) }) else {
-        return fmi2Error;
+        return Status::Error.to_c();
     };
     let instance = &mut component.instance;
     match panic::catch_unwind(AssertUnwindSafe(|| f(instance))) {
@@ -147,10 +148,80 @@ pub(super) fn with_instance(
         Err(payload) => {
             let message = panic_message(&*payload);
             let _ = panic::catch_unwind(AssertUnwindSafe(|| instance.panicked(function, &message)));
-            fmi2Fatal
+            Status::Fatal.to_c()
         }
     }
 }
+
+/// Puts a state made by `make` into `*fmu_state`: into the state box already there (FMI 2.0
+/// §2.1.8 and FMI 3.0 let an importer pass one back to be overwritten) or a new one.
+///
+/// SAFETY (caller): `fmu_state` is NULL or a valid `fmi2FMUstate*`.
+pub(crate) unsafe fn store_state(
+    inst: &mut Instance,
+    function: &'static str,
+    fmu_state: *mut *mut c_void,
+    make: impl FnOnce(&mut Instance) -> Result<InstanceState, Status>,
+) -> Status {
+    if fmu_state.is_null() || !fmu_state.is_aligned() {
+        return inst.null_argument(function, "FMUstate");
+    }
+    // SAFETY: a valid fmi2FMUstate* by the FMI contract.
+    let current = unsafe { *fmu_state };
+    // SAFETY: *FMUstate is NULL or a state this FMU returned.
+    let existing = unsafe { state_box(current) };
+    if !current.is_null() && existing.is_none() {
+        return inst.invalid_argument(
+            function,
+            "*FMUstate is neither NULL nor a state of this FMU",
+        );
+    }
+    let state = match make(inst) {
+        Ok(s) => s,
+        Err(status) => return status,
+    };
+    match existing {
+        Some(b) => b.state = state,
+        // SAFETY: checked non-NULL and aligned above.
+        None => unsafe { *fmu_state = new_state(state) },
+    }
+    Status::Ok
+}
+
+/// The serialized bytes of the state behind `fmu_state`, or the refusal.
+///
+/// SAFETY (caller): `fmu_state` is NULL or a state handle of this FMU.
+pub(crate) unsafe fn serialized(
+    inst: &mut Instance,
+    function: &'static str,
+    fmu_state: *mut c_void,
+) -> Result<Vec<u8>, Status> {
+    // SAFETY: NULL or a state of this FMU (checked by its magic).
+    let Some(b) = (unsafe { state_box(fmu_state) }) else {
+        return Err(inst.invalid_argument(function, "FMUstate is NULL or not a state of this FMU"));
+    };
+    inst.serialize(function, &b.state)
+}
+
+/// Exported functions that take an instance handle first and return a status: each is
+/// `fn NAME(arguments) |instance, NAME_STRING| body`, run by [`with_instance`]. The first line
+/// names the shell's handle and status types.
+macro_rules! exported {
+    ($handle:ty, $status:ty; $(fn $name:ident($($arg:ident: $ty:ty),* $(,)?) |$inst:ident, $f:ident| $body:expr;)*) => {
+        $(
+            #[no_mangle]
+            pub unsafe extern "C" fn $name(c: $handle, $($arg: $ty),*) -> $status {
+                const $f: &str = stringify!($name);
+                $crate::fmi::handles::with_instance(
+                    c,
+                    $f,
+                    |$inst: &mut $crate::fmi::core::instance::Instance| $body,
+                )
+            }
+        )*
+    };
+}
+pub(crate) use exported;
 
 /// Returns from a closure with the refusal when a slice could not be made.
 macro_rules! arg {
@@ -161,4 +232,4 @@ macro_rules! arg {
         }
     };
 }
-pub(super) use arg;
+pub(crate) use arg;

@@ -1,0 +1,157 @@
+"""The FMI 3.0 FMU (target/fmu/fmi3, issue #15): the same model behind a second shell.
+
+- fmpy's validate_fmu reports nothing for either FMU.
+- fmpy simulates both; every common output agrees bit for bit for the OMEGA and PPG-102 presets
+  (the same core, the same libraries: no tolerance is needed).
+- Through fmpy's FMU3Slave every call returns fmi3OK, and the FMI 3 shell keeps the core's
+  conformance: refusals (out of range: Discard, nothing changed; a call out of phase: Error), the
+  state functions and serialization, the bound of work per call, the envelope.
+"""
+
+import tempfile
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy import read_model_description, simulate_fmu
+from fmpy.fmi3 import FMU3Slave, fmi3LogMessageCallback
+from fmpy.validation import validate_fmu
+
+from support import FMU, VARS, preset
+
+FMU3 = FMU.parent / "fmi3" / FMU.name
+MD3 = read_model_description(str(FMU3))
+VARS3 = {v.name: v for v in MD3.modelVariables}
+OUTPUTS = [n for n, v in VARS.items() if v.causality == "output"]
+OK, WARNING, DISCARD, ERROR = range(4)
+
+
+def test_validate_fmu_reports_nothing_for_either_fmu():
+    assert validate_fmu(str(FMU)) == []
+    assert validate_fmu(str(FMU3)) == []
+
+
+def test_the_descriptions_agree_variable_by_variable():
+    """Generated from the FMI 2 one: same names, units, ranges and starts; FMI 3 types."""
+    kinds = {"Real": "Float64", "Integer": "Int32", "Boolean": "Boolean", "Enumeration": "Enumeration"}
+    assert set(VARS) == set(VARS3)
+    for name, v2 in VARS.items():
+        v3 = VARS3[name]
+        assert v3.type == kinds[v2.type], name
+        for attr in ("causality", "variability", "unit", "min", "max", "start", "declaredType"):
+            a, b = getattr(v2, attr, None), getattr(v3, attr, None)
+            if attr == "declaredType":
+                a, b = a and a.name, b and b.name
+            if attr == "start" and v2.type == "Boolean":
+                a, b = str(a).lower() in ("true", "1"), str(b).lower() in ("true", "1")
+            assert str(a) == str(b), (name, attr, a, b)
+    assert MD3.instantiationToken == read_model_description(str(FMU)).guid
+    assert len({v.valueReference for v in MD3.modelVariables}) == len(MD3.modelVariables), "one space"
+    binaries = sorted(p.name for p in (unzip_dir_of(FMU3) / "binaries").iterdir())
+    assert binaries == ["x86_64-linux", "x86_64-windows"]
+
+
+def unzip_dir_of(fmu):
+    d = tempfile.mkdtemp()
+    zipfile.ZipFile(fmu).extractall(d)
+    return Path(d)
+
+
+@pytest.mark.parametrize("name", ["omega", "ppg102"])
+def test_fmi2_and_fmi3_agree_bit_for_bit(name):
+    runs = [simulate_fmu(str(f), start_values=preset(name), stop_time=0.4, output_interval=0.01,
+                         output=OUTPUTS, fmi_type="CoSimulation") for f in (FMU, FMU3)]
+    assert len(runs[0]) == len(runs[1]) == 41
+    differ = [n for n in OUTPUTS if not np.array_equal(runs[0][n], runs[1][n])]
+    assert not differ, differ
+    assert np.isfinite(runs[1]["cycle.input_power"]).all()
+
+
+class Slave3:
+    """fmpy's FMU3Slave with every logged message kept (status, category, message)."""
+
+    def __init__(self):
+        self.log = []
+
+        def record(env, status, category, message):
+            self.log.append((status, category.decode(), message.decode()))
+
+        self.callback = fmi3LogMessageCallback(record)
+        self.fmu = FMU3Slave(guid=MD3.instantiationToken, unzipDirectory=unzip_dir_of(FMU3),
+                             modelIdentifier=MD3.coSimulation.modelIdentifier, instanceName="fmi3")
+        self.fmu.instantiate(logMessage=self.callback)
+
+    def set(self, name, value):
+        v = VARS3[name]
+        setter = {"Float64": self.fmu.setFloat64, "Int32": self.fmu.setInt32, "Boolean": self.fmu.setBoolean,
+                  "Enumeration": self.fmu.setInt64}[v.type]
+        setter([v.valueReference], [value])
+
+    def get(self, name):
+        return self.fmu.getFloat64([VARS3[name].valueReference])[0]
+
+    def status(self, call, *args):
+        """The status of a call: fmpy raises for Discard and above."""
+        try:
+            call(*args)
+            return OK
+        except Exception as e:  # fmpy's FMICallException carries the status
+            return getattr(e, "status", ERROR)
+
+
+@pytest.mark.parametrize("name", ["omega", "ppg102"])
+def test_fmpy_runs_the_fmi3_presets_with_every_status_ok(name):
+    s = Slave3()
+    s.fmu.enterInitializationMode(startTime=0.0)
+    for k, x in preset(name).items():
+        s.set(k, x)
+    s.fmu.exitInitializationMode()
+    t = 0.0
+    for _ in range(40):
+        event, terminate, early, last = s.fmu.doStep(t, 0.01)
+        assert not (event or terminate or early) and last == pytest.approx(t + 0.01)
+        t += 0.01
+    assert np.isfinite(s.get("cycle.net_cooling_power"))
+    s.fmu.terminate()
+    s.fmu.freeInstance()
+    assert all(status == OK for status, _, _ in s.log), [m for m in s.log if m[0] != OK]
+    if name == "ppg102":
+        assert [c for _, c, _ in s.log].count("logNoticeRange") == 2, s.log
+
+
+def test_fmi3_refusals_states_bound_and_envelope():
+    s = Slave3()
+    # Out of phase: doStep before initialization is an Error, logged.
+    assert s.status(s.fmu.doStep, 0.0, 0.01) == ERROR
+    assert "illegal call sequence" in s.log[-1][2]
+    s.fmu.enterInitializationMode(startTime=0.0)
+    s.fmu.exitInitializationMode()
+    # Out of range: Discard, nothing changed.
+    before = s.get("T_cold")
+    assert s.status(s.set, "T_cold", 5000.0) == DISCARD
+    assert s.get("T_cold") == before and "above its maximum" in s.log[-1][2]
+    s.fmu.doStep(0.0, 0.01)
+    # State functions: get, serialize, step on, deserialize, restore: the same outputs again.
+    state = s.fmu.getFMUState()
+    data = s.fmu.serializeFMUState(state)
+    s.fmu.doStep(0.01, 0.01)
+    after = s.get("pressure")
+    restored = s.fmu.deserializeFMUState(data)
+    s.fmu.setFMUState(restored)
+    s.fmu.doStep(0.01, 0.01)
+    assert s.get("pressure") == after
+    s.fmu.freeFMUState(state)
+    s.fmu.freeFMUState(restored)
+    # The envelope: T_cold above T_hot and reversed rotation simulate, with fmi3OK.
+    s.set("T_cold", 350.0)
+    s.set("speed", -100.0)
+    s.fmu.doStep(0.02, 0.01)
+    assert np.isfinite(s.get("cycle.net_cooling_power"))
+    # The bound of work per call: a 1e9 s step stops with Discard and the time reached.
+    s.set("speed", 314.0)
+    assert s.status(s.fmu.doStep, 0.03, 1e9) == DISCARD
+    assert any("bound of work per call" in m for _, _, m in s.log)
+    s.fmu.freeInstance()
+    statuses = {c: st for st, c, _ in s.log}
+    assert statuses.get("logNoticeRegime") == OK and statuses.get("logNoticeReversedRotation") == OK
