@@ -173,6 +173,12 @@
         <Item name="integrated" value="2" description="Integrated from speed, from the start value of crank_angle; later crank_angle values are ignored (with one warning)"/>
       </Enumeration>
     </SimpleType>
+    <SimpleType name="TimeResolution">
+      <Enumeration>
+        <Item name="crank_angle" value="1" description="March the crank angle on the substep grid; whole revolutions at constant inputs come from one cached revolution"/>
+        <Item name="cycle_average" value="2" description="Quasi-steady: never march; cycle.* is the steady cycle at the inputs, energy.* integrates its powers (trapezoidal in the inputs), the instantaneous outputs are those of the steady cycle at the step end's crank angle"/>
+      </Enumeration>
+    </SimpleType>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Warnings: an operating point outside a correlation's range"/>
@@ -691,6 +697,10 @@
     <!-- index 127 -->
     <ScalarVariable name="gas_mass" valueReference="96" description="Working-gas mass m_t" causality="output" variability="continuous">
       <Real unit="kg" displayUnit="mg"/>
+    </ScalarVariable>
+    <!-- index 128 -->
+    <ScalarVariable name="time_resolution" valueReference="200" description="Crank-angle march (default) or the cycle-averaged (quasi-steady) model for long thermal simulations" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="TimeResolution" start="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -315,6 +315,15 @@ pub enum CrankAngleSource {
     Integrated,
 }
 
+/// How time is resolved (FMU parameter `time_resolution`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum TimeResolution {
+    /// The crank-angle march (whole revolutions at constant inputs from one cached revolution).
+    CrankAngle,
+    /// The quasi-steady model: the steady cycle at the inputs, never marched.
+    CycleAverage,
+}
+
 /// Every parameter of the model. Temperatures and speed are operating-point inputs
 /// ([`OperatingPoint`]), not parameters.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -346,6 +355,8 @@ pub struct Parameters {
     pub substeps: i32,
     /// Where the crank angle comes from.
     pub crank_angle_source: CrankAngleSource,
+    /// Crank-angle march or cycle averages.
+    pub time_resolution: TimeResolution,
 }
 
 /// Where the machine runs: the inputs of the FMU.

@@ -13,6 +13,8 @@ use super::outputs::LossSet;
 use super::params::*;
 use std::f64::consts::PI;
 
+mod constants;
+
 /// Geometry derived once from the parameters.
 #[derive(Clone, Copy, Debug)]
 pub struct Geometry {
@@ -76,6 +78,45 @@ pub struct Model {
     pub gas: Gas,
     pub mechanism: Mechanism,
     pub geometry: Geometry,
+    /// The volumes on the fixed crank-angle grid θ_k = k (2π/n), k = 0..n for n =
+    /// `parameters.substeps`: the mechanism depends on the parameters only, so the march and the
+    /// cycle constants read it instead of evaluating sines at every point (40 B a point).
+    grid: Vec<Volumes>,
+    /// Means over the grid that depend on the parameters only.
+    volume_means: VolumeMeans,
+}
+
+/// Parameter-only means over the crank-angle grid.
+#[derive(Clone, Copy, Debug)]
+struct VolumeMeans {
+    /// Mean volume of the whole working gas [m³].
+    total: f64,
+    /// Mean compression-space volume [m³].
+    compression: f64,
+    /// Mean of 1/(total volume) [1/m³].
+    inverse_total: f64,
+}
+
+/// Pressure and interface mass flows at one crank angle.
+#[derive(Clone, Copy, Debug)]
+struct Flows {
+    /// Uniform pressure p [Pa].
+    pressure: f64,
+    /// Interface mass flows, positive towards the cold end [kg/s]: compression→cooler,
+    /// cooler→regenerator, regenerator→freezer, freezer→expansion.
+    ck: f64,
+    kr: f64,
+    rf: f64,
+    fe: f64,
+    /// Representative regenerator flow (ṁ_kr + ṁ_rf)/2 [kg/s].
+    regenerator: f64,
+}
+
+/// The angle of grid point `k` of `n` a revolution [rad]: k (2π/n), the one definition the
+/// grid table and the march share (so that a grid point's volumes are bit for bit the table's).
+#[inline]
+pub fn grid_angle(k: i64, n: usize) -> f64 {
+    k as f64 * (2.0 * PI / n as f64)
 }
 
 /// Gas properties of one space, at its temperature and the cycle-mean pressure.
@@ -251,12 +292,51 @@ impl Model {
     pub fn new(parameters: Parameters) -> Result<Model, ParameterError> {
         parameters.validate()?;
         let mechanism = Mechanism::new(&parameters);
-        Ok(Model {
+        let n = parameters.substeps as usize;
+        let grid: Vec<Volumes> = (0..n as i64)
+            .map(|k| mechanism.at(grid_angle(k, n)))
+            .collect();
+        let mut model = Model {
             gas: Gas::new(parameters.gas),
             geometry: Geometry::new(&parameters, &mechanism),
             mechanism,
             parameters,
-        })
+            grid,
+            volume_means: VolumeMeans {
+                total: 0.0,
+                compression: 0.0,
+                inverse_total: 0.0,
+            },
+        };
+        model.volume_means = model.volume_means();
+        Ok(model)
+    }
+
+    /// The grid's parameter-only means.
+    fn volume_means(&self) -> VolumeMeans {
+        let n = self.grid.len() as f64;
+        let (mut total, mut compression, mut inverse_total) = (0.0, 0.0, 0.0);
+        for v in &self.grid {
+            let t = self.total_volume(v);
+            total += t;
+            inverse_total += 1.0 / t;
+            compression += v.compression;
+        }
+        VolumeMeans {
+            total: total / n,
+            compression: compression / n,
+            inverse_total: inverse_total / n,
+        }
+    }
+
+    /// Grid points per revolution [1].
+    pub fn substeps(&self) -> usize {
+        self.grid.len()
+    }
+
+    /// Bytes of the grid table this model holds on the heap.
+    pub fn grid_bytes(&self) -> usize {
+        self.grid.capacity() * std::mem::size_of::<Volumes>()
     }
 
     /// Σ V_i/T_i and its θ-derivative at one crank angle [m³/K, m³/(K rad)], with the
@@ -277,11 +357,6 @@ impl Model {
         (s, ds)
     }
 
-    /// The volumes at the `n` grid angles θ_k = 2πk/n.
-    fn grid(&self, n: usize) -> impl Iterator<Item = Volumes> + '_ {
-        (0..n).map(move |k| self.mechanism.at(2.0 * PI * k as f64 / n as f64))
-    }
-
     /// Total working-gas volume at one crank angle [m³].
     fn total_volume(&self, v: &Volumes) -> f64 {
         let p = &self.parameters;
@@ -294,288 +369,9 @@ impl Model {
             + v.expansion
     }
 
-    /// The cycle constants at an operating point on a grid of `parameters.substeps` points.
-    pub fn cycle_constants(&self, op: OperatingPoint) -> Result<CycleConstants, ParameterError> {
-        op.validate()?;
-        let p = &self.parameters;
-        let n = p.substeps as usize;
-        let (t_h, t_c) = (op.t_hot, op.t_cold);
-        let t_r = log_mean_temperature(t_h, t_c);
-        let r = self.gas.gas_constant();
-        let regen_reduced = self.geometry.regenerator_gas_volume / t_r;
-        // One pass over the grid for the geometric means (no allocation: the grid is recomputed
-        // in each pass, which is cheaper than storing it when the inputs change every step).
-        let (mut sum_inverse, mut s_min, mut s_max) = (0.0, f64::INFINITY, 0.0f64);
-        let (mut sum_total, mut sum_compression, mut sum_inverse_total) = (0.0, 0.0, 0.0);
-        for v in self.grid(n) {
-            let s = self.reduced_volume(&v, t_h, regen_reduced, t_c).0;
-            sum_inverse += 1.0 / s;
-            s_min = s_min.min(s);
-            s_max = s_max.max(s);
-            let total = self.total_volume(&v);
-            sum_total += total;
-            sum_inverse_total += 1.0 / total;
-            sum_compression += v.compression;
-        }
-        let mean_inverse = sum_inverse / n as f64;
-        let gas_mass = match p.charge_mode {
-            ChargeMode::FixedMass => {
-                let mean_inverse_fill = p.charge.fill_temperature * sum_inverse_total / n as f64;
-                p.charge.fill_pressure / (r * mean_inverse_fill)
-            }
-            ChargeMode::MeanPressure => match p.options.mean_pressure_definition {
-                MeanPressureDefinition::Arithmetic => p.mean_pressure / (r * mean_inverse),
-                MeanPressureDefinition::Geometric => p.mean_pressure * (s_min * s_max).sqrt() / r,
-            },
-        };
-        let mut c = CycleConstants {
-            operating_point: op,
-            substeps: n,
-            regenerator_temperature: t_r,
-            gas_mass,
-            mean_pressure: gas_mass * r * mean_inverse,
-            max_pressure: gas_mass * r / s_min,
-            min_pressure: gas_mass * r / s_max,
-            mean_total_volume: sum_total / n as f64,
-            mean_compression_volume: sum_compression / n as f64,
-            max_regenerator_flow: 0.0,
-            mean_regenerator_flow: 0.0,
-            regenerator_reynolds_max: 0.0,
-            regenerator_reynolds_mean: 0.0,
-            regenerator_effectiveness: 1.0,
-            hysteresis_peclet: 0.0,
-            hot: SpaceProperties::default(),
-            regenerator: SpaceProperties::default(),
-            cold: SpaceProperties::default(),
-            gap: SpaceProperties::default(),
-            gamma_hot: self.gas.gamma(t_h),
-            finite_speed_a_over_c: finite_speed::a_over_c(self.gas.gamma(t_h), r, t_h),
-            regenerator_loss_per_mass: 0.0,
-            constant_loss: LossSet::default(),
-            instant: InstantConstants::default(),
-        };
-        let properties = |t: f64| {
-            let rho = self.gas.density(c.mean_pressure, t);
-            SpaceProperties {
-                temperature: t,
-                viscosity: self.gas.viscosity(t, rho),
-                conductivity: self.gas.conductivity(t, rho),
-                cp: self.gas.cp(t),
-            }
-        };
-        c.hot = properties(t_h);
-        c.regenerator = properties(t_r);
-        c.cold = properties(t_c);
-        c.gap = properties(0.5 * (t_h + t_c));
-        let g = &self.geometry;
-        c.instant = InstantConstants {
-            mass_gas_constant: gas_mass * r,
-            speed_over_gas_constant: op.speed / r,
-            regenerator_reduced_volume: regen_reduced,
-            rt_hot: r * t_h,
-            rt_regenerator: r * t_r,
-            rt_cold: r * t_c,
-            regenerator: regenerator_flow::Matrix::new(
-                c.regenerator.viscosity,
-                p.regenerator.length,
-                g.regenerator_hydraulic_diameter,
-            ),
-            passage: TubeFlow::new(g.passage, c.hot.viscosity),
-            cooler: TubeFlow::new(g.cooler, c.hot.viscosity),
-            freezer: TubeFlow::new(g.freezer, c.cold.viscosity),
-        };
-        let (mut max_flow, mut sum_flow) = (0.0f64, 0.0);
-        for v in self.grid(n) {
-            let flow = self.flows(&c, &v).3.abs();
-            max_flow = max_flow.max(flow);
-            sum_flow += flow;
-        }
-        c.max_regenerator_flow = max_flow;
-        c.mean_regenerator_flow = sum_flow / n as f64;
-        self.set_constant_losses(&mut c);
-        if p.friction.mode == FrictionMode::Efficiency && p.losses.mechanical_friction {
-            // Eq. (25'): (1/η_m − 1) × the cycle average of every other input term. Turning
-            // backwards, the indicated power changes sign while the mechanism transmits as much:
-            // it counts with the sign of the speed, so friction is the same either way.
-            let direction = if op.speed < 0.0 { -1.0 } else { 1.0 };
-            let other = self
-                .grid(n)
-                .map(|v| {
-                    let i = self.instant_at(&c, &v);
-                    direction * i.indicated_power + i.loss.work()
-                })
-                .sum::<f64>()
-                / n as f64;
-            c.constant_loss.mechanical_friction =
-                mechanical_friction::efficiency_power(p.friction.mechanical_efficiency, other);
-        }
-        Ok(c)
-    }
-
-    /// The cycle-constant loss rates of spec §8.10.
-    fn set_constant_losses(&self, c: &mut CycleConstants) {
-        let p = &self.parameters;
-        let g = &self.geometry;
-        let op = c.operating_point;
-        // Every loss below is a dissipation: it depends on how fast the machine turns, not on
-        // the direction.
-        let frequency = op.speed.abs() / (2.0 * PI);
-        let delta_t = op.t_hot - op.t_cold;
-        let on = &p.losses;
-        let area = g.regenerator_flow_area;
-        let d_h = g.regenerator_hydraulic_diameter;
-        let mu_r = c.regenerator.viscosity;
-        c.regenerator_reynolds_max = c.max_regenerator_flow * d_h / (area * mu_r);
-        c.regenerator_reynolds_mean = c.mean_regenerator_flow * d_h / (area * mu_r);
-        let loss = &mut c.constant_loss;
-
-        if p.options.regenerator_flow_mode == RegeneratorFlowMode::Max {
-            let mean_density = c.gas_mass / c.mean_total_volume;
-            loss.regenerator_flow = switch(
-                on.regenerator_flow,
-                regenerator_flow::max_mode_power(
-                    c.max_regenerator_flow,
-                    mean_density,
-                    mu_r,
-                    area,
-                    p.regenerator.length,
-                    d_h,
-                ),
-            );
-        }
-
-        c.regenerator_effectiveness = regenerator_thermal::effectiveness(
-            c.mean_regenerator_flow,
-            area,
-            d_h,
-            g.regenerator_wetted_area,
-            mu_r,
-            c.regenerator.conductivity,
-            c.regenerator.cp,
-        );
-        let half = if p.options.regenerator_loss_half {
-            0.5
-        } else {
-            1.0
-        };
-        c.regenerator_loss_per_mass = switch(
-            on.regenerator_thermal,
-            half * (1.0 - c.regenerator_effectiveness) * c.regenerator.cp * delta_t,
-        );
-
-        if p.options.finite_speed_mode == FiniteSpeedMode::Mean {
-            loss.finite_speed = switch(
-                on.finite_speed,
-                finite_speed::mean_power(
-                    c.mean_pressure,
-                    c.finite_speed_a_over_c,
-                    p.piston.stroke,
-                    g.piston_swept_volume,
-                    frequency,
-                ),
-            );
-        }
-
-        let (hys_work, peclet) = self.hysteresis_work(c);
-        c.hysteresis_peclet = peclet;
-        let loss = &mut c.constant_loss;
-        loss.hysteresis = switch(on.hysteresis, hys_work * frequency);
-
-        if p.friction.mode == FrictionMode::Correlation {
-            let volume = match p.friction.volume {
-                FrictionVolume::Piston => g.piston_swept_volume,
-                FrictionVolume::PistonAndDisplacer => {
-                    g.piston_swept_volume + g.displacer_swept_volume
-                }
-            };
-            loss.mechanical_friction = switch(
-                on.mechanical_friction,
-                mechanical_friction::correlation_power(
-                    p.friction.multiplier,
-                    p.piston.stroke,
-                    volume,
-                    frequency,
-                ),
-            );
-        }
-
-        let d = &p.displacer;
-        // The classic shuttle formula has no speed in it; a displacer at rest shuttles nothing
-        // (a step at speed 0, documented in the shuttle loss).
-        loss.shuttle = switch(
-            on.shuttle && op.speed != 0.0,
-            shuttle::power(
-                d.stroke,
-                c.gap.conductivity,
-                d.diameter,
-                delta_t,
-                d.gap,
-                d.length,
-            ),
-        );
-        let gap = pump::Gap {
-            diameter: d.diameter,
-            gap: d.gap,
-            length: d.length,
-            nusselt: p.pump.gap_nusselt,
-            mass_flow_factor: p.pump.mass_flow_factor,
-        };
-        let p_amplitude = 0.5 * (c.max_pressure - c.min_pressure);
-        loss.pump = switch(
-            on.pump,
-            gap.power(
-                frequency,
-                p_amplitude,
-                self.gas.gas_constant(),
-                c.gap.temperature,
-                c.gap.conductivity,
-                c.gap.cp,
-                delta_t,
-            ),
-        );
-        let k = &p.conduction;
-        loss.conduction = switch(
-            on.conduction,
-            conduction::power(
-                k.conductivity,
-                k.outer_diameter,
-                k.inner_diameter,
-                k.length,
-                delta_t,
-            ),
-        );
-    }
-
-    /// Hysteresis work per cycle [J] and the Peclet number, eqs. (22)–(23).
-    fn hysteresis_work(&self, c: &CycleConstants) -> (f64, f64) {
-        let p = &self.parameters;
-        let op = c.operating_point;
-        let volume = match p.options.hysteresis_volume {
-            HysteresisVolume::Compression => c.mean_compression_volume,
-            HysteresisVolume::Working => c.mean_total_volume,
-        };
-        let a_p = self.mechanism.piston_area;
-        let hydraulic_diameter = match p.options.hysteresis_hydraulic_diameter {
-            HysteresisHydraulicDiameter::Compression => {
-                4.0 * volume / (2.0 * a_p + 4.0 * volume / p.piston.diameter)
-            }
-            HysteresisHydraulicDiameter::PistonFaces => 4.0 * volume / (2.0 * a_p),
-        };
-        let density = self.gas.density(c.mean_pressure, op.t_hot);
-        let diffusivity = c.hot.conductivity / (density * c.hot.cp);
-        let peclet = hysteresis::peclet(op.speed.abs(), hydraulic_diameter, diffusivity);
-        let f = match p.options.hysteresis_function {
-            HysteresisFunction::Lee => hysteresis::lee(peclet),
-            HysteresisFunction::Kornhauser => hysteresis::kornhauser(peclet),
-        };
-        let p_amplitude = 0.5 * (c.max_pressure - c.min_pressure);
-        let work = hysteresis::work_per_cycle(c.gamma_hot, c.mean_pressure, volume, p_amplitude, f);
-        (work, peclet)
-    }
-
-    /// Pressure, dp/dθ and the interface flows (ck, kr, rf, fe, regenerator) at one angle.
+    /// Pressure and the interface flows at one set of volumes.
     #[inline(always)]
-    fn flows(&self, c: &CycleConstants, v: &Volumes) -> (f64, f64, [f64; 4], f64, f64) {
+    fn flows(&self, c: &CycleConstants, v: &Volumes) -> Flows {
         let op = &c.operating_point;
         let (t_h, t_r, t_c) = (op.t_hot, c.regenerator_temperature, op.t_cold);
         let p = &self.parameters;
@@ -593,13 +389,33 @@ impl Model {
         let kr = ck - dm_k;
         let rf = kr - dm_r;
         let fe = rf - dm_f;
-        (pressure, dp, [ck, kr, rf, fe], 0.5 * (kr + rf), s)
+        Flows {
+            pressure,
+            ck,
+            kr,
+            rf,
+            fe,
+            regenerator: 0.5 * (kr + rf),
+        }
     }
 
     /// Everything at crank angle `theta` [rad] for the cycle constants `c`.
     #[inline]
     pub fn instant(&self, c: &CycleConstants, theta: f64) -> Instant {
         self.instant_at(c, &self.mechanism.at(theta))
+    }
+
+    /// Everything at grid point `k` (taken modulo the substeps) of the fixed grid: bit for bit
+    /// [`Model::instant`] at [`grid_angle`]`(k)` reduced to one revolution.
+    #[inline]
+    pub fn instant_on_grid(&self, c: &CycleConstants, k: usize) -> Instant {
+        self.evaluate(c, &self.grid[k % self.grid.len()])
+    }
+
+    /// The integrands at grid point `k` (< substeps): [`Model::instant_on_grid`]`.rates()`.
+    #[inline]
+    pub fn rates_on_grid(&self, c: &CycleConstants, k: usize) -> Rates {
+        self.evaluate(c, &self.grid[k]).rates()
     }
 
     /// Everything at one set of volumes.
@@ -624,7 +440,14 @@ impl Model {
         let on = &p.losses;
         let op = &c.operating_point;
         let omega = op.speed;
-        let (pressure, _dp, [ck, kr, rf, fe], regen_flow, _s) = self.flows(c, v);
+        let Flows {
+            pressure,
+            ck,
+            kr,
+            rf,
+            fe,
+            regenerator: regen_flow,
+        } = self.flows(c, v);
 
         let mut loss = c.constant_loss;
         // Regenerator: time-resolved pressure drop at the local density.

@@ -5,15 +5,23 @@
 //! The library's cycle totals ([`steady_cycle`]) come out of the same integration, so at constant
 //! inputs the FMU's averages equal them to round-off.
 
-use super::balance::{self, Balance, Energies};
+use super::balance::{self, Energies};
 use super::cycle::{CycleConstants, Instant, Model};
 use super::envelope::{self, Category, Notice};
 use super::outputs::{CycleAverages, EnergyTotals, Outputs};
-use super::params::{CrankAngleSource, Inputs, ParameterError, Parameters, CRANK_ANGLE_RANGE};
+use super::params::{
+    CrankAngleSource, Inputs, ParameterError, Parameters, TimeResolution, CRANK_ANGLE_RANGE,
+};
+use march::{accumulate, instant_at, march, CompensatedSum, Grid, RevolutionIntegral};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeSet;
 use std::f64::consts::PI;
 use std::fmt;
+
+mod march;
+mod revolution;
+
+pub use march::{steady_cycle, MAX_GRID_INDEX};
 
 /// Why the model refused.
 #[derive(Clone, Debug, PartialEq)]
@@ -41,140 +49,6 @@ impl From<ParameterError> for ModelError {
     }
 }
 
-/// A crank angle within this fraction of a substep of a grid point is that grid point: step
-/// ends computed as θ + ω h land on the grid up to round-off.
-const SNAP: f64 = 1e-9;
-
-/// Where a crank angle lies on the grid of `n` points a revolution.
-struct Grid {
-    substep: f64,
-}
-
-impl Grid {
-    fn new(n: usize) -> Grid {
-        Grid {
-            substep: 2.0 * PI / n as f64,
-        }
-    }
-
-    /// The grid index of θ when θ is (within [`SNAP`]) a grid point.
-    fn index_of(&self, theta: f64) -> Option<i64> {
-        let k = (theta / self.substep).round();
-        ((theta / self.substep - k).abs() < SNAP).then_some(k as i64)
-    }
-
-    /// The nearest grid index beyond θ: above it (`up`) or below it.
-    fn beyond(&self, theta: f64, up: bool) -> i64 {
-        let x = theta / self.substep;
-        (if up { x.ceil() } else { x.floor() }) as i64
-    }
-
-    fn angle(&self, k: i64) -> f64 {
-        k as f64 * self.substep
-    }
-
-    /// Whether every grid index up to |θ| is exact (|θ|/substep ≤ [`MAX_GRID_INDEX`]).
-    fn holds(&self, theta: f64) -> bool {
-        (theta / self.substep).abs() <= MAX_GRID_INDEX
-    }
-}
-
-/// The largest grid index a step may reach: 2⁵³, below which every integer is a double, far
-/// from `i64`'s limits. The declared ranges keep the start of a step below 1.6e14; only a step
-/// of more than about 1e15 substeps (years of computing) would reach it, and is refused.
-pub const MAX_GRID_INDEX: f64 = 9_007_199_254_740_992.0;
-
-/// Integrates from `theta0` to `theta1` along the direction of the speed `omega` (forwards,
-/// θ1 > θ0, for ω > 0; backwards, θ1 < θ0, for ω < 0), calling `node` with each segment's energies
-/// and whether the segment ends on a revolution boundary (a grid point whose index is a multiple
-/// of the substeps). Returns the final instant. The caller keeps |θ|/substep within
-/// [`MAX_GRID_INDEX`], so every index is exact and no arithmetic on it overflows.
-///
-/// The hot path of the FMU: the grid points in between are evaluated as their integrands only
-/// ([`Model::rates`]), the final point as a whole [`Instant`] for the outputs; each segment is one
-/// [`Energies::trapezoid`] (its duration Δθ/ω is positive in either direction), and the boundary
-/// test follows the grid index without a division.
-fn march(
-    model: &Model,
-    c: &CycleConstants,
-    start: &Instant,
-    theta0: f64,
-    theta1: f64,
-    mut node: impl FnMut(&Energies, bool),
-) -> Instant {
-    let grid = Grid::new(c.substeps);
-    let n = c.substeps as i64;
-    let omega = c.operating_point.speed;
-    let forwards = theta1 >= theta0;
-    let dir: i64 = if forwards { 1 } else { -1 };
-    // The first grid point strictly after θ0 and the last strictly before θ1, along `dir`.
-    let first = match grid.index_of(theta0) {
-        Some(k) => k + dir,
-        None => grid.beyond(theta0, forwards),
-    };
-    let end = grid.index_of(theta1);
-    let last = end
-        .map(|k| k - dir)
-        .unwrap_or_else(|| grid.beyond(theta1, !forwards));
-    let count = (last - first) * dir + 1;
-    let segment = Energies::trapezoid;
-    let mut a = start.rates();
-    let mut theta_a = theta0;
-    // k.rem_euclid(n) of the grid index k, stepped along with k.
-    let mut k = first;
-    let mut phase = first.rem_euclid(n);
-    for _ in 0..count.max(0) {
-        let theta_b = grid.angle(k);
-        let b = model.rates(c, theta_b);
-        node(&segment(&a, &b, (theta_b - theta_a) / omega), phase == 0);
-        k += dir;
-        phase += dir;
-        if phase == n {
-            phase = 0;
-        } else if phase < 0 {
-            phase = n - 1;
-        }
-        a = b;
-        theta_a = theta_b;
-    }
-    let theta_end = end.map(|k| grid.angle(k)).unwrap_or(theta1);
-    let b = model.instant(c, theta_end);
-    let boundary = end.is_some_and(|k| k.rem_euclid(n) == 0);
-    node(
-        &segment(&a, &b.rates(), (theta_end - theta_a) / omega),
-        boundary,
-    );
-    b
-}
-
-/// One revolution at constant inputs from θ = 0 on the grid: the library's cycle totals.
-pub fn steady_cycle(model: &Model, c: &CycleConstants) -> (Energies, CycleAverages, Balance) {
-    let mut total = Energies::default();
-    let speed = c.operating_point.speed;
-    if speed != 0.0 {
-        // One revolution in the direction of rotation.
-        let start = model.instant(c, 0.0);
-        march(model, c, &start, 0.0, (2.0 * PI).copysign(speed), |e, _| {
-            accumulate(&mut total, e)
-        });
-    } else {
-        // At rest nothing turns: the constant rates over one second.
-        let i = model.instant(c, 0.0);
-        total.add_trapezoid(&i, &i, 1.0);
-    }
-    let (averages, balance) = balance::averages(&total, &model.parameters, &c.operating_point);
-    (total, averages, balance)
-}
-
-fn accumulate(total: &mut Energies, e: &Energies) {
-    total.duration += e.duration;
-    total.indicated_work += e.indicated_work;
-    total.expansion_heat += e.expansion_heat;
-    total.compression_heat += e.compression_heat;
-    total.pressure_time += e.pressure_time;
-    total.loss.add_scaled(&e.loss, 1.0);
-}
-
 /// The state that a simulation is: everything else is derived from it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 struct State {
@@ -187,7 +61,9 @@ struct State {
     revolution: Energies,
     revolution_complete_from_start: bool,
     averages: CycleAverages,
+    /// Running totals and their compensations (the round-off a compensated sum carries).
     totals: EnergyTotals,
+    totals_compensation: EnergyTotals,
     /// Shaft angle turned since the start [rad].
     turned: f64,
     warned: BTreeSet<String>,
@@ -199,6 +75,41 @@ impl State {
     /// check comes every step a driven crank angle or an operating point outside a range does).
     fn first_warning(&mut self, key: &str) -> bool {
         !self.warned.contains(key) && self.warned.insert(key.to_string())
+    }
+
+    /// Adds the energies `input` and `net_cooling` \[J\] to the running totals, compensated.
+    #[inline(always)]
+    fn add_totals(&mut self, input: f64, net_cooling: f64) {
+        let mut i = self.input_total();
+        let mut q = self.net_cooling_total();
+        i.add(input);
+        q.add(net_cooling);
+        self.set_totals(i, q);
+    }
+
+    fn input_total(&self) -> CompensatedSum {
+        CompensatedSum {
+            sum: self.totals.input,
+            compensation: self.totals_compensation.input,
+        }
+    }
+
+    fn net_cooling_total(&self) -> CompensatedSum {
+        CompensatedSum {
+            sum: self.totals.net_cooling,
+            compensation: self.totals_compensation.net_cooling,
+        }
+    }
+
+    fn set_totals(&mut self, input: CompensatedSum, net_cooling: CompensatedSum) {
+        self.totals = EnergyTotals {
+            input: input.sum,
+            net_cooling: net_cooling.sum,
+        };
+        self.totals_compensation = EnergyTotals {
+            input: input.compensation,
+            net_cooling: net_cooling.compensation,
+        };
     }
 
     /// Queues a notice the first time its key is raised.
@@ -237,6 +148,10 @@ pub struct Simulation {
     instant: Instant,
     instant_theta: f64,
     outputs: Outputs,
+    /// One revolution's integrals at `constants` (derived, rebuilt when first needed).
+    revolution_cache: Option<RevolutionIntegral>,
+    /// Whether whole revolutions come from the cache (off only to verify it against the march).
+    use_revolution_cache: bool,
 }
 
 impl From<Simulation> for State {
@@ -257,7 +172,7 @@ impl TryFrom<State> for Simulation {
 impl Simulation {
     /// A simulation of a state with its model and cycle constants already built.
     fn assemble(state: State, model: Model, constants: CycleConstants) -> Simulation {
-        let instant = model.instant(&constants, state.theta);
+        let instant = instant_at(&model, &constants, state.theta);
         let mut s = Simulation {
             instant_theta: state.theta,
             state,
@@ -265,6 +180,8 @@ impl Simulation {
             constants,
             instant,
             outputs: Outputs::default(),
+            revolution_cache: None,
+            use_revolution_cache: true,
         };
         s.refresh_outputs();
         s
@@ -306,6 +223,7 @@ impl Simulation {
                 .is_some_and(|k| k.rem_euclid(n as i64) == 0),
             averages,
             totals: EnergyTotals::default(),
+            totals_compensation: EnergyTotals::default(),
             turned: 0.0,
             warned: BTreeSet::new(),
             pending_notices: Vec::new(),
@@ -350,6 +268,7 @@ impl Simulation {
         let op = inputs.operating_point();
         if op != self.state.inputs.operating_point() {
             self.constants = self.model.cycle_constants(op)?;
+            self.revolution_cache = None;
             if op.speed * self.state.inputs.speed < 0.0 {
                 // Reversed: the revolution under way is no revolution; the next starts at the
                 // next boundary (at rest, `rest` does the same).
@@ -361,7 +280,7 @@ impl Simulation {
         }
         self.state.inputs = inputs;
         self.instant_theta = self.step_start_angle();
-        self.instant = self.model.instant(&self.constants, self.instant_theta);
+        self.instant = instant_at(&self.model, &self.constants, self.instant_theta);
         self.refresh_outputs();
         Ok(())
     }
@@ -391,19 +310,54 @@ impl Simulation {
         driven
     }
 
-    /// Grid segments a step of `h` \[s\] marches at the inputs in force: |ω| h over the substep
-    /// (plus the partial segments at its ends), the work a [`Simulation::step`] does (about 55 ns
-    /// each); infinite or NaN for an invalid `h`. A caller that bounds its work per call splits
-    /// a step by it.
+    /// Grid segments a step of `h` \[s\] marches at the inputs in force, about 55 ns each: the
+    /// work a [`Simulation::step`] does, and what a caller that bounds its work per call counts
+    /// (infinite or NaN for an invalid `h`). Only the segments actually marched count: the
+    /// partial revolutions at the step's ends, plus one revolution when the revolution cache must
+    /// be built for new inputs; whole revolutions from the cache are free, and in
+    /// `cycle_average` nothing is marched but that one revolution.
     pub fn substeps_in(&self, h: f64) -> f64 {
-        let substep = Grid::new(self.constants.substeps).substep;
-        (self.state.inputs.speed.abs() * h / substep).ceil() + 1.0
+        let grid = Grid::new(self.constants.substeps);
+        let omega = self.state.inputs.speed;
+        let build = if self.revolution_cache.is_some() || omega == 0.0 {
+            0.0
+        } else {
+            grid.n as f64
+        };
+        if self.state.parameters.time_resolution == TimeResolution::CycleAverage {
+            return if h.is_finite() && h > 0.0 {
+                build
+            } else {
+                h / 0.0
+            };
+        }
+        let all = (omega.abs() * h / grid.substep).ceil() + 1.0;
+        if !(self.use_revolution_cache && all.is_finite() && omega != 0.0) {
+            return all;
+        }
+        let theta0 = self.step_start_angle();
+        match revolution::whole_revolutions(&grid, theta0, theta0 + omega * h) {
+            Some(w) => w.marched_segments(&grid, theta0, theta0 + omega * h) + build,
+            None => all,
+        }
+    }
+
+    /// Whether whole revolutions at constant inputs come from one cached revolution (the
+    /// default) or are marched one substep at a time: the same results to round-off
+    /// (1e-12 relative, tested); off only to verify the cache and to benchmark the march.
+    pub fn set_revolution_cache(&mut self, on: bool) {
+        self.use_revolution_cache = on;
+    }
+
+    /// Bytes this simulation holds beyond its own size: the model's crank-angle grid table.
+    pub fn heap_bytes(&self) -> usize {
+        self.model.grid_bytes()
     }
 
     /// Advances by `h` \[s\] (> 0) with the inputs in force: forwards for a positive speed,
     /// backwards (the crank angle decreasing) for a negative one, at rest for 0. Refused, with
-    /// nothing changed, for an invalid `h` or a step whose grid index would pass
-    /// [`MAX_GRID_INDEX`].
+    /// nothing changed, for an invalid `h` or, marching the crank angle, a step whose grid index
+    /// would pass [`MAX_GRID_INDEX`].
     pub fn step(&mut self, h: f64) -> Result<(), ModelError> {
         if !(h.is_finite() && h > 0.0) {
             return Err(ModelError::Step(format!(
@@ -411,9 +365,10 @@ impl Simulation {
             )));
         }
         let omega = self.state.inputs.speed;
+        let averaged = self.state.parameters.time_resolution == TimeResolution::CycleAverage;
         let grid = Grid::new(self.constants.substeps);
         let farthest = self.state.theta.abs().max(self.step_start_angle().abs()) + 2.0 * PI;
-        if !grid.holds(farthest + (omega * h).abs()) {
+        if !averaged && !grid.holds(farthest + (omega * h).abs()) {
             return Err(ModelError::Step(format!(
                 "a step of {h} s at {omega} rad/s turns the shaft by {:e} rad, more than the crank-angle grid can index ({MAX_GRID_INDEX:e} substeps): take shorter steps",
                 omega * h
@@ -424,9 +379,11 @@ impl Simulation {
         let start = if theta0.to_bits() == self.instant_theta.to_bits() {
             self.instant
         } else {
-            self.model.instant(&self.constants, theta0)
+            instant_at(&self.model, &self.constants, theta0)
         };
-        if omega != 0.0 {
+        if averaged {
+            self.average_step(theta0, h);
+        } else if omega != 0.0 {
             self.turn(&start, theta0, theta0 + omega * h);
         } else {
             self.rest(&start, theta0, h);
@@ -436,25 +393,35 @@ impl Simulation {
         Ok(())
     }
 
-    /// The shaft turns from θ0 to θ1 (either direction). An angle reached outside
-    /// [`CRANK_ANGLE_RANGE`] wraps by whole revolutions (the mechanism is 2π-periodic), so the
-    /// angle keeps its precision and the grid index stays small however long the run.
-    fn turn(&mut self, start: &Instant, theta0: f64, theta1: f64) {
+    /// Marches from θ0 to θ1 with the inputs in force, into the revolution and the totals;
+    /// returns the instant at θ1.
+    fn march_span(&mut self, start: &Instant, theta0: f64, theta1: f64) -> Instant {
         let state = &mut self.state;
-        let (model, c) = (&self.model, &self.constants);
-        let end = march(model, c, start, theta0, theta1, |e, boundary| {
-            accumulate(&mut state.revolution, e);
-            state.totals.input += e.input();
-            state.totals.net_cooling += e.net_cooling();
-            if boundary {
-                state.close_revolution();
-            }
-        });
-        let grid = Grid::new(c.substeps);
+        march(
+            &self.model,
+            &self.constants,
+            start,
+            theta0,
+            theta1,
+            |e, boundary| {
+                accumulate(&mut state.revolution, e);
+                state.add_totals(e.input(), e.net_cooling());
+                if boundary {
+                    state.close_revolution();
+                }
+            },
+        )
+    }
+
+    /// The shaft has reached `theta_end` from θ0 (the instant there is `end`). An angle reached
+    /// outside [`CRANK_ANGLE_RANGE`] wraps by whole revolutions (the mechanism is 2π-periodic), so
+    /// the angle keeps its precision and the grid index stays small however long the run.
+    fn reach(&mut self, theta0: f64, theta_end: f64, end: Instant) {
+        let grid = Grid::new(self.constants.substeps);
         let mut theta_end = grid
-            .index_of(theta1)
+            .index_of(theta_end)
             .map(|k| grid.angle(k))
-            .unwrap_or(theta1);
+            .unwrap_or(theta_end);
         self.state.turned += theta_end - theta0;
         if theta_end.abs() > CRANK_ANGLE_RANGE.1 {
             theta_end = theta_end.rem_euclid(2.0 * PI);
@@ -464,13 +431,18 @@ impl Simulation {
         self.instant_theta = theta_end;
     }
 
-    /// The shaft stands still for `h`: the constant (parasitic) rates, reported as the averages.
-    fn rest(&mut self, start: &Instant, start_theta: f64, h: f64) {
+    /// The constant (parasitic) rates at rest over `h` \[s\], as energies.
+    fn rest_energies(start: &Instant, h: f64) -> Energies {
         let mut e = Energies::default();
         e.add_trapezoid(start, start, h);
+        e
+    }
+
+    /// The shaft stands still for `h`: the constant (parasitic) rates, reported as the averages.
+    fn rest(&mut self, start: &Instant, start_theta: f64, h: f64) {
+        let e = Self::rest_energies(start, h);
         let state = &mut self.state;
-        state.totals.input += e.input();
-        state.totals.net_cooling += e.net_cooling();
+        state.add_totals(e.input(), e.net_cooling());
         state.averages =
             balance::averages(&e, &state.parameters, &state.inputs.operating_point()).0;
         state.revolution = Energies::default();
@@ -526,7 +498,10 @@ impl Simulation {
             shaft_torque: i.shaft_torque,
             loss: i.loss,
             cycle: self.state.averages,
-            energy: self.state.totals,
+            energy: EnergyTotals {
+                input: self.state.input_total().value(),
+                net_cooling: self.state.net_cooling_total().value(),
+            },
             revolutions: self.state.turned / (2.0 * PI),
             gas_mass: self.constants.gas_mass,
         };
