@@ -67,7 +67,7 @@ fn compare(
     let mut w: f64 = 0.0;
     for k in 0..steps {
         if changing && k > 0 {
-            inputs.t_cold += 0.5;
+            inputs.T_cold += 0.5;
             inputs.speed *= 1.01;
         }
         cached.set_inputs(inputs).unwrap();
