@@ -134,14 +134,16 @@ class SpeedController:
 
 def cooldown(stop_time: float = 1800.0, step: float = 0.1, t_hot: float = 300.0, t_start: float = 290.0,
              head: DetectorHead | None = None, controller: SpeedController | None = None,
-             fmu_path: Path = fmu.FMU_PATH) -> dict:
-    """Runs the coupled cooldown; returns the time series and the energy check."""
+             fmu_path: Path = fmu.FMU_PATH, time_resolution: str = "crank_angle") -> dict:
+    """Runs the coupled cooldown; returns the time series, the energy check and the seconds spent
+    in the FMU's calls (`fmu_seconds`: setReal, doStep and getReal of the stepping loop).
+    `time_resolution` is the FMU parameter: `crank_angle` (the march) or `cycle_average`."""
     head = head or DetectorHead()
     controller = controller or SpeedController()
     md = fmu.model_description(fmu_path)
     vr = {v.name: v.valueReference for v in md.modelVariables}
     values = fmu.start_values("omega", {"charge_mode": "fixed_mass", "T_hot": t_hot, "T_cold": t_start,
-                                        "speed": 0.0}, fmu_path)
+                                        "speed": 0.0, "time_resolution": time_resolution}, fmu_path)
     unzipped = extract(str(fmu_path))
     slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipped,
                       modelIdentifier=md.coSimulation.modelIdentifier, instanceName="cooldown")
@@ -168,14 +170,18 @@ def cooldown(stop_time: float = 1800.0, step: float = 0.1, t_hot: float = 300.0,
     rows = []
     e_net, e_in, q_net, p_in, p_mean = slave.getReal(refs)
     n_steps = int(round(stop_time / step))
+    clock = time.perf_counter
+    fmu_seconds = 0.0
     for k in range(n_steps):
         t = k * step
         speed = controller.speed(t, temperature, step)
-        slave.setReal([vr["T_cold"], vr["speed"]], [temperature, speed])
         rows.append((t, temperature, speed, p_in, q_net, p_mean))
         load = head.parasitic_load(temperature)
+        started = clock()
+        slave.setReal([vr["T_cold"], vr["speed"]], [temperature, speed])
         slave.doStep(currentCommunicationPoint=t, communicationStepSize=step)
         e_net_next, e_in, q_net, p_in, p_mean = slave.getReal(refs)
+        fmu_seconds += clock() - started
         delivered = e_net_next - e_net
         e_net = e_net_next
         load_energy += load * step
@@ -202,6 +208,7 @@ def cooldown(stop_time: float = 1800.0, step: float = 0.1, t_hot: float = 300.0,
         "net_cooling_from_averages": cooling_from_averages,
         "input_energy": e_in,
         "controller": controller,
+        "fmu_seconds": fmu_seconds,
     }
 
 
@@ -259,9 +266,11 @@ def main() -> None:
     parser.add_argument("--step", type=float, default=0.1, help="communication step [s] (default 0.1)")
     parser.add_argument("--t-hot", type=float, default=300.0, help="hot-end (radiator) temperature [K]")
     parser.add_argument("--out", type=Path, default=fmu.ROOT / "report", help="output folder")
+    parser.add_argument("--time-resolution", choices=["crank_angle", "cycle_average"], default="crank_angle",
+                        help="the FMU's time_resolution: the crank-angle march (default) or the cycle-averaged model")
     args = parser.parse_args()
     started = time.perf_counter()
-    result = cooldown(args.stop_time, args.step, args.t_hot)
+    result = cooldown(args.stop_time, args.step, args.t_hot, time_resolution=args.time_resolution)
     result["t_hot"] = args.t_hot
     wall = time.perf_counter() - started
     s = result["series"]
@@ -277,7 +286,8 @@ def main() -> None:
     error = abs(result["enthalpy_change"] - balance) / abs(result["enthalpy_change"])
     average_error = abs(result["net_cooling_from_averages"] - result["net_cooling_energy"]) / abs(
         result["net_cooling_energy"])
-    print(f"cooldown of the OMEGA detector head, {args.stop_time:g} s simulated in {wall:.1f} s wall time")
+    print(f"cooldown of the OMEGA detector head, {args.stop_time:g} s simulated in {wall:.1f} s wall time "
+          f"({result['fmu_seconds']:.3f} s in the FMU, time_resolution = {args.time_resolution})")
     print(f"  time to 80 K: {reached:.0f} s ({reached / 60:.1f} min)" if reached is not None
           else "  80 K not reached")
     print(f"  final T_cold: {s['T_cold'][-1]:.3f} K at {s['speed'][-1] / RPM:.0f} rpm")
