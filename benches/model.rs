@@ -31,6 +31,8 @@ fn substep(c: &mut Criterion) {
 fn revolution(c: &mut Criterion) {
     let (model, inputs) = omega();
     let mut sim = Simulation::new(model.parameters, inputs, 0.0).unwrap();
+    // The march itself: a step of one revolution would otherwise come from the revolution cache.
+    sim.set_revolution_cache(false);
     let mut driven = inputs;
     let period = 2.0 * PI / inputs.speed;
     c.bench_function("revolution", |b| {

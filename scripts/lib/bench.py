@@ -188,6 +188,77 @@ def realtime(fmu: Fmu, stop_time: float = 60.0, runs: int = 5) -> None:
     out("us_per_revolution_fmpy", f"{wall / revolutions * 1e6:.2f}")
 
 
+def long_steps(fmu: Fmu, steps: int = 300) -> None:
+    """Issue 12: what a doStep costs as a thermal master drives it. Each figure is the median
+    over `steps` calls of fmi2DoStep alone (FMU2Slave.doStep), after a warm-up: one substep
+    (1/substeps revolution) at constant inputs; 1 s (30 revolutions at 1800 rpm) at constant
+    inputs; 1 s with T_cold changed (fmi2SetReal, outside the timing) before each step, in both
+    time resolutions. Ratios are against the one-substep step."""
+    items = None
+    if "time_resolution" in fmu.vr:
+        declared = next(v for v in fmu.description.modelVariables if v.name == "time_resolution")
+        items = {i.name: int(i.value) for i in declared.declaredType.items}
+
+    def median_us(h: float, changing: bool, mode: str | None = None) -> float:
+        slave = fmu.slave()
+        slave.instantiate()
+        slave.setupExperiment(startTime=0.0)
+        slave.enterInitializationMode()
+        if mode is not None:
+            slave.setInteger([fmu.vr["time_resolution"]], [items[mode]])
+        slave.exitInitializationMode()
+        t_cold = [fmu.vr["T_cold"]]
+        base = float(fmu.start["T_cold"])
+        clock = time.perf_counter_ns
+        t, times = 0.0, []
+        gc.disable()
+        try:
+            for k in range(steps + 20):
+                if changing:
+                    slave.setReal(t_cold, [base + 0.01 * (k % 7)])
+                t0 = clock()
+                slave.doStep(t, h)
+                t1 = clock()
+                t += h
+                if k >= 20:
+                    times.append(t1 - t0)
+        finally:
+            gc.enable()
+        slave.terminate()
+        slave.freeInstance()
+        return statistics.median(times) / 1e3
+
+    one = median_us(2.0 * math.pi / fmu.speed / fmu.substeps, False)
+    constant = median_us(1.0, False)
+    out("us_per_dostep_one_substep", f"{one:.2f}")
+    out("us_per_dostep_1s_constant", f"{constant:.2f} ({constant / one:.2f}x one substep; target <= 3x)")
+    out("realtime_factor_1s_constant", f"{1e6 / constant:.0f}")
+    changing = median_us(1.0, True)
+    out("us_per_dostep_1s_changing", f"{changing:.2f} (crank_angle, {changing / one:.2f}x one substep)")
+    if items is None:
+        out("us_per_dostep_1s_changing_cycle_average", "n/a (no time_resolution in this FMU)")
+        return
+    averaged = median_us(1.0, True, "cycle_average")
+    out("us_per_dostep_1s_changing_cycle_average",
+        f"{averaged:.2f} ({averaged / one:.2f}x one substep; target <= 10x)")
+    averaged_constant = median_us(1.0, False, "cycle_average")
+    out("us_per_dostep_1s_constant_cycle_average", f"{averaged_constant:.2f}")
+
+
+def cooldown_fmu(fmu: Fmu) -> None:
+    """cooldown_fmu_s: the seconds spent in the FMU's calls (setReal, doStep, getReal) during
+    scripts/cooldown's run (OMEGA, 1800 s, 0.1 s steps), per time resolution, and in
+    cycle_average with 1 s steps (the step a thermal model would take without the ripple)."""
+    from cooldown import cooldown
+
+    out("cooldown_fmu_s", f"{cooldown(fmu_path=fmu.path)['fmu_seconds']:.3f} (crank_angle, 0.1 s steps)")
+    if "time_resolution" not in fmu.vr:
+        return
+    for step in (0.1, 1.0):
+        seconds = cooldown(fmu_path=fmu.path, step=step, time_resolution="cycle_average")["fmu_seconds"]
+        out(f"cooldown_fmu_s_cycle_average_{step:g}s_steps", f"{seconds:.3f}")
+
+
 def state_size(fmu: Fmu) -> None:
     """fmi2SerializedFMUstateSize of a state taken after one revolution."""
     slave = fmu.started()
@@ -322,6 +393,8 @@ def main() -> None:
     try:
         dostep_overhead(fmu)
         realtime(fmu)
+        long_steps(fmu)
+        cooldown_fmu(fmu)
         state_size(fmu)
         instance_memory(fmu)
     finally:

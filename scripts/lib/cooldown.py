@@ -142,8 +142,10 @@ def cooldown(stop_time: float = 1800.0, step: float = 0.1, t_hot: float = 300.0,
     controller = controller or SpeedController()
     md = fmu.model_description(fmu_path)
     vr = {v.name: v.valueReference for v in md.modelVariables}
-    values = fmu.start_values("omega", {"charge_mode": "fixed_mass", "T_hot": t_hot, "T_cold": t_start,
-                                        "speed": 0.0, "time_resolution": time_resolution}, fmu_path)
+    overrides = {"charge_mode": "fixed_mass", "T_hot": t_hot, "T_cold": t_start, "speed": 0.0}
+    if time_resolution != "crank_angle":  # the default; an FMU before issue 12 runs the march only
+        overrides["time_resolution"] = time_resolution
+    values = fmu.start_values("omega", overrides, fmu_path)
     unzipped = extract(str(fmu_path))
     slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipped,
                       modelIdentifier=md.coSimulation.modelIdentifier, instanceName="cooldown")
