@@ -254,7 +254,7 @@ def cooldown_fmu(fmu: Fmu) -> None:
     out("cooldown_fmu_s", f"{cooldown(fmu_path=fmu.path)['fmu_seconds']:.3f} (crank_angle, 0.1 s steps)")
     if "time_resolution" not in fmu.vr:
         return
-    for step in (0.1, 1.0):
+    for step in (0.1, 1.0, 5.0):
         seconds = cooldown(fmu_path=fmu.path, step=step, time_resolution="cycle_average")["fmu_seconds"]
         out(f"cooldown_fmu_s_cycle_average_{step:g}s_steps", f"{seconds:.3f}")
 
