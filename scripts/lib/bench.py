@@ -249,14 +249,21 @@ def cooldown_fmu(fmu: Fmu) -> None:
     """cooldown_fmu_s: the seconds spent in the FMU's calls (setReal, doStep, getReal) during
     scripts/cooldown's run (OMEGA, 1800 s, 0.1 s steps), per time resolution, and in
     cycle_average with 1 s steps (the step a thermal model would take without the ripple)."""
+    from contextlib import redirect_stdout
+
     from cooldown import cooldown
 
-    out("cooldown_fmu_s", f"{cooldown(fmu_path=fmu.path)['fmu_seconds']:.3f} (crank_angle, 0.1 s steps)")
+    def seconds(**kwargs) -> float:
+        # The FMU's notices (fmpy's logger prints them) go to stderr: stdout is one figure a line.
+        with redirect_stdout(sys.stderr):
+            return cooldown(fmu_path=fmu.path, **kwargs)["fmu_seconds"]
+
+    out("cooldown_fmu_s", f"{seconds():.3f} (crank_angle, 0.1 s steps)")
     if "time_resolution" not in fmu.vr:
         return
     for step in (0.1, 1.0, 5.0):
-        seconds = cooldown(fmu_path=fmu.path, step=step, time_resolution="cycle_average")["fmu_seconds"]
-        out(f"cooldown_fmu_s_cycle_average_{step:g}s_steps", f"{seconds:.3f}")
+        out(f"cooldown_fmu_s_cycle_average_{step:g}s_steps",
+            f"{seconds(step=step, time_resolution='cycle_average'):.3f}")
 
 
 def state_size(fmu: Fmu) -> None:
