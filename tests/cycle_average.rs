@@ -166,3 +166,54 @@ fn rest_and_reversal() {
         assert!(after.pressure.is_finite() && after.cycle.COP.is_finite());
     }
 }
+
+/// Across the declared envelope (T_cold and T_hot 1–1000 K in either order, speed ±1000 rad/s
+/// and 0) every output stays finite in the cycle-averaged mode.
+#[test]
+fn the_whole_envelope_stays_finite() {
+    let (p, i) = averaged("omega");
+    let mut sim = Simulation::new(p, i, 0.0).unwrap();
+    let mut inputs = i;
+    for t_cold in [1.0, 40.0, 77.0, 300.0, 1000.0] {
+        for t_hot in [1.0, 300.0, 1000.0] {
+            for speed in [-1000.0, -100.0, 0.0, 100.0, 1000.0] {
+                inputs.T_cold = t_cold;
+                inputs.T_hot = t_hot;
+                inputs.speed = speed;
+                sim.set_inputs(inputs).unwrap();
+                sim.step(10.0).unwrap();
+                let json = serde_json::to_value(sim.outputs()).unwrap();
+                assert!(
+                    !json.to_string().contains("null"),
+                    "{t_cold} {t_hot} {speed}: {json}"
+                );
+            }
+        }
+    }
+}
+
+/// A state saved and restored (the revolution cache is derived, rebuilt on demand) steps on
+/// exactly as the original, in both modes.
+#[test]
+fn a_restored_state_steps_on_identically() {
+    for mode in [TimeResolution::CrankAngle, TimeResolution::CycleAverage] {
+        let (mut p, mut i) = preset("omega");
+        p.time_resolution = mode;
+        let mut sim = Simulation::new(p, i, 0.0).unwrap();
+        sim.step(7.3).unwrap();
+        let saved = serde_json::to_string(&sim).unwrap();
+        let mut restored: Simulation = serde_json::from_str(&saved).unwrap();
+        for k in 0..3 {
+            i.T_cold += 1.0 + k as f64;
+            sim.set_inputs(i).unwrap();
+            restored.set_inputs(i).unwrap();
+            sim.step(12.1).unwrap();
+            restored.step(12.1).unwrap();
+            assert_eq!(
+                serde_json::to_string(sim.outputs()).unwrap(),
+                serde_json::to_string(restored.outputs()).unwrap(),
+                "{mode:?} step {k}"
+            );
+        }
+    }
+}
