@@ -60,5 +60,29 @@ fn cycle_constants(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, substep, revolution, cycle_constants);
+/// The cycle constants of the PPG-102, whose friction is an efficiency (eq. 25'): the cycle
+/// average of every other input term needs the instants of the whole grid.
+fn cycle_constants_efficiency_friction(c: &mut Criterion) {
+    let preset = presets::parse(presets::PPG102_SSV).expect("ppg102");
+    let model = Model::new(preset.parameters).expect("valid");
+    let mut op = preset.inputs.operating_point();
+    c.bench_function("cycle_constants_efficiency_friction", |b| {
+        b.iter(|| {
+            op.t_cold = if op.t_cold > 80.0 {
+                77.0
+            } else {
+                op.t_cold + 0.01
+            };
+            black_box(model.cycle_constants(black_box(op)).unwrap())
+        })
+    });
+}
+
+criterion_group!(
+    benches,
+    substep,
+    revolution,
+    cycle_constants,
+    cycle_constants_efficiency_friction
+);
 criterion_main!(benches);

@@ -83,6 +83,8 @@ def criterion(directory: Path, since: float | None) -> None:
     out("ns_per_substep", f"{median_ns('substep'):.1f}")
     out("us_per_revolution", f"{median_ns('revolution') / 1e3:.2f}")
     out("us_per_cycle_constants", f"{median_ns('cycle_constants') / 1e3:.2f}")
+    out("us_per_cycle_constants_efficiency_friction",
+        f"{median_ns('cycle_constants_efficiency_friction') / 1e3:.2f} (PPG-102, eq. 25')")
 
 
 # --- fmpy ------------------------------------------------------------------------------------
