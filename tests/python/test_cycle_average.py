@@ -1,19 +1,14 @@
 """time_resolution = cycle_average against the crank-angle march (issue 12), through fmpy: the
 OMEGA cooldown of scripts/cooldown (1800 s, 0.1 s steps, the speed controller) in both modes."""
 
-import sys
-from pathlib import Path
-
 import pytest
 
 from support import ENUMS, FMU, OK, Slave, preset
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts" / "lib"))
-
 
 @pytest.fixture(scope="module")
 def runs():
-    from cooldown import cooldown
+    from stirling.cooldown import cooldown
 
     return {mode: cooldown(fmu_path=FMU, time_resolution=mode) for mode in ("crank_angle", "cycle_average")}
 
@@ -31,7 +26,7 @@ def test_energy_totals_agree_to_a_thousandth(runs):
 
 
 def test_time_to_80_k_agrees_to_a_percent(runs):
-    from cooldown import time_to
+    from stirling.cooldown import time_to
 
     crank = time_to(runs["crank_angle"]["series"], 80.0)
     average = time_to(runs["cycle_average"]["series"], 80.0)
