@@ -91,6 +91,14 @@
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
+    <!-- The loss registry: every losses.* switch has one of these two types, which say what its
+         loss is charged to. build.rs generates the Rust Loss enum from the switches. -->
+    <SimpleType name="WorkLossSwitch" description="Includes a work loss, charged to the input power (eq. 10)">
+      <Boolean/>
+    </SimpleType>
+    <SimpleType name="HeatLossSwitch" description="Includes a heat loss, charged to the cooling (eq. 11)">
+      <Boolean/>
+    </SimpleType>
     <SimpleType name="Species">
       <Enumeration>
         <Item name="helium" value="1" description="Helium-4"/>
@@ -422,47 +430,47 @@
     </ScalarVariable>
     <!-- index 60 -->
     <ScalarVariable name="losses.regenerator_flow" valueReference="2" description="Include the regenerator flow friction loss" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+      <Boolean declaredType="WorkLossSwitch" start="true"/>
     </ScalarVariable>
     <!-- index 61 -->
     <ScalarVariable name="losses.cooler_flow" valueReference="3" description="Include the cooler flow friction loss" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+      <Boolean declaredType="WorkLossSwitch" start="true"/>
     </ScalarVariable>
     <!-- index 62 -->
     <ScalarVariable name="losses.freezer_flow" valueReference="4" description="Include the freezer flow friction loss" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+      <Boolean declaredType="WorkLossSwitch" start="true"/>
     </ScalarVariable>
     <!-- index 63 -->
     <ScalarVariable name="losses.passage_flow" valueReference="5" description="Include the passage flow friction loss" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+      <Boolean declaredType="WorkLossSwitch" start="true"/>
     </ScalarVariable>
     <!-- index 64 -->
     <ScalarVariable name="losses.finite_speed" valueReference="6" description="Include the piston finite speed loss" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+      <Boolean declaredType="WorkLossSwitch" start="true"/>
     </ScalarVariable>
     <!-- index 65 -->
     <ScalarVariable name="losses.hysteresis" valueReference="7" description="Include the gas-spring hysteresis loss" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+      <Boolean declaredType="WorkLossSwitch" start="true"/>
     </ScalarVariable>
     <!-- index 66 -->
     <ScalarVariable name="losses.mechanical_friction" valueReference="8" description="Include the mechanical friction loss" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+      <Boolean declaredType="WorkLossSwitch" start="true"/>
     </ScalarVariable>
     <!-- index 67 -->
     <ScalarVariable name="losses.regenerator_thermal" valueReference="9" description="Include the regenerator imperfection loss" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+      <Boolean declaredType="HeatLossSwitch" start="true"/>
     </ScalarVariable>
     <!-- index 68 -->
     <ScalarVariable name="losses.shuttle" valueReference="10" description="Include the displacer shuttle heat loss" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+      <Boolean declaredType="HeatLossSwitch" start="true"/>
     </ScalarVariable>
     <!-- index 69 -->
     <ScalarVariable name="losses.pump" valueReference="11" description="Include the clearance (appendix-gap) pump heat loss" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+      <Boolean declaredType="HeatLossSwitch" start="true"/>
     </ScalarVariable>
     <!-- index 70 -->
     <ScalarVariable name="losses.conduction" valueReference="12" description="Include the solid conduction loss" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+      <Boolean declaredType="HeatLossSwitch" start="true"/>
     </ScalarVariable>
     <!-- index 71 -->
     <ScalarVariable name="substeps" valueReference="15" description="Substeps per revolution of the internal crank-angle integration" causality="parameter" variability="fixed" initial="exact">

@@ -215,7 +215,7 @@ fn equal_temperatures_are_the_limit_of_the_equations() {
             let at = |t_hot: f64| cycle(&p, &inputs(t, t_hot, i.speed, 0.0)).0;
             let equal = at(t);
             assert!(equal.all_finite(), "{machine} {t}");
-            assert_eq!(equal.loss.conduction, 0.0);
+            assert_eq!(equal.loss[Loss::Conduction], 0.0);
             assert_eq!(equal.carnot_fraction, 0.0);
             for eps in [1e-6, -1e-6] {
                 let near = at(t + eps);
@@ -250,8 +250,8 @@ fn reversed_temperatures_close_the_energy_balance() {
                 b.energy_residual
             );
             if t_cold > t_hot {
-                assert!(a.loss.conduction < 0.0 && a.loss.shuttle < 0.0);
-                assert!(a.loss.regenerator_thermal <= 0.0 && a.loss.pump <= 0.0);
+                assert!(a.loss[Loss::Conduction] < 0.0 && a.loss[Loss::Shuttle] < 0.0);
+                assert!(a.loss[Loss::RegeneratorThermal] <= 0.0 && a.loss[Loss::Pump] <= 0.0);
                 assert!(a.carnot_fraction <= 0.0);
             }
             // The FMU's march gives the same balance through its totals.
@@ -386,7 +386,7 @@ fn speed_zero_is_continuous_but_for_the_shuttle() {
     let (p, i) = preset("omega");
     let at = |speed: f64| cycle(&p, &inputs(i.T_cold, i.T_hot, speed, 0.0)).0;
     let rest = at(0.0);
-    assert_eq!(rest.loss.shuttle, 0.0);
+    assert_eq!(rest.loss[Loss::Shuttle], 0.0);
     let model = Model::new(p).unwrap();
     let torque = |speed: f64| {
         let c = model
@@ -401,7 +401,7 @@ fn speed_zero_is_continuous_but_for_the_shuttle() {
     );
     for speed in [1e-7, -1e-7] {
         let slow = at(speed);
-        let step = slow.loss.shuttle;
+        let step = slow.loss[Loss::Shuttle];
         assert!(step > 0.02 && step < 0.04, "shuttle step {step} W");
         for ((name, a), (_, b)) in terms(&rest).into_iter().zip(terms(&slow)) {
             let jump = match name.as_str() {

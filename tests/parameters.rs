@@ -86,47 +86,49 @@ fn alternatives() {
     assert!(rel(a.input_power, base.input_power) < 0.01);
     // Time-resolved regenerator flow loss is smaller than the "max" form (spec §8.1).
     let a = run(&|q| q.options.regenerator_flow_mode = RegeneratorFlowMode::Instant);
-    assert!(a.loss.regenerator_flow < base.loss.regenerator_flow);
+    assert!(a.loss[Loss::RegeneratorFlow] < base.loss[Loss::RegeneratorFlow]);
     // The ½ halves the regenerator thermal loss exactly.
     let a = run(&|q| q.options.regenerator_loss_half = true);
     assert!(
         rel(
-            a.loss.regenerator_thermal,
-            0.5 * base.loss.regenerator_thermal
+            a.loss[Loss::RegeneratorThermal],
+            0.5 * base.loss[Loss::RegeneratorThermal]
         ) < 1e-12
     );
     // Mean-value finite speed is π²/8 smaller for sinusoidal motion (spec §8.4).
     let a = run(&|q| q.options.finite_speed_mode = FiniteSpeedMode::Mean);
     assert!(
         rel(
-            base.loss.finite_speed / a.loss.finite_speed,
+            base.loss[Loss::FiniteSpeed] / a.loss[Loss::FiniteSpeed],
             std::f64::consts::PI.powi(2) / 8.0
         ) < 0.03
     );
     // Kornhauser's fit gives 0.64× Lee's value for OMEGA (spec §8.5).
     let a = run(&|q| q.options.hysteresis_function = HysteresisFunction::Kornhauser);
     assert!(
-        rel(a.loss.hysteresis / base.loss.hysteresis, 0.64) < 0.03,
+        rel(a.loss[Loss::Hysteresis] / base.loss[Loss::Hysteresis], 0.64) < 0.03,
         "{}",
-        a.loss.hysteresis / base.loss.hysteresis
+        a.loss[Loss::Hysteresis] / base.loss[Loss::Hysteresis]
     );
     let a = run(&|q| {
         q.options.hysteresis_volume = HysteresisVolume::Working;
         q.options.hysteresis_hydraulic_diameter = HysteresisHydraulicDiameter::PistonFaces;
     });
-    assert!(a.loss.hysteresis > 0.0 && a.loss.hysteresis != base.loss.hysteresis);
+    assert!(
+        a.loss[Loss::Hysteresis] > 0.0 && a.loss[Loss::Hysteresis] != base.loss[Loss::Hysteresis]
+    );
     // Friction on V_c0 + V_e0 scales by that volume ratio.
     let a = run(&|q| q.friction.volume = FrictionVolume::PistonAndDisplacer);
     assert!(
         rel(
-            a.loss.mechanical_friction / base.loss.mechanical_friction,
+            a.loss[Loss::MechanicalFriction] / base.loss[Loss::MechanicalFriction],
             (307.876 + 56.549) / 307.876
         ) < 1e-3
     );
     // Efficiency friction: (1/η − 1) × the other input terms.
     let a = run(&|q| q.friction.mode = FrictionMode::Efficiency);
-    let others = a.input_power - a.loss.mechanical_friction;
-    assert!(rel(a.loss.mechanical_friction, (1.0 / 0.7 - 1.0) * others) < 1e-9);
+    let others = a.input_power - a.loss[Loss::MechanicalFriction];
+    assert!(rel(a.loss[Loss::MechanicalFriction], (1.0 / 0.7 - 1.0) * others) < 1e-9);
     // The gap volume in the pressure cuts the cooling almost to nothing (spec §4: 80 → 4 mW).
     let a = run(&|q| q.options.include_gap_volume = true);
     assert!(
@@ -143,7 +145,7 @@ fn alternatives() {
         q.exergy.reference_temperature = 300.0;
     });
     assert_eq!(a.input_power, base.input_power);
-    assert!(a.exergy_loss.conduction > base.exergy_loss.conduction);
+    assert!(a.exergy_loss[Loss::Conduction] > base.exergy_loss[Loss::Conduction]);
 }
 
 /// Hydrogen and nitrogen machines run and refrigerate (nitrogen at a warm cold end).

@@ -2,6 +2,7 @@
 
 mod common;
 use common::{cycle, preset, rel};
+use stirling_fmu::model::losses::{Loss, LossKind};
 use stirling_fmu::model::params::{Kinematics, LossSwitches};
 
 const KINEMATICS: [(Kinematics, &str); 5] = [
@@ -108,25 +109,12 @@ fn each_loss_switches_off_alone() {
         let (all, _) = cycle(&p, &i);
         for (k, (name, value)) in all.loss.named().iter().enumerate() {
             let mut q = p;
-            let mut switches = [true; 11];
-            switches[k] = false;
-            let s = &mut q.losses;
-            [
-                s.regenerator_flow,
-                s.cooler_flow,
-                s.freezer_flow,
-                s.passage_flow,
-                s.finite_speed,
-                s.hysteresis,
-                s.mechanical_friction,
-                s.regenerator_thermal,
-                s.shuttle,
-                s.pump,
-                s.conduction,
-            ] = switches;
-            q.losses.cooler_flow &= p.losses.cooler_flow;
-            q.losses.freezer_flow &= p.losses.freezer_flow;
-            q.losses.passage_flow &= p.losses.passage_flow;
+            let loss = Loss::ALL[k];
+            q.losses = LossSwitches::ALL;
+            q.losses[loss] = false;
+            for tube in [Loss::CoolerFlow, Loss::FreezerFlow, Loss::PassageFlow] {
+                q.losses[tube] &= p.losses[tube];
+            }
             let (off, _) = cycle(&q, &i);
             assert_eq!(off.loss.named()[k].1, 0.0, "{machine}: {name} off");
             for (j, ((other, a), (_, b))) in
@@ -140,13 +128,13 @@ fn each_loss_switches_off_alone() {
                     );
                 }
             }
-            if *value > 0.0 && k < 7 {
+            if *value > 0.0 && loss.kind() == LossKind::Work {
                 assert!(
                     off.input_power < all.input_power,
                     "{machine}: {name} costs input power"
                 );
             }
-            if *value > 0.0 && k >= 7 {
+            if *value > 0.0 && loss.kind() == LossKind::Heat {
                 assert!(
                     off.net_cooling_power > all.net_cooling_power,
                     "{machine}: {name} costs cooling"

@@ -4,6 +4,7 @@ mod common;
 use common::{cycle, preset, rel};
 use std::f64::consts::PI;
 use stirling_fmu::model::cycle::Model;
+use stirling_fmu::model::losses::Loss;
 use stirling_fmu::model::params::{ChargeMode, CrankAngleSource, Inputs, Parameters};
 use stirling_fmu::model::simulation::Simulation;
 
@@ -103,7 +104,7 @@ fn at_rest_only_conduction_leaks() {
     let mut sim = Simulation::new(p, i, 0.0).unwrap();
     sim.step(0.5).unwrap();
     let a = sim.outputs().cycle;
-    let conduction = a.loss.conduction;
+    let conduction = a.loss[Loss::Conduction];
     assert!(conduction > 0.0);
     assert_eq!(a.net_cooling_power, -conduction);
     assert_eq!(a.input_power, 0.0);

@@ -3,6 +3,7 @@
 
 mod common;
 use common::{cycle, preset};
+use stirling_fmu::model::losses::Loss;
 use stirling_fmu::model::outputs::CycleAverages;
 use stirling_fmu::model::params::{Inputs, Parameters};
 
@@ -111,8 +112,8 @@ fn displacer_clearance() {
     let best = argmax(&gap, &cooling) * 1e6;
     println!("cooling-optimal clearance {best:.1} um");
     assert!((140.0..=175.0).contains(&best), "{best} um");
-    let shuttle: Vec<f64> = a.iter().map(|a| a.loss.shuttle).collect();
-    let pump: Vec<f64> = a.iter().map(|a| a.loss.pump).collect();
+    let shuttle: Vec<f64> = a.iter().map(|a| a.loss[Loss::Shuttle]).collect();
+    let pump: Vec<f64> = a.iter().map(|a| a.loss[Loss::Pump]).collect();
     assert!(decreasing(&shuttle) && increasing(&pump));
     let neg_sum: Vec<f64> = shuttle.iter().zip(&pump).map(|(s, p)| -(s + p)).collect();
     let least = argmax(&gap, &neg_sum) * 1e6;
@@ -162,6 +163,6 @@ fn piston_diameter_stroke_ratio() {
         spread < 0.01 * cooling[30].abs(),
         "cooling nearly constant: spread {spread}"
     );
-    let finite_speed: Vec<f64> = a.iter().map(|a| a.loss.finite_speed).collect();
+    let finite_speed: Vec<f64> = a.iter().map(|a| a.loss[Loss::FiniteSpeed]).collect();
     assert!(decreasing(&finite_speed));
 }

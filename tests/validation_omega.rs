@@ -2,6 +2,7 @@
 
 mod common;
 use common::{cycle, preset, rel};
+use stirling_fmu::model::losses::Loss;
 
 /// Input power and net cooling within 3 % of 1.35 W and 80.5 mW; exergy shares within 1.5
 /// points of Fig. 5 (issue #2's tolerances: the targets are read off the paper's figures).
@@ -17,9 +18,9 @@ fn calibrated_preset_meets_the_papers_budget() {
     );
     let x = a.exergy_loss;
     let share = |v: f64| 100.0 * v / a.input_power;
-    let conduction = share(x.conduction);
-    let friction = share(x.mechanical_friction);
-    let others = share(x.work() + x.heat() - x.conduction - x.mechanical_friction);
+    let conduction = share(x[Loss::Conduction]);
+    let friction = share(x[Loss::MechanicalFriction]);
+    let others = share(x.work() + x.heat() - x[Loss::Conduction] - x[Loss::MechanicalFriction]);
     println!("exergy shares: conduction {conduction:.2} %, friction {friction:.2} %, others {others:.2} %, cooling {:.2} %", share(a.net_cooling_power * (i.T_hot / i.T_cold - 1.0)));
     assert!((conduction - 35.7).abs() < 1.5);
     assert!((friction - 17.0).abs() < 1.5);
@@ -37,21 +38,21 @@ fn loss_rankings() {
         let (p, i) = preset(machine);
         let l = cycle(&p, &i).0.loss;
         let mut work = [
-            ("regenerator_flow", l.regenerator_flow),
-            ("passage_flow", l.passage_flow),
-            ("finite_speed", l.finite_speed),
-            ("hysteresis", l.hysteresis),
-            ("mechanical_friction", l.mechanical_friction),
+            ("regenerator_flow", l[Loss::RegeneratorFlow]),
+            ("passage_flow", l[Loss::PassageFlow]),
+            ("finite_speed", l[Loss::FiniteSpeed]),
+            ("hysteresis", l[Loss::Hysteresis]),
+            ("mechanical_friction", l[Loss::MechanicalFriction]),
         ];
         work.sort_by(|a, b| b.1.total_cmp(&a.1));
         assert_eq!(work[0].0, "mechanical_friction", "{machine} {work:?}");
         assert_eq!(work[4].0, "passage_flow", "{machine} {work:?}");
         assert_eq!(work[1].0, "hysteresis", "{machine} {work:?}");
         let mut heat = [
-            ("regenerator_thermal", l.regenerator_thermal),
-            ("shuttle", l.shuttle),
-            ("pump", l.pump),
-            ("conduction", l.conduction),
+            ("regenerator_thermal", l[Loss::RegeneratorThermal]),
+            ("shuttle", l[Loss::Shuttle]),
+            ("pump", l[Loss::Pump]),
+            ("conduction", l[Loss::Conduction]),
         ];
         heat.sort_by(|a, b| b.1.total_cmp(&a.1));
         assert_eq!(heat[0].0, "conduction", "{machine} {heat:?}");
@@ -70,9 +71,9 @@ fn spec_intermediate_values() {
         "{}",
         a.net_cooling_power
     );
-    assert!(rel(a.loss.hysteresis, 0.121) < 0.01);
-    assert!(rel(a.loss.shuttle, 0.0292) < 0.01);
-    assert!(rel(a.loss.pump, 0.0107) < 0.01);
-    assert!(rel(a.loss.conduction, 0.174) < 0.01);
-    assert!(rel(a.loss.mechanical_friction, 0.126) < 0.01);
+    assert!(rel(a.loss[Loss::Hysteresis], 0.121) < 0.01);
+    assert!(rel(a.loss[Loss::Shuttle], 0.0292) < 0.01);
+    assert!(rel(a.loss[Loss::Pump], 0.0107) < 0.01);
+    assert!(rel(a.loss[Loss::Conduction], 0.174) < 0.01);
+    assert!(rel(a.loss[Loss::MechanicalFriction], 0.126) < 0.01);
 }

@@ -2,6 +2,7 @@
 
 mod common;
 use common::{cycle, preset, rel};
+use stirling_fmu::model::losses::Loss;
 
 /// (term, paper "current simulation", Walker et al., Atrey et al., experiment) [W].
 const TABLE3: [(&str, f64, f64, f64, f64); 15] = [
@@ -47,18 +48,18 @@ fn ours() -> Vec<f64> {
     let l = a.loss;
     vec![
         a.indicated_power,
-        l.freezer_flow,
-        l.cooler_flow,
-        l.regenerator_flow,
-        l.mechanical_friction,
-        l.finite_speed,
-        l.hysteresis,
+        l[Loss::FreezerFlow],
+        l[Loss::CoolerFlow],
+        l[Loss::RegeneratorFlow],
+        l[Loss::MechanicalFriction],
+        l[Loss::FiniteSpeed],
+        l[Loss::Hysteresis],
         a.input_power,
         a.indicated_cooling_power,
-        l.regenerator_thermal,
-        l.shuttle,
-        l.pump,
-        l.conduction,
+        l[Loss::RegeneratorThermal],
+        l[Loss::Shuttle],
+        l[Loss::Pump],
+        l[Loss::Conduction],
         f64::NAN, // charged to the input power as flow losses, not a separate term here
         a.net_cooling_power,
     ]

@@ -1060,9 +1060,9 @@ mod tests {
         assert_eq!(inst.set_real(&[d, d], &[0.02, 0.03]), Status::Ok);
         assert_eq!(inst.model.parameters.piston.diameter, 0.03);
         assert_eq!(inst.set_boolean(&[vr("losses.pump")], &[-5]), Status::Ok);
-        assert!(inst.model.parameters.losses.pump);
+        assert!(inst.model.parameters.losses[crate::model::losses::Loss::Pump]);
         assert_eq!(inst.set_boolean(&[vr("losses.pump")], &[0]), Status::Ok);
-        assert!(!inst.model.parameters.losses.pump);
+        assert!(!inst.model.parameters.losses[crate::model::losses::Loss::Pump]);
     }
 
     #[test]

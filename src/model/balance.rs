@@ -1,7 +1,8 @@
 //! Energy and exergy balances (eqs. 10–11, spec §9) of energies integrated over a time span.
 
 use super::cycle::{Instant, Rates};
-use super::outputs::{CycleAverages, LossSet};
+use super::losses::{Loss, LossKind, LossSet};
+use super::outputs::CycleAverages;
 use super::params::{ExergyReference, OperatingPoint, Parameters};
 use serde::{Deserialize, Serialize};
 
@@ -113,14 +114,14 @@ pub fn averages(e: &Energies, p: &Parameters, op: &OperatingPoint) -> (CycleAver
 
     let t0 = reference_temperature(p, op);
     let carnot_factor = t0 / op.t_cold - 1.0;
+    // A work loss destroys its whole power as exergy; a heat loss the exergy of that heat at the
+    // cold end.
     let mut exergy_loss = loss;
-    for x in [
-        &mut exergy_loss.regenerator_thermal,
-        &mut exergy_loss.shuttle,
-        &mut exergy_loss.pump,
-        &mut exergy_loss.conduction,
-    ] {
-        *x *= carnot_factor;
+    for l in Loss::ALL {
+        match l.kind() {
+            LossKind::Work => {}
+            LossKind::Heat => exergy_loss[l] *= carnot_factor,
+        }
     }
     let cooling_exergy = net_cooling_power * carnot_factor;
     let rejection_exergy = indicated_power - indicated_cooling_power * carnot_factor;

@@ -3,71 +3,14 @@
 //! every instantaneous heat flow and loss rate.
 
 use super::gas::Gas;
+pub use super::geometry::Geometry;
 use super::kinematics::{Mechanism, Volumes};
 use super::losses::{
     conduction, finite_speed, hysteresis, mechanical_friction, pump, regenerator_flow,
-    regenerator_thermal, shuttle,
-    tube_flow::{TubeBundle, TubeFlow},
+    regenerator_thermal, shuttle, tube_flow::TubeFlow, Loss, LossSet,
 };
-use super::outputs::LossSet;
 use super::params::*;
 use std::f64::consts::PI;
-
-/// Geometry derived once from the parameters.
-#[derive(Clone, Copy, Debug)]
-pub struct Geometry {
-    /// Piston swept volume V_c0 [m³].
-    pub piston_swept_volume: f64,
-    /// Displacer swept volume V_e0 [m³].
-    pub displacer_swept_volume: f64,
-    /// Regenerator void volume V_r = ε A_front L_r [m³].
-    pub regenerator_volume: f64,
-    /// Regenerator free-flow area A0 = ε A_front [m²].
-    pub regenerator_flow_area: f64,
-    /// Regenerator hydraulic diameter d_h = 4ε/a_v [m].
-    pub regenerator_hydraulic_diameter: f64,
-    /// Regenerator wetted area a_v A_front L_r [m²].
-    pub regenerator_wetted_area: f64,
-    /// Displacer gap volume π D_d g_d L_d [m³].
-    pub gap_volume: f64,
-    /// The volume at T_r in the pressure: V_r, plus the gap volume with
-    /// `options.include_gap_volume` [m³].
-    pub regenerator_gas_volume: f64,
-    pub cooler: TubeBundle,
-    pub freezer: TubeBundle,
-    pub passage: TubeBundle,
-}
-
-impl Geometry {
-    fn new(p: &Parameters, mechanism: &Mechanism) -> Geometry {
-        let r = &p.regenerator;
-        let frontal_area = PI * (r.outer_diameter.powi(2) - r.inner_diameter.powi(2)) / 4.0;
-        let specific_area = if r.specific_area > 0.0 {
-            r.specific_area
-        } else {
-            4.0 * (1.0 - r.porosity) / r.wire_diameter
-        };
-        let regenerator_volume = r.porosity * frontal_area * r.length;
-        let gap_volume = PI * p.displacer.diameter * p.displacer.gap * p.displacer.length;
-        let mut regenerator_gas_volume = regenerator_volume;
-        if p.options.include_gap_volume {
-            regenerator_gas_volume += gap_volume;
-        }
-        Geometry {
-            piston_swept_volume: mechanism.piston_swept_volume(p.piston.stroke),
-            displacer_swept_volume: mechanism.displacer_swept_volume(),
-            regenerator_volume,
-            regenerator_flow_area: r.porosity * frontal_area,
-            regenerator_hydraulic_diameter: 4.0 * r.porosity / specific_area,
-            regenerator_wetted_area: specific_area * frontal_area * r.length,
-            gap_volume,
-            regenerator_gas_volume,
-            cooler: TubeBundle::new(p.cooler.count, p.cooler.diameter, p.cooler.length),
-            freezer: TubeBundle::new(p.freezer.count, p.freezer.diameter, p.freezer.length),
-            passage: TubeBundle::new(p.passage.count, p.passage.diameter, p.passage.length),
-        }
-    }
-}
 
 /// A validated machine: parameters, gas, mechanism and derived geometry.
 #[derive(Clone, Debug)]
@@ -393,7 +336,7 @@ impl Model {
         c.max_regenerator_flow = max_flow;
         c.mean_regenerator_flow = sum_flow / n as f64;
         self.set_constant_losses(&mut c);
-        if p.friction.mode == FrictionMode::Efficiency && p.losses.mechanical_friction {
+        if p.friction.mode == FrictionMode::Efficiency && p.losses[Loss::MechanicalFriction] {
             // Eq. (25'): (1/η_m − 1) × the cycle average of every other input term. Turning
             // backwards, the indicated power changes sign while the mechanism transmits as much:
             // it counts with the sign of the speed, so friction is the same either way.
@@ -406,7 +349,7 @@ impl Model {
                 })
                 .sum::<f64>()
                 / n as f64;
-            c.constant_loss.mechanical_friction =
+            c.constant_loss[Loss::MechanicalFriction] =
                 mechanical_friction::efficiency_power(p.friction.mechanical_efficiency, other);
         }
         Ok(c)
@@ -431,8 +374,8 @@ impl Model {
 
         if p.options.regenerator_flow_mode == RegeneratorFlowMode::Max {
             let mean_density = c.gas_mass / c.mean_total_volume;
-            loss.regenerator_flow = switch(
-                on.regenerator_flow,
+            loss[Loss::RegeneratorFlow] = switch(
+                on[Loss::RegeneratorFlow],
                 regenerator_flow::max_mode_power(
                     c.max_regenerator_flow,
                     mean_density,
@@ -459,13 +402,13 @@ impl Model {
             1.0
         };
         c.regenerator_loss_per_mass = switch(
-            on.regenerator_thermal,
+            on[Loss::RegeneratorThermal],
             half * (1.0 - c.regenerator_effectiveness) * c.regenerator.cp * delta_t,
         );
 
         if p.options.finite_speed_mode == FiniteSpeedMode::Mean {
-            loss.finite_speed = switch(
-                on.finite_speed,
+            loss[Loss::FiniteSpeed] = switch(
+                on[Loss::FiniteSpeed],
                 finite_speed::mean_power(
                     c.mean_pressure,
                     c.finite_speed_a_over_c,
@@ -479,7 +422,7 @@ impl Model {
         let (hys_work, peclet) = self.hysteresis_work(c);
         c.hysteresis_peclet = peclet;
         let loss = &mut c.constant_loss;
-        loss.hysteresis = switch(on.hysteresis, hys_work * frequency);
+        loss[Loss::Hysteresis] = switch(on[Loss::Hysteresis], hys_work * frequency);
 
         if p.friction.mode == FrictionMode::Correlation {
             let volume = match p.friction.volume {
@@ -488,8 +431,8 @@ impl Model {
                     g.piston_swept_volume + g.displacer_swept_volume
                 }
             };
-            loss.mechanical_friction = switch(
-                on.mechanical_friction,
+            loss[Loss::MechanicalFriction] = switch(
+                on[Loss::MechanicalFriction],
                 mechanical_friction::correlation_power(
                     p.friction.multiplier,
                     p.piston.stroke,
@@ -502,8 +445,8 @@ impl Model {
         let d = &p.displacer;
         // The classic shuttle formula has no speed in it; a displacer at rest shuttles nothing
         // (a step at speed 0, documented in the shuttle loss).
-        loss.shuttle = switch(
-            on.shuttle && op.speed != 0.0,
+        loss[Loss::Shuttle] = switch(
+            on[Loss::Shuttle] && op.speed != 0.0,
             shuttle::power(
                 d.stroke,
                 c.gap.conductivity,
@@ -521,8 +464,8 @@ impl Model {
             mass_flow_factor: p.pump.mass_flow_factor,
         };
         let p_amplitude = 0.5 * (c.max_pressure - c.min_pressure);
-        loss.pump = switch(
-            on.pump,
+        loss[Loss::Pump] = switch(
+            on[Loss::Pump],
             gap.power(
                 frequency,
                 p_amplitude,
@@ -534,8 +477,8 @@ impl Model {
             ),
         );
         let k = &p.conduction;
-        loss.conduction = switch(
-            on.conduction,
+        loss[Loss::Conduction] = switch(
+            on[Loss::Conduction],
             conduction::power(
                 k.conductivity,
                 k.outer_diameter,
@@ -630,11 +573,14 @@ impl Model {
         // Regenerator: time-resolved pressure drop at the local density.
         let rho_r = pressure / k.rt_regenerator;
         let u_r = regen_flow / (rho_r * g.regenerator_flow_area);
-        let dp_regen = switch(on.regenerator_flow, k.regenerator.pressure_drop(u_r, rho_r));
+        let dp_regen = switch(
+            on[Loss::RegeneratorFlow],
+            k.regenerator.pressure_drop(u_r, rho_r),
+        );
         if p.options.regenerator_flow_mode == RegeneratorFlowMode::Instant {
-            loss.regenerator_flow = dp_regen * regen_flow / rho_r;
+            loss[Loss::RegeneratorFlow] = dp_regen * regen_flow / rho_r;
         }
-        loss.regenerator_thermal = c.regenerator_loss_per_mass * regen_flow.abs();
+        loss[Loss::RegeneratorThermal] = c.regenerator_loss_per_mass * regen_flow.abs();
 
         // The densities are evaluated only for the bundles that are there.
         let tube = |flow_model: &TubeFlow, included: bool, flow: f64, rt: f64| {
@@ -648,19 +594,19 @@ impl Model {
                 (0.0, 0.0)
             }
         };
-        let (dp_pass, w_pass) = tube(&k.passage, on.passage_flow, ck, k.rt_hot);
+        let (dp_pass, w_pass) = tube(&k.passage, on[Loss::PassageFlow], ck, k.rt_hot);
         let cooler_flow = 0.5 * (ck + kr);
-        let (dp_cool, w_cool) = tube(&k.cooler, on.cooler_flow, cooler_flow, k.rt_hot);
+        let (dp_cool, w_cool) = tube(&k.cooler, on[Loss::CoolerFlow], cooler_flow, k.rt_hot);
         let freezer_flow = 0.5 * (rf + fe);
-        let (dp_frz, w_frz) = tube(&k.freezer, on.freezer_flow, freezer_flow, k.rt_cold);
-        loss.passage_flow = w_pass;
-        loss.cooler_flow = w_cool;
-        loss.freezer_flow = w_frz;
+        let (dp_frz, w_frz) = tube(&k.freezer, on[Loss::FreezerFlow], freezer_flow, k.rt_cold);
+        loss[Loss::PassageFlow] = w_pass;
+        loss[Loss::CoolerFlow] = w_cool;
+        loss[Loss::FreezerFlow] = w_frz;
 
         if p.options.finite_speed_mode == FiniteSpeedMode::Instant {
             let piston_speed = omega * v.d_piston;
-            loss.finite_speed = switch(
-                on.finite_speed,
+            loss[Loss::FiniteSpeed] = switch(
+                on[Loss::FiniteSpeed],
                 finite_speed::instant_power(
                     pressure,
                     c.finite_speed_a_over_c,

@@ -8,6 +8,7 @@ pub mod balance;
 pub mod cycle;
 pub mod envelope;
 pub mod gas;
+pub mod geometry;
 pub mod kinematics;
 pub mod losses;
 pub mod outputs;

@@ -1,96 +1,8 @@
 //! What the model reports: field paths equal the FMU's structured output names
 //! (`cycle.loss.shuttle` is `Outputs::cycle.loss.shuttle`).
 
+pub use super::losses::{Loss, LossSet};
 use serde::{Deserialize, Serialize};
-
-/// One value per loss mechanism, in the paper's order. Work losses first (charged to the input
-/// power, eq. 10), heat losses last (charged to the cooling, eq. 11).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct LossSet {
-    /// Regenerator flow friction (§8.1) [W].
-    pub regenerator_flow: f64,
-    /// Cooler tube flow friction (§8.3) [W].
-    pub cooler_flow: f64,
-    /// Freezer tube flow friction (§8.3) [W].
-    pub freezer_flow: f64,
-    /// Compression-space-to-regenerator passage flow friction (§8.3) [W].
-    pub passage_flow: f64,
-    /// Piston finite speed (§8.4) [W].
-    pub finite_speed: f64,
-    /// Gas-spring hysteresis (§8.5) [W].
-    pub hysteresis: f64,
-    /// Mechanical friction (§8.6) [W].
-    pub mechanical_friction: f64,
-    /// Regenerator imperfection (§8.2) [W].
-    pub regenerator_thermal: f64,
-    /// Displacer shuttle heat (§8.7) [W].
-    pub shuttle: f64,
-    /// Clearance (appendix-gap) pump heat (§8.8) [W].
-    pub pump: f64,
-    /// Solid conduction (§8.9) [W].
-    pub conduction: f64,
-}
-
-impl LossSet {
-    /// Sum of the work losses (the terms of eq. 10 after W_i) [W].
-    pub fn work(&self) -> f64 {
-        self.regenerator_flow
-            + self.cooler_flow
-            + self.freezer_flow
-            + self.passage_flow
-            + self.finite_speed
-            + self.hysteresis
-            + self.mechanical_friction
-    }
-
-    /// Sum of the heat losses (the terms of eq. 11 after Q_i) [W].
-    pub fn heat(&self) -> f64 {
-        self.regenerator_thermal + self.shuttle + self.pump + self.conduction
-    }
-
-    /// Element-wise `self + factor × other`.
-    pub fn add_scaled(&mut self, other: &LossSet, factor: f64) {
-        self.zip_mut(other, |a, b| *a += factor * b);
-    }
-
-    /// Element-wise map.
-    pub fn map(&self, f: impl Fn(f64) -> f64) -> LossSet {
-        let mut out = *self;
-        out.zip_mut(self, |a, b| *a = f(b));
-        out
-    }
-
-    /// The values with their names, in order.
-    pub fn named(&self) -> [(&'static str, f64); 11] {
-        [
-            ("regenerator_flow", self.regenerator_flow),
-            ("cooler_flow", self.cooler_flow),
-            ("freezer_flow", self.freezer_flow),
-            ("passage_flow", self.passage_flow),
-            ("finite_speed", self.finite_speed),
-            ("hysteresis", self.hysteresis),
-            ("mechanical_friction", self.mechanical_friction),
-            ("regenerator_thermal", self.regenerator_thermal),
-            ("shuttle", self.shuttle),
-            ("pump", self.pump),
-            ("conduction", self.conduction),
-        ]
-    }
-
-    fn zip_mut(&mut self, other: &LossSet, f: impl Fn(&mut f64, f64)) {
-        f(&mut self.regenerator_flow, other.regenerator_flow);
-        f(&mut self.cooler_flow, other.cooler_flow);
-        f(&mut self.freezer_flow, other.freezer_flow);
-        f(&mut self.passage_flow, other.passage_flow);
-        f(&mut self.finite_speed, other.finite_speed);
-        f(&mut self.hysteresis, other.hysteresis);
-        f(&mut self.mechanical_friction, other.mechanical_friction);
-        f(&mut self.regenerator_thermal, other.regenerator_thermal);
-        f(&mut self.shuttle, other.shuttle);
-        f(&mut self.pump, other.pump);
-        f(&mut self.conduction, other.conduction);
-    }
-}
 
 /// Averages over one revolution (powers in W).
 #[allow(non_snake_case)] // `COP` is the FMU variable name `cycle.COP`.
@@ -161,14 +73,6 @@ pub struct Outputs {
     pub revolutions: f64,
     /// Working-gas mass m_t [kg].
     pub gas_mass: f64,
-}
-
-impl LossSet {
-    /// Whether every value is finite.
-    #[inline]
-    pub fn all_finite(&self) -> bool {
-        self.named().iter().all(|(_, x)| x.is_finite())
-    }
 }
 
 impl CycleAverages {
@@ -258,19 +162,6 @@ mod tests {
     #[test]
     fn all_finite_sees_every_field() {
         assert!(Outputs::default().all_finite());
-        let losses: [fn(&mut LossSet); 11] = [
-            |l| l.regenerator_flow = f64::NAN,
-            |l| l.cooler_flow = f64::NAN,
-            |l| l.freezer_flow = f64::NAN,
-            |l| l.passage_flow = f64::NAN,
-            |l| l.finite_speed = f64::NAN,
-            |l| l.hysteresis = f64::NAN,
-            |l| l.mechanical_friction = f64::NAN,
-            |l| l.regenerator_thermal = f64::NAN,
-            |l| l.shuttle = f64::NAN,
-            |l| l.pump = f64::NAN,
-            |l| l.conduction = f64::NAN,
-        ];
         type Case = Box<dyn Fn(&mut Outputs)>;
         let mut cases: Vec<Case> = vec![
             Box::new(|o| o.pressure = f64::NAN),
@@ -296,13 +187,13 @@ mod tests {
             Box::new(|o| o.cycle.carnot_fraction = f64::NAN),
             Box::new(|o| o.cycle.exergy_efficiency = f64::INFINITY),
         ];
-        for set in losses {
-            cases.push(Box::new(move |o| set(&mut o.loss)));
-            cases.push(Box::new(move |o| set(&mut o.cycle.loss)));
-            cases.push(Box::new(move |o| set(&mut o.cycle.exergy_loss)));
+        for l in Loss::ALL {
+            cases.push(Box::new(move |o| o.loss[l] = f64::NAN));
+            cases.push(Box::new(move |o| o.cycle.loss[l] = f64::NAN));
+            cases.push(Box::new(move |o| o.cycle.exergy_loss[l] = f64::NAN));
         }
-        // Every Real output of the description is one of these fields (55).
-        assert_eq!(cases.len(), 55);
+        // Every Real output of the description is one of these fields (22 and three per loss).
+        assert_eq!(cases.len(), 22 + 3 * Loss::COUNT);
         for (k, f) in cases.iter().enumerate() {
             let mut o = Outputs::default();
             f(&mut o);

@@ -4,6 +4,7 @@
 //! FMU parameter `regenerator.porosity`.
 
 pub use super::gas::Species;
+pub use super::losses::{Loss, LossSwitches};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 use std::fmt;
@@ -239,53 +240,6 @@ pub struct Options {
     pub hysteresis_hydraulic_diameter: HysteresisHydraulicDiameter,
     /// Count the displacer gap volume (at T_r) in the pressure (§4); false by default.
     pub include_gap_volume: bool,
-}
-
-/// Which losses are included (true = included).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub struct LossSwitches {
-    pub regenerator_flow: bool,
-    pub cooler_flow: bool,
-    pub freezer_flow: bool,
-    pub passage_flow: bool,
-    pub finite_speed: bool,
-    pub hysteresis: bool,
-    pub mechanical_friction: bool,
-    pub regenerator_thermal: bool,
-    pub shuttle: bool,
-    pub pump: bool,
-    pub conduction: bool,
-}
-
-impl LossSwitches {
-    /// Every loss included.
-    pub const ALL: LossSwitches = LossSwitches {
-        regenerator_flow: true,
-        cooler_flow: true,
-        freezer_flow: true,
-        passage_flow: true,
-        finite_speed: true,
-        hysteresis: true,
-        mechanical_friction: true,
-        regenerator_thermal: true,
-        shuttle: true,
-        pump: true,
-        conduction: true,
-    };
-    /// Every loss excluded: the ideal isothermal cycle.
-    pub const NONE: LossSwitches = LossSwitches {
-        regenerator_flow: false,
-        cooler_flow: false,
-        freezer_flow: false,
-        passage_flow: false,
-        finite_speed: false,
-        hysteresis: false,
-        mechanical_friction: false,
-        regenerator_thermal: false,
-        shuttle: false,
-        pump: false,
-        conduction: false,
-    };
 }
 
 /// Clearance pump loss constants (spec §8.8).

@@ -37,9 +37,19 @@ def variables(source: Path = SOURCE) -> list[dict]:
             "min": typ.get("min", ""),
             "max": typ.get("max", ""),
             "description": sv.get("description", ""),
-            "items": list(enums[declared].values()) if declared else [],
+            "items": list(enums.get(declared, {}).values()),
         })
     return out
+
+
+LOSS_KINDS = {"WorkLossSwitch": "work", "HeatLossSwitch": "heat"}
+
+
+def losses(source: Path = SOURCE) -> list[tuple[str, str]]:
+    """The loss registry: (name, "work" or "heat") of each `losses.*` switch, in the description's
+    order (build.rs generates the Rust `Loss` enum from the same switches)."""
+    return [(v["name"].removeprefix("losses."), LOSS_KINDS[v["type"]])
+            for v in variables(source) if v["name"].startswith("losses.")]
 
 
 def markdown_table(source: Path = SOURCE) -> str:

@@ -102,17 +102,24 @@ def simulate(preset: str = "omega", stop_time: float = 1.0, steps_per_revolution
     )
 
 
-LOSSES = [
-    "regenerator_flow", "cooler_flow", "freezer_flow", "passage_flow", "finite_speed",
-    "hysteresis", "mechanical_friction", "regenerator_thermal", "shuttle", "pump", "conduction",
-]
-WORK_LOSSES = LOSSES[:7]
-HEAT_LOSSES = LOSSES[7:]
+def __getattr__(name: str):
+    """LOSSES, WORK_LOSSES and HEAT_LOSSES: the names of the description's `losses.*` switches, all
+    of them and by kind (read on first use; description.py imports this module)."""
+    if name in ("LOSSES", "WORK_LOSSES", "HEAT_LOSSES"):
+        from .description import losses
+
+        registry = losses()
+        globals().update(LOSSES=[n for n, _ in registry],
+                         WORK_LOSSES=[n for n, k in registry if k == "work"],
+                         HEAT_LOSSES=[n for n, k in registry if k == "heat"])
+        return globals()[name]
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def cycle_names() -> list[str]:
     """Every cycle-average output name."""
     base = ["input_power", "net_cooling_power", "indicated_power", "indicated_cooling_power",
             "heat_rejected", "mean_pressure", "COP", "carnot_fraction", "exergy_efficiency"]
-    return ([f"cycle.{n}" for n in base] + [f"cycle.loss.{n}" for n in LOSSES]
-            + [f"cycle.exergy_loss.{n}" for n in LOSSES])
+    losses = __getattr__("LOSSES")
+    return ([f"cycle.{n}" for n in base] + [f"cycle.loss.{n}" for n in losses]
+            + [f"cycle.exergy_loss.{n}" for n in losses])
