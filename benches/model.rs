@@ -5,8 +5,8 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use std::f64::consts::PI;
 use std::hint::black_box;
 use stirling_fmu::model::cycle::Model;
-use stirling_fmu::model::presets;
 use stirling_fmu::model::simulation::Simulation;
+use stirling_fmu::presets;
 
 fn omega() -> (Model, stirling_fmu::model::params::Inputs) {
     let preset = presets::parse(presets::OMEGA_SSV).expect("omega");

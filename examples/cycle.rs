@@ -2,8 +2,8 @@
 //! with. Usage: `cargo run --release --example cycle -- [PRESET|FILE.ssv] [name=value ...]`.
 
 use stirling_fmu::model::cycle::Model;
-use stirling_fmu::model::presets;
 use stirling_fmu::model::simulation::steady_cycle;
+use stirling_fmu::presets;
 use stirling_fmu::variables::{by_name, BaseType, NamedValue};
 
 fn main() {

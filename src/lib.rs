@@ -5,7 +5,8 @@
 //! The steady cycle of a preset (the README's example):
 //!
 //! ```
-//! use stirling_fmu::model::{cycle::Model, presets, simulation::steady_cycle};
+//! use stirling_fmu::model::{cycle::Model, simulation::steady_cycle};
+//! use stirling_fmu::presets;
 //!
 //! let preset = presets::built_in("omega").unwrap();
 //! let model = Model::new(preset.parameters)?;
@@ -21,4 +22,5 @@
 pub mod calibration;
 pub mod fmi;
 pub mod model;
+pub mod presets;
 pub mod variables;

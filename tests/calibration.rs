@@ -6,7 +6,7 @@ use stirling_fmu::calibration::data::{self, FitSpec};
 use stirling_fmu::calibration::fit::{calibrate, Calibration};
 use stirling_fmu::calibration::lm::{Jacobian, Settings};
 use stirling_fmu::calibration::{evaluate, Measure};
-use stirling_fmu::model::presets;
+use stirling_fmu::presets;
 
 /// The three parameters fitted, their true values and the preset's (the start).
 const TRUTH: [(&str, f64); 3] = [

@@ -13,8 +13,8 @@ use fmi::traits::{FmiImport, FmiStatus};
 use std::path::PathBuf;
 use stirling_fmu::model::cycle::Model;
 use stirling_fmu::model::outputs::Outputs;
-use stirling_fmu::model::presets;
 use stirling_fmu::model::simulation::steady_cycle;
+use stirling_fmu::presets;
 use stirling_fmu::variables::{self, BaseType, Causality};
 
 fn fmu_path() -> Option<PathBuf> {

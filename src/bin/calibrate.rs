@@ -13,7 +13,7 @@ use stirling_fmu::calibration::data::{self, FitSpec};
 use stirling_fmu::calibration::fit::{calibrate, Calibration};
 use stirling_fmu::calibration::lm::{Jacobian, Settings};
 use stirling_fmu::calibration::{ssv, Problem};
-use stirling_fmu::model::presets::{self, Preset};
+use stirling_fmu::presets::{self, Preset};
 use stirling_fmu::variables::{self, Causality, NamedValue};
 
 struct Args {

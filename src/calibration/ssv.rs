@@ -1,5 +1,5 @@
 //! Writes a calibrated parameter set in the format of `modelDescription/presets/*.ssv` (SSP 1.0
-//! parameter values), which `model::presets` reads back.
+//! parameter values), which `crate::presets` reads back.
 
 use crate::variables::NamedValue;
 
@@ -57,7 +57,7 @@ fn escape(text: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::presets;
+    use crate::presets;
 
     /// A preset written back is read as the same parameter set.
     #[test]

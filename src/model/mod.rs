@@ -2,7 +2,8 @@
 //!
 //! - [`gas`]: working gases; [`kinematics`]: volumes; [`cycle`]: the isothermal cycle and every
 //!   instantaneous quantity; [`losses`]: one file per loss; [`balance`]: energy and exergy;
-//!   [`simulation`]: time marching for the FMU; [`presets`]: the `.ssv` machines.
+//!   [`simulation`]: time marching for the FMU. The `.ssv` machines are read by
+//!   `crate::presets`, outside this module: the model knows nothing of the FMU.
 
 pub mod balance;
 pub mod cycle;
@@ -13,5 +14,4 @@ pub mod kinematics;
 pub mod losses;
 pub mod outputs;
 pub mod params;
-pub mod presets;
 pub mod simulation;

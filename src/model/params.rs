@@ -7,7 +7,6 @@ pub use super::gas::Species;
 pub use super::losses::{Loss, LossSwitches};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
-use std::fmt;
 
 /// Volume laws of spec §2.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -339,7 +338,8 @@ impl Inputs {
 }
 
 /// A parameter outside its allowed range.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("{name} = {value} is invalid: allowed {allowed}")]
 pub struct ParameterError {
     /// Structured name of the parameter (the FMU variable name).
     pub name: &'static str,
@@ -348,18 +348,6 @@ pub struct ParameterError {
     /// The allowed range, in words.
     pub allowed: String,
 }
-
-impl fmt::Display for ParameterError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "{} = {} is invalid: allowed {}",
-            self.name, self.value, self.allowed
-        )
-    }
-}
-
-impl std::error::Error for ParameterError {}
 
 /// `Ok` when `ok`, else the error naming the parameter, its value and the allowed range.
 fn require(

@@ -13,32 +13,16 @@ use super::params::{CrankAngleSource, Inputs, ParameterError, Parameters, CRANK_
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeSet;
 use std::f64::consts::PI;
-use std::fmt;
 
 /// Why the model refused.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum ModelError {
     /// An invalid parameter or input.
-    Parameter(ParameterError),
+    #[error(transparent)]
+    Parameter(#[from] ParameterError),
     /// A step that cannot be taken.
+    #[error("{0}")]
     Step(String),
-}
-
-impl fmt::Display for ModelError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            ModelError::Parameter(e) => e.fmt(f),
-            ModelError::Step(s) => f.write_str(s),
-        }
-    }
-}
-
-impl std::error::Error for ModelError {}
-
-impl From<ParameterError> for ModelError {
-    fn from(e: ParameterError) -> Self {
-        ModelError::Parameter(e)
-    }
 }
 
 /// A crank angle within this fraction of a substep of a grid point is that grid point: step

@@ -5,8 +5,8 @@ use stirling_fmu::model::balance::Balance;
 use stirling_fmu::model::cycle::Model;
 use stirling_fmu::model::outputs::CycleAverages;
 use stirling_fmu::model::params::{Inputs, Parameters};
-use stirling_fmu::model::presets;
 use stirling_fmu::model::simulation::steady_cycle;
+use stirling_fmu::presets;
 
 /// A preset's parameters and inputs.
 pub fn preset(name: &str) -> (Parameters, Inputs) {

@@ -1,19 +1,21 @@
 //! Presets in the SSP 1.0 parameter-values format (`.ssv`), the one source of every machine's data
-//! for the Rust tests, the FMU and the scripts. Names are the FMU's variable names.
+//! for the Rust tests, the FMU and the scripts. Names are the FMU's variable names, resolved to
+//! model fields through the table generated from the model description ([`crate::variables`]):
+//! this is why the presets live outside [`crate::model`], which knows nothing of the FMU.
 
-use super::params::{Inputs, Parameters};
+use crate::model::params::{Inputs, Parameters};
 use crate::variables::{self, NamedValue};
 use quick_xml::events::Event;
 use quick_xml::Reader;
 use std::path::Path;
 
 /// The calibrated OMEGA preset (the default everywhere), as shipped.
-pub const OMEGA_SSV: &str = include_str!("../../modelDescription/presets/omega.ssv");
+pub const OMEGA_SSV: &str = include_str!("../modelDescription/presets/omega.ssv");
 /// The OMEGA preset with the uncalibrated defaults of spec §10.3.
 pub const OMEGA_UNCALIBRATED_SSV: &str =
-    include_str!("../../modelDescription/presets/omega-uncalibrated.ssv");
+    include_str!("../modelDescription/presets/omega-uncalibrated.ssv");
 /// The Philips PPG-102 of the paper's Tables 2–3.
-pub const PPG102_SSV: &str = include_str!("../../modelDescription/presets/ppg102.ssv");
+pub const PPG102_SSV: &str = include_str!("../modelDescription/presets/ppg102.ssv");
 
 /// The presets shipped with the FMU, by name.
 pub const BUILT_IN: &[(&str, &str)] = &[
