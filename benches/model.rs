@@ -16,7 +16,7 @@ fn omega() -> (Model, stirling_fmu::model::params::Inputs) {
 /// One internal substep of the full model with every loss: the instant at a new angle.
 fn substep(c: &mut Criterion) {
     let (model, inputs) = omega();
-    let constants = model.cycle_constants(inputs.operating_point()).unwrap();
+    let constants = model.cycle_constants(inputs).unwrap();
     let mut theta = 0.0;
     let step = 2.0 * PI / 360.0;
     c.bench_function("substep", |b| {
@@ -45,13 +45,13 @@ fn revolution(c: &mut Criterion) {
 /// The cycle constants at a new operating point (every step when the inputs change).
 fn cycle_constants(c: &mut Criterion) {
     let (model, inputs) = omega();
-    let mut op = inputs.operating_point();
+    let mut op = inputs;
     c.bench_function("cycle_constants", |b| {
         b.iter(|| {
-            op.t_cold = if op.t_cold > 80.0 {
+            op.T_cold = if op.T_cold > 80.0 {
                 77.0
             } else {
-                op.t_cold + 0.01
+                op.T_cold + 0.01
             };
             black_box(model.cycle_constants(black_box(op)).unwrap())
         })

@@ -32,7 +32,7 @@ fn main() {
     }
     let model = Model::new(parameters).unwrap_or_else(|e| panic!("{e}"));
     let constants = model
-        .cycle_constants(inputs.operating_point())
+        .cycle_constants(inputs)
         .unwrap_or_else(|e| panic!("{e}"));
     let (_, averages, balance) = steady_cycle(&model, &constants);
     let json = serde_json::json!({

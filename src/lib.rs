@@ -10,7 +10,7 @@
 //!
 //! let preset = presets::built_in("omega").unwrap();
 //! let model = Model::new(preset.parameters)?;
-//! let constants = model.cycle_constants(preset.inputs.operating_point())?;
+//! let constants = model.cycle_constants(preset.inputs)?;
 //! let (_, averages, balance) = steady_cycle(&model, &constants);
 //! println!("{} W in, {} W of cooling", averages.input_power, averages.net_cooling_power);
 //! assert!((averages.input_power - 1.358).abs() < 0.01);

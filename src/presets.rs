@@ -172,7 +172,7 @@ mod tests {
             assert_eq!(p.name, *name);
             assert_eq!(p.values.len(), settable, "{name} names every variable");
             p.parameters.validate().unwrap();
-            p.inputs.operating_point().validate().unwrap();
+            p.inputs.validate_operating_point().unwrap();
         }
     }
 

@@ -390,7 +390,7 @@ fn speed_zero_is_continuous_but_for_the_shuttle() {
     let model = Model::new(p).unwrap();
     let torque = |speed: f64| {
         let c = model
-            .cycle_constants(inputs(i.T_cold, i.T_hot, speed, 0.0).operating_point())
+            .cycle_constants(inputs(i.T_cold, i.T_hot, speed, 0.0))
             .unwrap();
         model.instant(&c, 0.3).loss.work() / speed
     };

@@ -125,7 +125,7 @@ fn one_second_through_rust_fmi_gives_the_library_cycle_averages() {
     let (parameters, inputs) = (presets::omega(), variables::start_inputs());
     assert_eq!(parameters, variables::start_parameters());
     let model = Model::new(parameters).unwrap();
-    let constants = model.cycle_constants(inputs.operating_point()).unwrap();
+    let constants = model.cycle_constants(inputs).unwrap();
     let (_, averages, _) = steady_cycle(&model, &constants);
     let library = Outputs {
         cycle: averages,

@@ -56,15 +56,15 @@ fn invalid_operating_points_are_named() {
     let (p, i) = preset("omega");
     let m = Model::new(p).unwrap();
     // Outside the declared ranges only: T_cold >= T_hot and a negative speed simulate.
-    let mut op = i.operating_point();
-    op.t_cold = 0.5;
+    let mut op = i;
+    op.T_cold = 0.5;
     let e = m.cycle_constants(op).unwrap_err();
     assert_eq!(e.name, "T_cold");
     assert!(e.allowed.contains("[1, 1000] K"), "{}", e.allowed);
-    let mut op = i.operating_point();
-    op.t_hot = 1000.5;
+    let mut op = i;
+    op.T_hot = 1000.5;
     assert_eq!(m.cycle_constants(op).unwrap_err().name, "T_hot");
-    let mut op = i.operating_point();
+    let mut op = i;
     op.speed = -1000.5;
     assert_eq!(m.cycle_constants(op).unwrap_err().name, "speed");
     op.speed = f64::NAN;

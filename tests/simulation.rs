@@ -134,7 +134,7 @@ fn torque_times_speed_is_the_input_power() {
     for machine in ["omega", "ppg102"] {
         let (p, i) = preset(machine);
         let model = Model::new(p).unwrap();
-        let c = model.cycle_constants(i.operating_point()).unwrap();
+        let c = model.cycle_constants(i).unwrap();
         let n = c.substeps;
         let mean_torque = (0..n)
             .map(|k| {
@@ -160,21 +160,21 @@ fn fixed_mass_mean_pressure_follows_the_ideal_gas() {
     p.charge_mode = ChargeMode::FixedMass;
     let model = Model::new(p).unwrap();
     let mut last = f64::INFINITY;
-    let mass = model.cycle_constants(i.operating_point()).unwrap().gas_mass;
+    let mass = model.cycle_constants(i).unwrap().gas_mass;
     for t_cold in [290.0_f64, 250.0, 200.0, 150.0, 100.0, 77.0] {
-        let mut op = i.operating_point();
-        op.t_cold = t_cold.min(289.0);
+        let mut op = i;
+        op.T_cold = t_cold.min(289.0);
         let c = model.cycle_constants(op).unwrap();
         assert_eq!(c.gas_mass, mass, "the charge is kept");
-        let t_r = (op.t_hot - op.t_cold) / (op.t_hot / op.t_cold).ln();
+        let t_r = (op.T_hot - op.T_cold) / (op.T_hot / op.T_cold).ln();
         let r = model.gas.gas_constant();
         let n = c.substeps;
         let mean_inverse = (0..n)
             .map(|k| {
                 let v = model.mechanism.at(2.0 * PI * k as f64 / n as f64);
-                1.0 / (v.compression / op.t_hot
+                1.0 / (v.compression / op.T_hot
                     + model.geometry.regenerator_volume / t_r
-                    + v.expansion / op.t_cold)
+                    + v.expansion / op.T_cold)
             })
             .sum::<f64>()
             / n as f64;

@@ -184,9 +184,7 @@ pub fn evaluate(
     outputs: &[Measure],
 ) -> Result<Vec<f64>, String> {
     let model = Model::new(*parameters).map_err(|e| e.to_string())?;
-    let constants = model
-        .cycle_constants(inputs.operating_point())
-        .map_err(|e| e.to_string())?;
+    let constants = model.cycle_constants(*inputs).map_err(|e| e.to_string())?;
     let (_, averages, _) = steady_cycle(&model, &constants);
     let o = Outputs {
         cycle: averages,

@@ -3,7 +3,7 @@
 use super::cycle::{Instant, Rates};
 use super::losses::{Loss, LossKind, LossSet};
 use super::outputs::CycleAverages;
-use super::params::{ExergyReference, OperatingPoint, Parameters};
+use super::params::{ExergyReference, Inputs, Parameters};
 use serde::{Deserialize, Serialize};
 
 /// Time integrals over a span (a revolution, a step) [J, s].
@@ -91,15 +91,15 @@ pub struct Balance {
 }
 
 /// Exergy reference temperature T0 [K] at an operating point.
-pub fn reference_temperature(p: &Parameters, op: &OperatingPoint) -> f64 {
+pub fn reference_temperature(p: &Parameters, op: &Inputs) -> f64 {
     match p.exergy.reference {
-        ExergyReference::HotEnd => op.t_hot,
+        ExergyReference::HotEnd => op.T_hot,
         ExergyReference::Fixed => p.exergy.reference_temperature,
     }
 }
 
 /// Averages [W] of the energies of a span, with the exergy split of spec §9, and the balances.
-pub fn averages(e: &Energies, p: &Parameters, op: &OperatingPoint) -> (CycleAverages, Balance) {
+pub fn averages(e: &Energies, p: &Parameters, op: &Inputs) -> (CycleAverages, Balance) {
     if e.duration <= 0.0 {
         return (CycleAverages::default(), Balance::default_closed());
     }
@@ -113,7 +113,7 @@ pub fn averages(e: &Energies, p: &Parameters, op: &OperatingPoint) -> (CycleAver
     let heat_rejected = -compression_heat + loss.work() - loss.heat();
 
     let t0 = reference_temperature(p, op);
-    let carnot_factor = t0 / op.t_cold - 1.0;
+    let carnot_factor = t0 / op.T_cold - 1.0;
     // A work loss destroys its whole power as exergy; a heat loss the exergy of that heat at the
     // cold end.
     let mut exergy_loss = loss;
@@ -142,7 +142,7 @@ pub fn averages(e: &Energies, p: &Parameters, op: &OperatingPoint) -> (CycleAver
         heat_rejected,
         mean_pressure: e.pressure_time * per_s,
         COP: cop,
-        carnot_fraction: cop * (op.t_hot - op.t_cold) / op.t_cold,
+        carnot_fraction: cop * (op.T_hot - op.T_cold) / op.T_cold,
         exergy_efficiency: ratio(cooling_exergy, input_power),
         loss,
         exergy_loss,

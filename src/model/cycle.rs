@@ -38,7 +38,8 @@ pub struct SpaceProperties {
 /// grid for one operating point.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CycleConstants {
-    pub operating_point: OperatingPoint,
+    /// The inputs these constants are for (the crank angle does not enter them).
+    pub operating_point: Inputs,
     /// Crank-angle grid points per revolution [1].
     pub substeps: usize,
     /// Log-mean regenerator temperature, eq. (3) [K].
@@ -238,11 +239,11 @@ impl Model {
     }
 
     /// The cycle constants at an operating point on a grid of `parameters.substeps` points.
-    pub fn cycle_constants(&self, op: OperatingPoint) -> Result<CycleConstants, ParameterError> {
-        op.validate()?;
+    pub fn cycle_constants(&self, op: Inputs) -> Result<CycleConstants, ParameterError> {
+        op.validate_operating_point()?;
         let p = &self.parameters;
         let n = p.substeps as usize;
-        let (t_h, t_c) = (op.t_hot, op.t_cold);
+        let (t_h, t_c) = (op.T_hot, op.T_cold);
         let t_r = log_mean_temperature(t_h, t_c);
         let r = self.gas.gas_constant();
         let regen_reduced = self.geometry.regenerator_gas_volume / t_r;
@@ -363,7 +364,7 @@ impl Model {
         // Every loss below is a dissipation: it depends on how fast the machine turns, not on
         // the direction.
         let frequency = op.speed.abs() / (2.0 * PI);
-        let delta_t = op.t_hot - op.t_cold;
+        let delta_t = op.T_hot - op.T_cold;
         let on = &p.losses;
         let area = g.regenerator_flow_area;
         let d_h = g.regenerator_hydraulic_diameter;
@@ -504,7 +505,7 @@ impl Model {
             }
             HysteresisHydraulicDiameter::PistonFaces => 4.0 * volume / (2.0 * a_p),
         };
-        let density = self.gas.density(c.mean_pressure, op.t_hot);
+        let density = self.gas.density(c.mean_pressure, op.T_hot);
         let diffusivity = c.hot.conductivity / (density * c.hot.cp);
         let peclet = hysteresis::peclet(op.speed.abs(), hydraulic_diameter, diffusivity);
         let f = match p.options.hysteresis_function {
@@ -520,7 +521,7 @@ impl Model {
     #[inline(always)]
     fn flows(&self, c: &CycleConstants, v: &Volumes) -> (f64, f64, [f64; 4], f64, f64) {
         let op = &c.operating_point;
-        let (t_h, t_r, t_c) = (op.t_hot, c.regenerator_temperature, op.t_cold);
+        let (t_h, t_r, t_c) = (op.T_hot, c.regenerator_temperature, op.T_cold);
         let p = &self.parameters;
         let k = &c.instant;
         let (s, ds) = self.reduced_volume(v, t_h, k.regenerator_reduced_volume, t_c);

@@ -67,8 +67,8 @@ pub fn check(model: &Model, c: &CycleConstants) -> Vec<Warning> {
     let op = c.operating_point;
     let species = || format!("{:?}", model.gas.species).to_lowercase();
     for (key, name, t) in [
-        ("T_cold", "T_cold", op.t_cold),
-        ("T_hot", "T_hot", op.t_hot),
+        ("T_cold", "T_cold", op.T_cold),
+        ("T_hot", "T_hot", op.T_hot),
     ] {
         if t < gas.temperature_min || t > gas.temperature_max {
             out.push(Warning {
@@ -164,13 +164,13 @@ pub fn check(model: &Model, c: &CycleConstants) -> Vec<Warning> {
 fn regimes(c: &CycleConstants) -> Vec<Warning> {
     let op = c.operating_point;
     let mut out = Vec::new();
-    if op.t_cold >= op.t_hot {
+    if op.T_cold >= op.T_hot {
         out.push(Warning {
             category: Category::Regime,
             key: "T_cold_not_below_T_hot",
             message: format!(
                 "T_cold = {} K is not below T_hot = {} K: the same equations run (the leaks between the ends vanish at equal temperatures and reverse beyond; the Carnot fraction is then <= 0 by its convention)",
-                op.t_cold, op.t_hot
+                op.T_cold, op.T_hot
             ),
         });
     }

@@ -268,8 +268,8 @@ pub enum CrankAngleSource {
     Integrated,
 }
 
-/// Every parameter of the model. Temperatures and speed are operating-point inputs
-/// ([`OperatingPoint`]), not parameters.
+/// Every parameter of the model. Temperatures and speed are inputs ([`Inputs`]), not
+/// parameters.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Parameters {
     pub gas: Species,
@@ -301,18 +301,9 @@ pub struct Parameters {
     pub crank_angle_source: CrankAngleSource,
 }
 
-/// Where the machine runs: the inputs of the FMU.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct OperatingPoint {
-    /// Expansion-space (cold-end) temperature T_c [K].
-    pub t_cold: f64,
-    /// Compression-space (hot-end) temperature T_h [K].
-    pub t_hot: f64,
-    /// Shaft speed ω [rad/s].
-    pub speed: f64,
-}
-
-/// The inputs of the FMU, named as its variables.
+/// The inputs of the FMU, named as its variables: where the machine runs (the temperatures and
+/// the speed, which the cycle constants depend on) and the crank angle (which only the time
+/// marching reads). The one input type of the model and the FMU.
 #[allow(non_snake_case)]
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Inputs {
@@ -327,13 +318,10 @@ pub struct Inputs {
 }
 
 impl Inputs {
-    /// The operating point these inputs set.
-    pub fn operating_point(&self) -> OperatingPoint {
-        OperatingPoint {
-            t_cold: self.T_cold,
-            t_hot: self.T_hot,
-            speed: self.speed,
-        }
+    /// Whether `other` is at the same operating point: the same temperatures and speed (the
+    /// crank angle aside).
+    pub fn same_operating_point(&self, other: &Inputs) -> bool {
+        (self.T_cold, self.T_hot, self.speed) == (other.T_cold, other.T_hot, other.speed)
     }
 }
 
@@ -580,22 +568,21 @@ fn within(
     })
 }
 
-impl OperatingPoint {
+impl Inputs {
     /// Checks the temperatures and the speed against their declared ranges
-    /// ([`TEMPERATURE_RANGE`], [`SPEED_RANGE`]). Any order of the temperatures and either sign of
-    /// the speed simulates; the regimes they enter are notices ([`super::envelope`]).
-    pub fn validate(&self) -> Result<(), ParameterError> {
-        within("T_cold", self.t_cold, TEMPERATURE_RANGE, "K")?;
-        within("T_hot", self.t_hot, TEMPERATURE_RANGE, "K")?;
+    /// ([`TEMPERATURE_RANGE`], [`SPEED_RANGE`]), the crank angle aside. Any order of the
+    /// temperatures and either sign of the speed simulates; the regimes they enter are notices
+    /// ([`super::envelope`]).
+    pub fn validate_operating_point(&self) -> Result<(), ParameterError> {
+        within("T_cold", self.T_cold, TEMPERATURE_RANGE, "K")?;
+        within("T_hot", self.T_hot, TEMPERATURE_RANGE, "K")?;
         within("speed", self.speed, SPEED_RANGE, "rad/s")
     }
-}
 
-impl Inputs {
-    /// Checks the operating point and the crank angle against their declared ranges
-    /// ([`CRANK_ANGLE_RANGE`]).
+    /// Checks the crank angle ([`CRANK_ANGLE_RANGE`]) and the operating point against their
+    /// declared ranges.
     pub fn validate(&self) -> Result<(), ParameterError> {
         within("crank_angle", self.crank_angle, CRANK_ANGLE_RANGE, "rad")?;
-        self.operating_point().validate()
+        self.validate_operating_point()
     }
 }

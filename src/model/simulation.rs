@@ -202,8 +202,7 @@ impl State {
     #[inline(never)]
     fn close_revolution(&mut self) {
         if self.revolution_complete_from_start {
-            let op = self.inputs.operating_point();
-            self.averages = balance::averages(&self.revolution, &self.parameters, &op).0;
+            self.averages = balance::averages(&self.revolution, &self.parameters, &self.inputs).0;
         }
         self.revolution = Energies::default();
         self.revolution_complete_from_start = true;
@@ -233,7 +232,7 @@ impl TryFrom<State> for Simulation {
     type Error = ModelError;
     fn try_from(state: State) -> Result<Simulation, ModelError> {
         let model = Model::new(state.parameters)?;
-        let constants = model.cycle_constants(state.inputs.operating_point())?;
+        let constants = model.cycle_constants(state.inputs)?;
         Ok(Simulation::assemble(state, model, constants))
     }
 }
@@ -275,7 +274,7 @@ impl Simulation {
         finite("time", start_time)?;
         inputs.validate()?;
         let model = Model::new(parameters)?;
-        let constants = model.cycle_constants(inputs.operating_point())?;
+        let constants = model.cycle_constants(inputs)?;
         let (_, averages, _) = steady_cycle(&model, &constants);
         let n = constants.substeps;
         let state = State {
@@ -331,10 +330,9 @@ impl Simulation {
                 "the crank_angle input is ignored with crank_angle_source = integrated (the shaft turns with speed from the start angle); set crank_angle_source = input to drive it".into()
             });
         }
-        let op = inputs.operating_point();
-        if op != self.state.inputs.operating_point() {
-            self.constants = self.model.cycle_constants(op)?;
-            if op.speed * self.state.inputs.speed < 0.0 {
+        if !inputs.same_operating_point(&self.state.inputs) {
+            self.constants = self.model.cycle_constants(inputs)?;
+            if inputs.speed * self.state.inputs.speed < 0.0 {
                 // Reversed: the revolution under way is no revolution; the next starts at the
                 // next boundary (at rest, `rest` does the same).
                 self.state.revolution = Energies::default();
@@ -455,8 +453,7 @@ impl Simulation {
         let state = &mut self.state;
         state.totals.input += e.input();
         state.totals.net_cooling += e.net_cooling();
-        state.averages =
-            balance::averages(&e, &state.parameters, &state.inputs.operating_point()).0;
+        state.averages = balance::averages(&e, &state.parameters, &state.inputs).0;
         state.revolution = Energies::default();
         state.revolution_complete_from_start = false;
         self.instant = *start;

@@ -17,9 +17,7 @@ pub fn preset(name: &str) -> (Parameters, Inputs) {
 /// The steady cycle of a machine at an operating point.
 pub fn cycle(p: &Parameters, i: &Inputs) -> (CycleAverages, Balance) {
     let model = Model::new(*p).expect("valid parameters");
-    let c = model
-        .cycle_constants(i.operating_point())
-        .expect("valid inputs");
+    let c = model.cycle_constants(*i).expect("valid inputs");
     let (_, averages, balance) = steady_cycle(&model, &c);
     (averages, balance)
 }
