@@ -28,8 +28,9 @@ use serde::{Deserialize, Serialize};
 
 /// The leading bytes of a serialized state.
 pub const MAGIC: [u8; 8] = *b"STIRLFMU";
-/// Bumped whenever [`ModelState`] or anything inside it changes shape.
-pub const FORMAT_VERSION: u32 = 1;
+/// Bumped whenever [`ModelState`]'s serialized shape or anything inside it changes. Version 2
+/// holds the parameters once (version 1 had them both beside and inside the simulation).
+pub const FORMAT_VERSION: u32 = 2;
 
 /// `fmi2SetupExperiment`'s arguments.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -56,6 +57,7 @@ impl Experiment {
 
 /// Everything that makes up the FMU state.
 #[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(into = "SavedState", from = "SavedState")]
 pub struct ModelState {
     /// Where the instance is in the FMI state machine.
     pub phase: Phase,
@@ -66,6 +68,61 @@ pub struct ModelState {
     pub inputs: Inputs,
     /// The running simulation, from `fmi2ExitInitializationMode` on.
     pub simulation: Option<Simulation>,
+}
+
+/// The serialized shape of a [`ModelState`]: the parameters once, on their own until the
+/// simulation starts and inside it from then on (they are `fixed`: the simulation's are the
+/// instance's).
+#[derive(Serialize, Deserialize)]
+struct SavedState {
+    phase: Phase,
+    experiment: Experiment,
+    inputs: Inputs,
+    run: Run,
+}
+
+// Built only while a state is serialized or read: the variants' sizes do not matter.
+#[allow(clippy::large_enum_variant)]
+#[derive(Serialize, Deserialize)]
+enum Run {
+    /// Before `fmi2ExitInitializationMode`: the parameter values set.
+    Configuring(Parameters),
+    /// The running simulation, which holds the parameters it was started with.
+    Simulating(Simulation),
+}
+
+impl From<ModelState> for SavedState {
+    fn from(s: ModelState) -> SavedState {
+        let run = match s.simulation {
+            Some(sim) => {
+                debug_assert_eq!(*sim.parameters(), s.parameters, "fixed parameters changed");
+                Run::Simulating(sim)
+            }
+            None => Run::Configuring(s.parameters),
+        };
+        SavedState {
+            phase: s.phase,
+            experiment: s.experiment,
+            inputs: s.inputs,
+            run,
+        }
+    }
+}
+
+impl From<SavedState> for ModelState {
+    fn from(s: SavedState) -> ModelState {
+        let (parameters, simulation) = match s.run {
+            Run::Configuring(p) => (p, None),
+            Run::Simulating(sim) => (*sim.parameters(), Some(sim)),
+        };
+        ModelState {
+            phase: s.phase,
+            experiment: s.experiment,
+            parameters,
+            inputs: s.inputs,
+            simulation,
+        }
+    }
 }
 
 impl ModelState {
@@ -180,7 +237,8 @@ pub fn deserialize(bytes: &[u8]) -> Result<ModelState, String> {
     let version = r.u32("the format version")?;
     if version != FORMAT_VERSION {
         return Err(format!(
-            "format version {version}, this FMU reads version {FORMAT_VERSION}"
+            "a state of format version {version} (written by {} build of this FMU): this build reads format version {FORMAT_VERSION} only",
+            if version < FORMAT_VERSION { "an earlier" } else { "a later" }
         ));
     }
     let guid_len = r.u32("the GUID length")? as usize;
@@ -263,9 +321,20 @@ mod tests {
     #[test]
     fn other_versions_and_guids_are_refused_with_a_reason() {
         let bytes = serialize(&sample());
-        let mut v2 = bytes.clone();
-        v2[8] = 2;
-        assert!(deserialize(&v2).unwrap_err().contains("format version 2"));
+        let mut v1 = bytes.clone();
+        v1[8..12].copy_from_slice(&1u32.to_le_bytes());
+        let e = deserialize(&v1).unwrap_err();
+        assert!(
+            e.contains("format version 1 (written by an earlier build"),
+            "{e}"
+        );
+        let mut later = bytes.clone();
+        later[8..12].copy_from_slice(&(FORMAT_VERSION + 1).to_le_bytes());
+        let e = deserialize(&later).unwrap_err();
+        assert!(
+            e.contains(&format!("format version {}", FORMAT_VERSION + 1)),
+            "{e}"
+        );
         let mut g = bytes.clone();
         g[17] ^= 1;
         assert!(deserialize(&g).unwrap_err().contains("GUID"));
