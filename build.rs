@@ -211,6 +211,12 @@ fn generate_losses(losses: &[LossEntry]) -> String {
         let _ = writeln!(o, "        Loss::{} => LossKind::{kind},", camel(&l.name));
     }
     let _ = writeln!(o, "    }} }}");
+    let _ = writeln!(o, "    /// The names of the loss's variables.\n    pub const fn variables(self) -> LossVariables {{ match self {{");
+    for l in losses {
+        let n = &l.name;
+        let _ = writeln!(o, "        Loss::{} => LossVariables {{ switch: \"losses.{n}\", rate: \"loss.{n}\", cycle: \"cycle.loss.{n}\", exergy: \"cycle.exergy_loss.{n}\" }},", camel(n));
+    }
+    let _ = writeln!(o, "    }} }}");
     let _ = writeln!(o, "    /// The loss of a name.\n    pub fn from_name(name: &str) -> Option<Loss> {{ match name {{");
     for l in losses {
         let _ = writeln!(o, "        {:?} => Some(Loss::{}),", l.name, camel(&l.name));

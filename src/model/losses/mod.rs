@@ -26,6 +26,19 @@ pub mod tube_flow;
 
 include!(concat!(env!("OUT_DIR"), "/losses.rs"));
 
+/// The names of a loss's variables in the model description.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct LossVariables {
+    /// Its switch, `losses.<name>` (a parameter).
+    pub switch: &'static str,
+    /// Its instantaneous rate, `loss.<name>` (W).
+    pub rate: &'static str,
+    /// Its mean over the last revolution, `cycle.loss.<name>` (W).
+    pub cycle: &'static str,
+    /// The exergy it destroyed over the last revolution, `cycle.exergy_loss.<name>` (W).
+    pub exergy: &'static str,
+}
+
 /// What a loss is charged to.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum LossKind {
@@ -56,7 +69,7 @@ impl IndexMut<Loss> for LossSet {
 }
 
 impl LossSet {
-    /// The sum of the losses of one kind, in the registry's order [W].
+    /// The sum of the losses of one kind, in the registry's order (W).
     #[inline]
     pub fn total(&self, kind: LossKind) -> f64 {
         let mut of_kind = Loss::ALL.iter().filter(|l| l.kind() == kind);
@@ -64,13 +77,13 @@ impl LossSet {
         of_kind.fold(first, |sum, &l| sum + self[l])
     }
 
-    /// Sum of the work losses (the terms of eq. 10 after W_i) [W].
+    /// Sum of the work losses (the terms of eq. 10 after W_i) (W).
     #[inline]
     pub fn work(&self) -> f64 {
         self.total(LossKind::Work)
     }
 
-    /// Sum of the heat losses (the terms of eq. 11 after Q_i) [W].
+    /// Sum of the heat losses (the terms of eq. 11 after Q_i) (W).
     #[inline]
     pub fn heat(&self) -> f64 {
         self.total(LossKind::Heat)
@@ -219,6 +232,10 @@ mod tests {
         for l in Loss::ALL {
             assert_eq!(Loss::from_name(l.name()), Some(l));
             assert_eq!(Loss::ALL[l as usize], l);
+            assert_eq!(
+                l.variables().exergy,
+                format!("cycle.exergy_loss.{}", l.name())
+            );
         }
     }
 
