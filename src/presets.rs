@@ -11,7 +11,7 @@ use std::path::Path;
 
 /// The calibrated OMEGA preset (the default everywhere), as shipped.
 pub const OMEGA_SSV: &str = include_str!("../modelDescription/presets/omega.ssv");
-/// The OMEGA preset with the uncalibrated defaults of spec §10.3.
+/// The OMEGA preset with the uncalibrated defaults (before the calibration).
 pub const OMEGA_UNCALIBRATED_SSV: &str =
     include_str!("../modelDescription/presets/omega-uncalibrated.ssv");
 /// The Philips PPG-102 of the paper's Tables 2–3.

@@ -44,7 +44,7 @@ fn beta_compression_space_reaches_dead_volume() {
     assert!(min >= v_dc * (1.0 - 1e-9) && min < v_dc * (1.0 + 1e-6));
 }
 
-/// OMEGA (gamma): V_c swings by the piston and the displacer swept volumes (spec §2a).
+/// OMEGA (gamma): V_c swings by the piston and the displacer swept volumes.
 #[test]
 fn gamma_volumes_at_dead_centres() {
     let p = presets::omega();
