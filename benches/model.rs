@@ -5,8 +5,8 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use std::f64::consts::PI;
 use std::hint::black_box;
 use stirling_fmu::model::cycle::Model;
-use stirling_fmu::model::presets;
 use stirling_fmu::model::simulation::Simulation;
+use stirling_fmu::presets;
 
 fn omega() -> (Model, stirling_fmu::model::params::Inputs) {
     let preset = presets::parse(presets::OMEGA_SSV).expect("omega");
@@ -16,7 +16,7 @@ fn omega() -> (Model, stirling_fmu::model::params::Inputs) {
 /// One internal substep of the full model with every loss: the instant at a new angle.
 fn substep(c: &mut Criterion) {
     let (model, inputs) = omega();
-    let constants = model.cycle_constants(inputs.operating_point()).unwrap();
+    let constants = model.cycle_constants(inputs).unwrap();
     let mut theta = 0.0;
     let step = 2.0 * PI / 360.0;
     c.bench_function("substep", |b| {
@@ -47,13 +47,13 @@ fn revolution(c: &mut Criterion) {
 /// The cycle constants at a new operating point (every step when the inputs change).
 fn cycle_constants(c: &mut Criterion) {
     let (model, inputs) = omega();
-    let mut op = inputs.operating_point();
+    let mut op = inputs;
     c.bench_function("cycle_constants", |b| {
         b.iter(|| {
-            op.t_cold = if op.t_cold > 80.0 {
+            op.T_cold = if op.T_cold > 80.0 {
                 77.0
             } else {
-                op.t_cold + 0.01
+                op.T_cold + 0.01
             };
             black_box(model.cycle_constants(black_box(op)).unwrap())
         })
@@ -65,13 +65,13 @@ fn cycle_constants(c: &mut Criterion) {
 fn cycle_constants_efficiency_friction(c: &mut Criterion) {
     let preset = presets::parse(presets::PPG102_SSV).expect("ppg102");
     let model = Model::new(preset.parameters).expect("valid");
-    let mut op = preset.inputs.operating_point();
+    let mut op = preset.inputs;
     c.bench_function("cycle_constants_efficiency_friction", |b| {
         b.iter(|| {
-            op.t_cold = if op.t_cold > 80.0 {
+            op.T_cold = if op.T_cold > 80.0 {
                 77.0
             } else {
-                op.t_cold + 0.01
+                op.T_cold + 0.01
             };
             black_box(model.cycle_constants(black_box(op)).unwrap())
         })

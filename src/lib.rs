@@ -5,11 +5,12 @@
 //! The steady cycle of a preset (the README's example):
 //!
 //! ```
-//! use stirling_fmu::model::{cycle::Model, presets, simulation::steady_cycle};
+//! use stirling_fmu::model::{cycle::Model, simulation::steady_cycle};
+//! use stirling_fmu::presets;
 //!
 //! let preset = presets::built_in("omega").unwrap();
 //! let model = Model::new(preset.parameters)?;
-//! let constants = model.cycle_constants(preset.inputs.operating_point())?;
+//! let constants = model.cycle_constants(preset.inputs)?;
 //! let (_, averages, balance) = steady_cycle(&model, &constants);
 //! println!("{} W in, {} W of cooling", averages.input_power, averages.net_cooling_power);
 //! assert!((averages.input_power - 1.358).abs() < 0.01);
@@ -21,4 +22,5 @@
 pub mod calibration;
 pub mod fmi;
 pub mod model;
+pub mod presets;
 pub mod variables;

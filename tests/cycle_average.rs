@@ -5,6 +5,7 @@
 mod common;
 use common::{cycle, preset};
 use std::f64::consts::PI;
+use stirling_fmu::model::losses::Loss;
 use stirling_fmu::model::params::{Inputs, Parameters, TimeResolution};
 use stirling_fmu::model::simulation::Simulation;
 
@@ -47,8 +48,8 @@ fn cycle_outputs_are_the_steady_cycle_at_the_inputs() {
                     (got.mean_pressure, expected.mean_pressure),
                     (got.COP, expected.COP),
                     (
-                        got.loss.regenerator_thermal,
-                        expected.loss.regenerator_thermal,
+                        got.loss[Loss::RegeneratorThermal],
+                        expected.loss[Loss::RegeneratorThermal],
                     ),
                 ] {
                     assert!(diff(a, b) <= 1e-15, "{name} step {k}: {a} vs {b}");

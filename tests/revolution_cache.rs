@@ -9,8 +9,8 @@
 use serde_json::Value;
 use std::f64::consts::PI;
 use stirling_fmu::model::params::{Inputs, Parameters};
-use stirling_fmu::model::presets;
 use stirling_fmu::model::simulation::Simulation;
+use stirling_fmu::presets;
 
 const TOLERANCE: f64 = 1e-12;
 

@@ -4,9 +4,9 @@
 //! FMU parameter `regenerator.porosity`.
 
 pub use super::gas::Species;
+pub use super::losses::{Loss, LossSwitches};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
-use std::fmt;
 
 /// Volume laws of model reference §2.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -241,53 +241,6 @@ pub struct Options {
     pub include_gap_volume: bool,
 }
 
-/// Which losses are included (true = included).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub struct LossSwitches {
-    pub regenerator_flow: bool,
-    pub cooler_flow: bool,
-    pub freezer_flow: bool,
-    pub passage_flow: bool,
-    pub finite_speed: bool,
-    pub hysteresis: bool,
-    pub mechanical_friction: bool,
-    pub regenerator_thermal: bool,
-    pub shuttle: bool,
-    pub pump: bool,
-    pub conduction: bool,
-}
-
-impl LossSwitches {
-    /// Every loss included.
-    pub const ALL: LossSwitches = LossSwitches {
-        regenerator_flow: true,
-        cooler_flow: true,
-        freezer_flow: true,
-        passage_flow: true,
-        finite_speed: true,
-        hysteresis: true,
-        mechanical_friction: true,
-        regenerator_thermal: true,
-        shuttle: true,
-        pump: true,
-        conduction: true,
-    };
-    /// Every loss excluded: the ideal isothermal cycle.
-    pub const NONE: LossSwitches = LossSwitches {
-        regenerator_flow: false,
-        cooler_flow: false,
-        freezer_flow: false,
-        passage_flow: false,
-        finite_speed: false,
-        hysteresis: false,
-        mechanical_friction: false,
-        regenerator_thermal: false,
-        shuttle: false,
-        pump: false,
-        conduction: false,
-    };
-}
-
 /// Clearance pump loss constants (model reference §8.8).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Pump {
@@ -324,8 +277,8 @@ pub enum TimeResolution {
     CycleAverage,
 }
 
-/// Every parameter of the model. Temperatures and speed are operating-point inputs
-/// ([`OperatingPoint`]), not parameters.
+/// Every parameter of the model. Temperatures and speed are inputs ([`Inputs`]), not
+/// parameters.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Parameters {
     pub gas: Species,
@@ -359,18 +312,9 @@ pub struct Parameters {
     pub time_resolution: TimeResolution,
 }
 
-/// Where the machine runs: the inputs of the FMU.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct OperatingPoint {
-    /// Expansion-space (cold-end) temperature T_c [K].
-    pub t_cold: f64,
-    /// Compression-space (hot-end) temperature T_h [K].
-    pub t_hot: f64,
-    /// Shaft speed ω [rad/s].
-    pub speed: f64,
-}
-
-/// The inputs of the FMU, named as its variables.
+/// The inputs of the FMU, named as its variables: where the machine runs (the temperatures and
+/// the speed, which the cycle constants depend on) and the crank angle (which only the time
+/// marching reads). The one input type of the model and the FMU.
 #[allow(non_snake_case)]
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Inputs {
@@ -385,18 +329,16 @@ pub struct Inputs {
 }
 
 impl Inputs {
-    /// The operating point these inputs set.
-    pub fn operating_point(&self) -> OperatingPoint {
-        OperatingPoint {
-            t_cold: self.T_cold,
-            t_hot: self.T_hot,
-            speed: self.speed,
-        }
+    /// Whether `other` is at the same operating point: the same temperatures and speed (the
+    /// crank angle aside).
+    pub fn same_operating_point(&self, other: &Inputs) -> bool {
+        (self.T_cold, self.T_hot, self.speed) == (other.T_cold, other.T_hot, other.speed)
     }
 }
 
 /// A parameter outside its allowed range.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("{name} = {value} is invalid: allowed {allowed}")]
 pub struct ParameterError {
     /// Structured name of the parameter (the FMU variable name).
     pub name: &'static str,
@@ -405,18 +347,6 @@ pub struct ParameterError {
     /// The allowed range, in words.
     pub allowed: String,
 }
-
-impl fmt::Display for ParameterError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "{} = {} is invalid: allowed {}",
-            self.name, self.value, self.allowed
-        )
-    }
-}
-
-impl std::error::Error for ParameterError {}
 
 /// `Ok` when `ok`, else the error naming the parameter, its value and the allowed range.
 fn require(
@@ -649,22 +579,21 @@ fn within(
     })
 }
 
-impl OperatingPoint {
+impl Inputs {
     /// Checks the temperatures and the speed against their declared ranges
-    /// ([`TEMPERATURE_RANGE`], [`SPEED_RANGE`]). Any order of the temperatures and either sign of
-    /// the speed simulates; the regimes they enter are notices ([`super::envelope`]).
-    pub fn validate(&self) -> Result<(), ParameterError> {
-        within("T_cold", self.t_cold, TEMPERATURE_RANGE, "K")?;
-        within("T_hot", self.t_hot, TEMPERATURE_RANGE, "K")?;
+    /// ([`TEMPERATURE_RANGE`], [`SPEED_RANGE`]), the crank angle aside. Any order of the
+    /// temperatures and either sign of the speed simulates; the regimes they enter are notices
+    /// ([`super::envelope`]).
+    pub fn validate_operating_point(&self) -> Result<(), ParameterError> {
+        within("T_cold", self.T_cold, TEMPERATURE_RANGE, "K")?;
+        within("T_hot", self.T_hot, TEMPERATURE_RANGE, "K")?;
         within("speed", self.speed, SPEED_RANGE, "rad/s")
     }
-}
 
-impl Inputs {
-    /// Checks the operating point and the crank angle against their declared ranges
-    /// ([`CRANK_ANGLE_RANGE`]).
+    /// Checks the crank angle ([`CRANK_ANGLE_RANGE`]) and the operating point against their
+    /// declared ranges.
     pub fn validate(&self) -> Result<(), ParameterError> {
         within("crank_angle", self.crank_angle, CRANK_ANGLE_RANGE, "rad")?;
-        self.operating_point().validate()
+        self.validate_operating_point()
     }
 }

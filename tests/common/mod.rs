@@ -5,8 +5,8 @@ use stirling_fmu::model::balance::Balance;
 use stirling_fmu::model::cycle::Model;
 use stirling_fmu::model::outputs::CycleAverages;
 use stirling_fmu::model::params::{Inputs, Parameters};
-use stirling_fmu::model::presets;
 use stirling_fmu::model::simulation::steady_cycle;
+use stirling_fmu::presets;
 
 /// A preset's parameters and inputs.
 pub fn preset(name: &str) -> (Parameters, Inputs) {
@@ -17,9 +17,7 @@ pub fn preset(name: &str) -> (Parameters, Inputs) {
 /// The steady cycle of a machine at an operating point.
 pub fn cycle(p: &Parameters, i: &Inputs) -> (CycleAverages, Balance) {
     let model = Model::new(*p).expect("valid parameters");
-    let c = model
-        .cycle_constants(i.operating_point())
-        .expect("valid inputs");
+    let c = model.cycle_constants(*i).expect("valid inputs");
     let (_, averages, balance) = steady_cycle(&model, &c);
     (averages, balance)
 }

@@ -4,7 +4,6 @@ synthetic data are tested in tests/calibration.rs."""
 
 import json
 import subprocess
-import sys
 
 import pytest
 

@@ -22,7 +22,7 @@ def _cell(u: units.Unit, x: float) -> str:
 def energy_budget(row, d: desc.Description | None = None, fmu_path=fmu.FMU_PATH) -> str:
     """Eqs. (10)-(11): input power and net cooling, term by term."""
     d = d or desc.read()
-    work, heat = fmu.split_losses(row, d, fmu_path)
+    work, heat = fmu.split_losses(d)
     u = power_unit(row)
     width = max(len(d.loss_label(n)) for n in work + heat) + 2
 

@@ -21,6 +21,8 @@ from .errors import UserError
 from .paths import DESCRIPTION, ROOT
 
 TYPES = ("Real", "Integer", "Boolean", "String", "Enumeration")
+# The declared types of the `losses.*` switches: the loss registry's kinds.
+LOSS_KINDS = {"WorkLossSwitch": "work", "HeatLossSwitch": "heat"}
 
 
 @dataclass(frozen=True)
@@ -94,9 +96,17 @@ class Description:
         return v
 
     @property
+    def loss_kinds(self) -> list[tuple[str, str]]:
+        """The loss registry: (name, "work" or "heat") of each `losses.*` switch, in the description's
+        order; the kind is the switch's declared type (build.rs generates the Rust `Loss` enum from
+        the same switches)."""
+        return [(v.name.removeprefix("losses."), LOSS_KINDS[v.declared_type])
+                for v in self.variables if v.name.startswith("losses.")]
+
+    @property
     def losses(self) -> list[str]:
-        """The loss names, in the description's order (work losses first, then heat losses)."""
-        return [v.name[len("cycle.loss."):] for v in self.variables if v.name.startswith("cycle.loss.")]
+        """The loss names, in the description's order."""
+        return [name for name, _ in self.loss_kinds]
 
     def loss_label(self, name: str) -> str:
         """A short label of a loss from its description: "regenerator flow friction"."""

@@ -197,7 +197,7 @@ def omega_budget(row: dict) -> dict:
     energy = {name: row[name] for name in OUTPUTS if not name.startswith("cycle.exergy_loss.")}
     total = row["cycle.input_power"]
     names = fmu.losses()
-    work, heat = fmu.split_losses(row)
+    work, heat = fmu.split_losses()
     shares = {name: 100 * row[f"cycle.exergy_loss.{name}"] / total for name in names}
     cooling = 100 * row["cycle.exergy_efficiency"]
     groups = {

@@ -19,7 +19,7 @@ struct GridPass {
 
 /// The thermodynamic state of the cycle: what the losses and the instants are built from.
 struct CycleBase {
-    op: OperatingPoint,
+    op: Inputs,
     regenerator_temperature: f64,
     gas_mass: f64,
     mean_pressure: f64,
@@ -44,7 +44,7 @@ struct RegeneratorTerms {
 
 impl Model {
     /// The cycle constants at an operating point on the grid of `parameters.substeps` points.
-    pub fn cycle_constants(&self, op: OperatingPoint) -> Result<CycleConstants, ParameterError> {
+    pub fn cycle_constants(&self, op: Inputs) -> Result<CycleConstants, ParameterError> {
         op.validate()?;
         let base = self.cycle_base(op);
         let regenerator = self.regenerator_terms(&base);
@@ -74,27 +74,27 @@ impl Model {
             finite_speed_a_over_c: finite_speed::a_over_c(
                 base.gamma_hot,
                 self.gas.gas_constant(),
-                op.t_hot,
+                op.T_hot,
             ),
             regenerator_loss_per_mass: regenerator.loss_per_mass,
             constant_loss,
             instant: self.instant_constants(&base),
         };
         let p = &self.parameters;
-        if p.friction.mode == FrictionMode::Efficiency && p.losses.mechanical_friction {
+        if p.friction.mode == FrictionMode::Efficiency && p.losses[Loss::MechanicalFriction] {
             // Eq. (25') needs the cycle average of every other input term: the instants of the
             // constants built so far.
-            c.constant_loss.mechanical_friction = self.efficiency_friction(&c);
+            c.constant_loss[Loss::MechanicalFriction] = self.efficiency_friction(&c);
         }
         Ok(c)
     }
 
     /// The one pass over the grid at an operating point. Pressure and flows are evaluated for a
     /// unit m_t r and ω/r (they scale with m_t and ω), so the pass needs no gas mass.
-    fn grid_pass(&self, op: &OperatingPoint, t_r: f64) -> GridPass {
+    fn grid_pass(&self, op: &Inputs, t_r: f64) -> GridPass {
         let p = &self.parameters;
         let g = &self.geometry;
-        let (inv_h, inv_c) = (1.0 / op.t_hot, 1.0 / op.t_cold);
+        let (inv_h, inv_c) = (1.0 / op.T_hot, 1.0 / op.T_cold);
         let regen_reduced = g.regenerator_gas_volume / t_r;
         // ṁ_kr + ṁ_rf = −2 dm_c − 2 dm_k − dm_r per unit m_t ω, with dp = −p ds/s.
         let cooler = p.dead_volume.cooler * inv_h;
@@ -156,8 +156,8 @@ impl Model {
         }
     }
 
-    fn cycle_base(&self, op: OperatingPoint) -> CycleBase {
-        let (t_h, t_c) = (op.t_hot, op.t_cold);
+    fn cycle_base(&self, op: Inputs) -> CycleBase {
+        let (t_h, t_c) = (op.T_hot, op.T_cold);
         let t_r = log_mean_temperature(t_h, t_c);
         let r = self.gas.gas_constant();
         let pass = self.grid_pass(&op, t_r);
@@ -191,9 +191,9 @@ impl Model {
             mass_gas_constant: b.gas_mass * r,
             speed_over_gas_constant: op.speed / r,
             regenerator_reduced_volume: g.regenerator_gas_volume / b.regenerator_temperature,
-            rt_hot: r * op.t_hot,
+            rt_hot: r * op.T_hot,
             rt_regenerator: r * b.regenerator_temperature,
-            rt_cold: r * op.t_cold,
+            rt_cold: r * op.T_cold,
             regenerator: regenerator_flow::Matrix::new(
                 b.regenerator.viscosity,
                 p.regenerator.length,
@@ -226,13 +226,13 @@ impl Model {
         } else {
             1.0
         };
-        let delta_t = b.op.t_hot - b.op.t_cold;
+        let delta_t = b.op.T_hot - b.op.T_cold;
         RegeneratorTerms {
             reynolds_max: b.max_regenerator_flow * d_h / (area * mu_r),
             reynolds_mean: b.mean_regenerator_flow * d_h / (area * mu_r),
             effectiveness,
             loss_per_mass: switch(
-                p.losses.regenerator_thermal,
+                p.losses[Loss::RegeneratorThermal],
                 half * (1.0 - effectiveness) * b.regenerator.cp * delta_t,
             ),
         }
@@ -246,13 +246,13 @@ impl Model {
         // Every loss below is a dissipation: it depends on how fast the machine turns, not on
         // the direction.
         let frequency = op.speed.abs() / (2.0 * PI);
-        let delta_t = op.t_hot - op.t_cold;
+        let delta_t = op.T_hot - op.T_cold;
         let on = &p.losses;
         let mut loss = LossSet::default();
         if p.options.regenerator_flow_mode == RegeneratorFlowMode::Max {
             let mean_density = b.gas_mass / self.volume_means.total;
-            loss.regenerator_flow = switch(
-                on.regenerator_flow,
+            loss[Loss::RegeneratorFlow] = switch(
+                on[Loss::RegeneratorFlow],
                 regenerator_flow::max_mode_power(
                     b.max_regenerator_flow,
                     mean_density,
@@ -264,18 +264,18 @@ impl Model {
             );
         }
         if p.options.finite_speed_mode == FiniteSpeedMode::Mean {
-            loss.finite_speed = switch(
-                on.finite_speed,
+            loss[Loss::FiniteSpeed] = switch(
+                on[Loss::FiniteSpeed],
                 finite_speed::mean_power(
                     b.mean_pressure,
-                    finite_speed::a_over_c(b.gamma_hot, self.gas.gas_constant(), op.t_hot),
+                    finite_speed::a_over_c(b.gamma_hot, self.gas.gas_constant(), op.T_hot),
                     p.piston.stroke,
                     g.piston_swept_volume,
                     frequency,
                 ),
             );
         }
-        loss.hysteresis = switch(on.hysteresis, hysteresis_work * frequency);
+        loss[Loss::Hysteresis] = switch(on[Loss::Hysteresis], hysteresis_work * frequency);
         if p.friction.mode == FrictionMode::Correlation {
             let volume = match p.friction.volume {
                 FrictionVolume::Piston => g.piston_swept_volume,
@@ -283,8 +283,8 @@ impl Model {
                     g.piston_swept_volume + g.displacer_swept_volume
                 }
             };
-            loss.mechanical_friction = switch(
-                on.mechanical_friction,
+            loss[Loss::MechanicalFriction] = switch(
+                on[Loss::MechanicalFriction],
                 mechanical_friction::correlation_power(
                     p.friction.multiplier,
                     p.piston.stroke,
@@ -296,8 +296,8 @@ impl Model {
         let d = &p.displacer;
         // The classic shuttle formula has no speed in it; a displacer at rest shuttles nothing
         // (a step at speed 0, documented in the shuttle loss).
-        loss.shuttle = switch(
-            on.shuttle && op.speed != 0.0,
+        loss[Loss::Shuttle] = switch(
+            on[Loss::Shuttle] && op.speed != 0.0,
             shuttle::power(
                 d.stroke,
                 b.gap.conductivity,
@@ -314,8 +314,8 @@ impl Model {
             nusselt: p.pump.gap_nusselt,
             mass_flow_factor: p.pump.mass_flow_factor,
         };
-        loss.pump = switch(
-            on.pump,
+        loss[Loss::Pump] = switch(
+            on[Loss::Pump],
             gap.power(
                 frequency,
                 0.5 * (b.max_pressure - b.min_pressure),
@@ -327,8 +327,8 @@ impl Model {
             ),
         );
         let k = &p.conduction;
-        loss.conduction = switch(
-            on.conduction,
+        loss[Loss::Conduction] = switch(
+            on[Loss::Conduction],
             conduction::power(
                 k.conductivity,
                 k.outer_diameter,
@@ -355,7 +355,7 @@ impl Model {
             }
             HysteresisHydraulicDiameter::PistonFaces => 4.0 * volume / (2.0 * a_p),
         };
-        let density = self.gas.density(b.mean_pressure, op.t_hot);
+        let density = self.gas.density(b.mean_pressure, op.T_hot);
         let diffusivity = b.hot.conductivity / (density * b.hot.cp);
         let peclet = hysteresis::peclet(op.speed.abs(), hydraulic_diameter, diffusivity);
         let f = match p.options.hysteresis_function {

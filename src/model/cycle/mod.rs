@@ -3,73 +3,16 @@
 //! every instantaneous heat flow and loss rate.
 
 use super::gas::Gas;
+pub use super::geometry::Geometry;
 use super::kinematics::{Mechanism, Volumes};
 use super::losses::{
     conduction, finite_speed, hysteresis, mechanical_friction, pump, regenerator_flow,
-    regenerator_thermal, shuttle,
-    tube_flow::{TubeBundle, TubeFlow},
+    regenerator_thermal, shuttle, tube_flow::TubeFlow, Loss, LossSet,
 };
-use super::outputs::LossSet;
 use super::params::*;
 use std::f64::consts::PI;
 
 mod constants;
-
-/// Geometry derived once from the parameters.
-#[derive(Clone, Copy, Debug)]
-pub struct Geometry {
-    /// Piston swept volume V_c0 [m³].
-    pub piston_swept_volume: f64,
-    /// Displacer swept volume V_e0 [m³].
-    pub displacer_swept_volume: f64,
-    /// Regenerator void volume V_r = ε A_front L_r [m³].
-    pub regenerator_volume: f64,
-    /// Regenerator free-flow area A0 = ε A_front [m²].
-    pub regenerator_flow_area: f64,
-    /// Regenerator hydraulic diameter d_h = 4ε/a_v [m].
-    pub regenerator_hydraulic_diameter: f64,
-    /// Regenerator wetted area a_v A_front L_r [m²].
-    pub regenerator_wetted_area: f64,
-    /// Displacer gap volume π D_d g_d L_d [m³].
-    pub gap_volume: f64,
-    /// The volume at T_r in the pressure: V_r, plus the gap volume with
-    /// `options.include_gap_volume` [m³].
-    pub regenerator_gas_volume: f64,
-    pub cooler: TubeBundle,
-    pub freezer: TubeBundle,
-    pub passage: TubeBundle,
-}
-
-impl Geometry {
-    fn new(p: &Parameters, mechanism: &Mechanism) -> Geometry {
-        let r = &p.regenerator;
-        let frontal_area = PI * (r.outer_diameter.powi(2) - r.inner_diameter.powi(2)) / 4.0;
-        let specific_area = if r.specific_area > 0.0 {
-            r.specific_area
-        } else {
-            4.0 * (1.0 - r.porosity) / r.wire_diameter
-        };
-        let regenerator_volume = r.porosity * frontal_area * r.length;
-        let gap_volume = PI * p.displacer.diameter * p.displacer.gap * p.displacer.length;
-        let mut regenerator_gas_volume = regenerator_volume;
-        if p.options.include_gap_volume {
-            regenerator_gas_volume += gap_volume;
-        }
-        Geometry {
-            piston_swept_volume: mechanism.piston_swept_volume(p.piston.stroke),
-            displacer_swept_volume: mechanism.displacer_swept_volume(),
-            regenerator_volume,
-            regenerator_flow_area: r.porosity * frontal_area,
-            regenerator_hydraulic_diameter: 4.0 * r.porosity / specific_area,
-            regenerator_wetted_area: specific_area * frontal_area * r.length,
-            gap_volume,
-            regenerator_gas_volume,
-            cooler: TubeBundle::new(p.cooler.count, p.cooler.diameter, p.cooler.length),
-            freezer: TubeBundle::new(p.freezer.count, p.freezer.diameter, p.freezer.length),
-            passage: TubeBundle::new(p.passage.count, p.passage.diameter, p.passage.length),
-        }
-    }
-}
 
 /// A validated machine: parameters, gas, mechanism and derived geometry.
 #[derive(Clone, Debug)]
@@ -136,7 +79,8 @@ pub struct SpaceProperties {
 /// grid for one operating point.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CycleConstants {
-    pub operating_point: OperatingPoint,
+    /// The inputs these constants are for (the crank angle does not enter them).
+    pub operating_point: Inputs,
     /// Crank-angle grid points per revolution [1].
     pub substeps: usize,
     /// Log-mean regenerator temperature, eq. (3) [K].
@@ -373,7 +317,7 @@ impl Model {
     #[inline(always)]
     fn flows(&self, c: &CycleConstants, v: &Volumes) -> Flows {
         let op = &c.operating_point;
-        let (t_h, t_r, t_c) = (op.t_hot, c.regenerator_temperature, op.t_cold);
+        let (t_h, t_r, t_c) = (op.T_hot, c.regenerator_temperature, op.T_cold);
         let p = &self.parameters;
         let k = &c.instant;
         let (s, ds) = self.reduced_volume(v, t_h, k.regenerator_reduced_volume, t_c);
@@ -453,11 +397,14 @@ impl Model {
         // Regenerator: time-resolved pressure drop at the local density.
         let rho_r = pressure / k.rt_regenerator;
         let u_r = regen_flow / (rho_r * g.regenerator_flow_area);
-        let dp_regen = switch(on.regenerator_flow, k.regenerator.pressure_drop(u_r, rho_r));
+        let dp_regen = switch(
+            on[Loss::RegeneratorFlow],
+            k.regenerator.pressure_drop(u_r, rho_r),
+        );
         if p.options.regenerator_flow_mode == RegeneratorFlowMode::Instant {
-            loss.regenerator_flow = dp_regen * regen_flow / rho_r;
+            loss[Loss::RegeneratorFlow] = dp_regen * regen_flow / rho_r;
         }
-        loss.regenerator_thermal = c.regenerator_loss_per_mass * regen_flow.abs();
+        loss[Loss::RegeneratorThermal] = c.regenerator_loss_per_mass * regen_flow.abs();
 
         // The densities are evaluated only for the bundles that are there.
         let tube = |flow_model: &TubeFlow, included: bool, flow: f64, rt: f64| {
@@ -471,19 +418,19 @@ impl Model {
                 (0.0, 0.0)
             }
         };
-        let (dp_pass, w_pass) = tube(&k.passage, on.passage_flow, ck, k.rt_hot);
+        let (dp_pass, w_pass) = tube(&k.passage, on[Loss::PassageFlow], ck, k.rt_hot);
         let cooler_flow = 0.5 * (ck + kr);
-        let (dp_cool, w_cool) = tube(&k.cooler, on.cooler_flow, cooler_flow, k.rt_hot);
+        let (dp_cool, w_cool) = tube(&k.cooler, on[Loss::CoolerFlow], cooler_flow, k.rt_hot);
         let freezer_flow = 0.5 * (rf + fe);
-        let (dp_frz, w_frz) = tube(&k.freezer, on.freezer_flow, freezer_flow, k.rt_cold);
-        loss.passage_flow = w_pass;
-        loss.cooler_flow = w_cool;
-        loss.freezer_flow = w_frz;
+        let (dp_frz, w_frz) = tube(&k.freezer, on[Loss::FreezerFlow], freezer_flow, k.rt_cold);
+        loss[Loss::PassageFlow] = w_pass;
+        loss[Loss::CoolerFlow] = w_cool;
+        loss[Loss::FreezerFlow] = w_frz;
 
         if p.options.finite_speed_mode == FiniteSpeedMode::Instant {
             let piston_speed = omega * v.d_piston;
-            loss.finite_speed = switch(
-                on.finite_speed,
+            loss[Loss::FiniteSpeed] = switch(
+                on[Loss::FiniteSpeed],
                 finite_speed::instant_power(
                     pressure,
                     c.finite_speed_a_over_c,

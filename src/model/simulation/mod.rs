@@ -16,7 +16,6 @@ use march::{accumulate, instant_at, march, CompensatedSum, Grid, RevolutionInteg
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeSet;
 use std::f64::consts::PI;
-use std::fmt;
 
 mod march;
 mod revolution;
@@ -24,29 +23,14 @@ mod revolution;
 pub use march::{steady_cycle, MAX_GRID_INDEX};
 
 /// Why the model refused.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum ModelError {
     /// An invalid parameter or input.
-    Parameter(ParameterError),
+    #[error(transparent)]
+    Parameter(#[from] ParameterError),
     /// A step that cannot be taken.
+    #[error("{0}")]
     Step(String),
-}
-
-impl fmt::Display for ModelError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            ModelError::Parameter(e) => e.fmt(f),
-            ModelError::Step(s) => f.write_str(s),
-        }
-    }
-}
-
-impl std::error::Error for ModelError {}
-
-impl From<ParameterError> for ModelError {
-    fn from(e: ParameterError) -> Self {
-        ModelError::Parameter(e)
-    }
 }
 
 /// The state that a simulation is: everything else is derived from it.
@@ -129,8 +113,7 @@ impl State {
     #[inline(never)]
     fn close_revolution(&mut self) {
         if self.revolution_complete_from_start {
-            let op = self.inputs.operating_point();
-            self.averages = balance::averages(&self.revolution, &self.parameters, &op).0;
+            self.averages = balance::averages(&self.revolution, &self.parameters, &self.inputs).0;
         }
         self.revolution = Energies::default();
         self.revolution_complete_from_start = true;
@@ -164,7 +147,7 @@ impl TryFrom<State> for Simulation {
     type Error = ModelError;
     fn try_from(state: State) -> Result<Simulation, ModelError> {
         let model = Model::new(state.parameters)?;
-        let constants = model.cycle_constants(state.inputs.operating_point())?;
+        let constants = model.cycle_constants(state.inputs)?;
         Ok(Simulation::assemble(state, model, constants))
     }
 }
@@ -208,7 +191,7 @@ impl Simulation {
         finite("time", start_time)?;
         inputs.validate()?;
         let model = Model::new(parameters)?;
-        let constants = model.cycle_constants(inputs.operating_point())?;
+        let constants = model.cycle_constants(inputs)?;
         let (_, averages, _) = steady_cycle(&model, &constants);
         let n = constants.substeps;
         let state = State {
@@ -265,11 +248,10 @@ impl Simulation {
                 "the crank_angle input is ignored with crank_angle_source = integrated (the shaft turns with speed from the start angle); set crank_angle_source = input to drive it".into()
             });
         }
-        let op = inputs.operating_point();
-        if op != self.state.inputs.operating_point() {
-            self.constants = self.model.cycle_constants(op)?;
+        if !inputs.same_operating_point(&self.state.inputs) {
+            self.constants = self.model.cycle_constants(inputs)?;
             self.revolution_cache = None;
-            if op.speed * self.state.inputs.speed < 0.0 {
+            if inputs.speed * self.state.inputs.speed < 0.0 {
                 // Reversed: the revolution under way is no revolution; the next starts at the
                 // next boundary (at rest, `rest` does the same).
                 self.state.revolution = Energies::default();
@@ -443,8 +425,7 @@ impl Simulation {
         let e = Self::rest_energies(start, h);
         let state = &mut self.state;
         state.add_totals(e.input(), e.net_cooling());
-        state.averages =
-            balance::averages(&e, &state.parameters, &state.inputs.operating_point()).0;
+        state.averages = balance::averages(&e, &state.parameters, &state.inputs).0;
         state.revolution = Energies::default();
         state.revolution_complete_from_start = false;
         self.instant = *start;

@@ -107,7 +107,7 @@ impl Simulation {
     /// outputs are the steady cycle's at the step end's crank angle θ0 + ω h.
     pub(super) fn average_step(&mut self, theta0: f64, h: f64) {
         let omega = self.state.inputs.speed;
-        let op = self.state.inputs.operating_point();
+        let op = self.state.inputs;
         let energies = if omega != 0.0 {
             self.cached_revolution().energies
         } else {
