@@ -2,8 +2,8 @@
 //! with. Usage: `cargo run --release --example cycle -- [PRESET|FILE.ssv] [name=value ...]`.
 
 use stirling_fmu::model::cycle::Model;
-use stirling_fmu::model::presets;
 use stirling_fmu::model::simulation::steady_cycle;
+use stirling_fmu::presets;
 use stirling_fmu::variables::{by_name, BaseType, NamedValue};
 
 fn main() {
@@ -32,7 +32,7 @@ fn main() {
     }
     let model = Model::new(parameters).unwrap_or_else(|e| panic!("{e}"));
     let constants = model
-        .cycle_constants(inputs.operating_point())
+        .cycle_constants(inputs)
         .unwrap_or_else(|e| panic!("{e}"));
     let (_, averages, balance) = steady_cycle(&model, &constants);
     let json = serde_json::json!({

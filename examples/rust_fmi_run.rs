@@ -15,7 +15,7 @@ use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::fmi2::{Fmi2Error, Fmi2Res};
 use stirling_fmu::model::outputs::Outputs;
-use stirling_fmu::model::presets;
+use stirling_fmu::presets;
 use stirling_fmu::variables::{self, BaseType, Causality};
 
 /// Notes a call that did not return fmi2OK.

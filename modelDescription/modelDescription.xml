@@ -91,6 +91,14 @@
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
+    <!-- The loss registry: every losses.* switch has one of these two types, which say what its
+         loss is charged to. build.rs generates the Rust Loss enum from the switches. -->
+    <SimpleType name="WorkLossSwitch" description="Includes a work loss, charged to the input power (eq. 10)">
+      <Boolean/>
+    </SimpleType>
+    <SimpleType name="HeatLossSwitch" description="Includes a heat loss, charged to the cooling (eq. 11)">
+      <Boolean/>
+    </SimpleType>
     <SimpleType name="Species">
       <Enumeration>
         <Item name="helium" value="1" description="Helium-4"/>
@@ -121,7 +129,7 @@
     </SimpleType>
     <SimpleType name="RegeneratorFlowMode">
       <Enumeration>
-        <Item name="max" value="1" description="Half of the maximum pressure drop times the maximum velocity (spec 8.1 default)"/>
+        <Item name="max" value="1" description="Half of the maximum pressure drop times the maximum velocity (model reference §8.1 default)"/>
         <Item name="instant" value="2" description="Time-resolved pressure drop times velocity"/>
       </Enumeration>
     </SimpleType>
@@ -181,6 +189,12 @@
         <Item name="integrated" value="2" description="Integrated from speed, from the start value of crank_angle; later crank_angle values are ignored (with one warning)"/>
       </Enumeration>
     </SimpleType>
+    <SimpleType name="TimeResolution">
+      <Enumeration>
+        <Item name="crank_angle" value="1" description="March the crank angle on the substep grid; whole revolutions at constant inputs come from one cached revolution"/>
+        <Item name="cycle_average" value="2" description="Quasi-steady: never march; cycle.* is the steady cycle at the inputs, energy.* integrates its powers (trapezoidal in the inputs), the instantaneous outputs are those of the steady cycle at the step end's crank angle"/>
+      </Enumeration>
+    </SimpleType>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Warnings: fmi2EnterInitializationMode without fmi2SetupExperiment, and notices when notice_status = warning"/>
@@ -222,7 +236,7 @@
       <Enumeration declaredType="Species" start="1"/>
     </ScalarVariable>
     <!-- index 7 -->
-    <ScalarVariable name="kinematics" valueReference="1" description="Volume laws of the piston and displacer (spec 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kinematics" valueReference="1" description="Volume laws of the piston and displacer (model reference §2)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Kinematics" start="1"/>
     </ScalarVariable>
     <!-- index 8 -->
@@ -435,47 +449,47 @@
     </ScalarVariable>
     <!-- index 60 -->
     <ScalarVariable name="losses.regenerator_flow" valueReference="2" description="Include the regenerator flow friction loss" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+      <Boolean declaredType="WorkLossSwitch" start="true"/>
     </ScalarVariable>
     <!-- index 61 -->
     <ScalarVariable name="losses.cooler_flow" valueReference="3" description="Include the cooler flow friction loss" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+      <Boolean declaredType="WorkLossSwitch" start="true"/>
     </ScalarVariable>
     <!-- index 62 -->
     <ScalarVariable name="losses.freezer_flow" valueReference="4" description="Include the freezer flow friction loss" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+      <Boolean declaredType="WorkLossSwitch" start="true"/>
     </ScalarVariable>
     <!-- index 63 -->
     <ScalarVariable name="losses.passage_flow" valueReference="5" description="Include the passage flow friction loss" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+      <Boolean declaredType="WorkLossSwitch" start="true"/>
     </ScalarVariable>
     <!-- index 64 -->
     <ScalarVariable name="losses.finite_speed" valueReference="6" description="Include the piston finite speed loss" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+      <Boolean declaredType="WorkLossSwitch" start="true"/>
     </ScalarVariable>
     <!-- index 65 -->
     <ScalarVariable name="losses.hysteresis" valueReference="7" description="Include the gas-spring hysteresis loss" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+      <Boolean declaredType="WorkLossSwitch" start="true"/>
     </ScalarVariable>
     <!-- index 66 -->
     <ScalarVariable name="losses.mechanical_friction" valueReference="8" description="Include the mechanical friction loss" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+      <Boolean declaredType="WorkLossSwitch" start="true"/>
     </ScalarVariable>
     <!-- index 67 -->
     <ScalarVariable name="losses.regenerator_thermal" valueReference="9" description="Include the regenerator imperfection loss" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+      <Boolean declaredType="HeatLossSwitch" start="true"/>
     </ScalarVariable>
     <!-- index 68 -->
     <ScalarVariable name="losses.shuttle" valueReference="10" description="Include the displacer shuttle heat loss" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+      <Boolean declaredType="HeatLossSwitch" start="true"/>
     </ScalarVariable>
     <!-- index 69 -->
     <ScalarVariable name="losses.pump" valueReference="11" description="Include the clearance (appendix-gap) pump heat loss" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+      <Boolean declaredType="HeatLossSwitch" start="true"/>
     </ScalarVariable>
     <!-- index 70 -->
     <ScalarVariable name="losses.conduction" valueReference="12" description="Include the solid conduction loss" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+      <Boolean declaredType="HeatLossSwitch" start="true"/>
     </ScalarVariable>
     <!-- index 71 -->
     <ScalarVariable name="substeps" valueReference="15" description="Substeps per revolution of the internal crank-angle integration" causality="parameter" variability="fixed" initial="exact">
@@ -708,6 +722,10 @@
     <!-- index 128 -->
     <ScalarVariable name="notice_status" valueReference="17" description="Status a call returns when it logs a notice (a range left, an ignored or jumping crank_angle, T_cold at or above T_hot, reversed rotation): ok (default) informs only; warning, discard or error escalate for strict users. Notices are logged once each, under their logNotice* category" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="NoticeStatus" start="1"/>
+    </ScalarVariable>
+    <!-- index 129 -->
+    <ScalarVariable name="time_resolution" valueReference="200" description="Crank-angle march (default) or the cycle-averaged (quasi-steady) model for long thermal simulations" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="TimeResolution" start="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

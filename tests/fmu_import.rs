@@ -13,8 +13,8 @@ use fmi::traits::{FmiImport, FmiStatus};
 use std::path::PathBuf;
 use stirling_fmu::model::cycle::Model;
 use stirling_fmu::model::outputs::Outputs;
-use stirling_fmu::model::presets;
 use stirling_fmu::model::simulation::steady_cycle;
+use stirling_fmu::presets;
 use stirling_fmu::variables::{self, BaseType, Causality};
 
 fn fmu_path() -> Option<PathBuf> {
@@ -125,7 +125,7 @@ fn one_second_through_rust_fmi_gives_the_library_cycle_averages() {
     let (parameters, inputs) = (presets::omega(), variables::start_inputs());
     assert_eq!(parameters, variables::start_parameters());
     let model = Model::new(parameters).unwrap();
-    let constants = model.cycle_constants(inputs.operating_point()).unwrap();
+    let constants = model.cycle_constants(inputs).unwrap();
     let (_, averages, _) = steady_cycle(&model, &constants);
     let library = Outputs {
         cycle: averages,

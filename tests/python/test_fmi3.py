@@ -148,10 +148,21 @@ def test_fmi3_refusals_states_bound_and_envelope():
     s.set("speed", -100.0)
     s.fmu.doStep(0.02, 0.01)
     assert np.isfinite(s.get("cycle.net_cooling_power"))
-    # The bound of work per call: a 1e9 s step stops with Discard and the time reached.
-    s.set("speed", 314.0)
-    assert s.status(s.fmu.doStep, 0.03, 1e9) == DISCARD
-    assert any("bound of work per call" in m for _, _, m in s.log)
-    s.fmu.freeInstance()
     statuses = {c: st for st, c, _ in s.log}
     assert statuses.get("logNoticeRegime") == OK and statuses.get("logNoticeReversedRotation") == OK
+    # A 1e9 s step at constant inputs is whole revolutions (the revolution cache): taken in full.
+    s.set("speed", 314.0)
+    s.fmu.doStep(0.03, 0.01)
+    event, terminate, early, last = s.fmu.doStep(0.04, 1e9)
+    assert last == 0.04 + 1e9 and np.isfinite(s.get("cycle.net_cooling_power"))
+    s.fmu.freeInstance()
+    # The bound of work per call: at 10^6 substeps a revolution the same step stops with
+    # Discard and the time reached.
+    s = Slave3()
+    s.fmu.enterInitializationMode(startTime=0.0)
+    s.set("substeps", 1000000)
+    s.fmu.exitInitializationMode()
+    assert s.status(s.fmu.doStep, 0.0, 1e9) == DISCARD
+    assert any("bound of work per call" in m for _, _, m in s.log)
+    s.fmu.freeInstance()
+

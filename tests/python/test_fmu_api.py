@@ -650,11 +650,23 @@ def test_values_that_would_overflow_are_outside_the_declared_range():
     s.free()
 
 
-def test_a_huge_step_stops_at_the_bound_of_work_and_the_instance_goes_on():
-    """1e9 s at 3000 rpm would take days: the step stops at the substep bound with fmi2Discard
-    and the time reached (FMI 2.0 section 4.2.3); the importer goes on from there."""
+def test_a_huge_step_is_whole_revolutions_and_returns_ok():
+    """1e9 s at 3000 rpm (4.8e10 revolutions) at constant inputs: whole revolutions come from
+    the revolution cache, so the step is taken in full, with fmi2OK and finite outputs."""
     s = Slave()
     assert s.start(values={"speed": 314.159}) == OK
+    assert s.step(0.0, 1e9) == OK
+    assert s.fmu.getRealStatus(fmi2LastSuccessfulTime) == 1e9
+    assert all(x == x and abs(x) != float("inf") for x in s.reals())
+    s.free()
+
+
+def test_a_step_past_the_bound_of_work_stops_there_and_the_instance_goes_on():
+    """With 10^6 substeps a revolution, a 1e9 s step must march more than the bound of work per
+    call (10^6 substeps: the partial revolutions and the cache's one revolution): it stops at the
+    bound with fmi2Discard and the time reached (FMI 2.0 section 4.2.3); the importer goes on."""
+    s = Slave()
+    assert s.start(values={"speed": 314.159, "substeps": 1000000}) == OK
     assert s.step(0.0, 1e9) == DISCARD
     reached = s.fmu.getRealStatus(fmi2LastSuccessfulTime)
     assert 0.0 < reached < 1e9

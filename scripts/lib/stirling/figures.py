@@ -216,7 +216,7 @@ def energy_budget(path: Path, row: dict):
         ax.set_title(title)
         ax.grid(axis="y", visible=False)
 
-    work, heat = fmu.split_losses(row)
+    work, heat = fmu.split_losses()
     u = units.for_magnitude("W", [row["cycle.indicated_power"], row["cycle.input_power"]])
     mw = {k: u.show(v) for k, v in row.items() if isinstance(v, float)}
     waterfall(a, "indicated power", mw["cycle.indicated_power"],

@@ -2,7 +2,8 @@
 variables, modelDescription/modelDescription.xml), so that the two cannot drift.
 
 The mapping (FMI 3.0 §2.4): Real -> Float64, Integer -> Int32, Boolean -> Boolean, Enumeration ->
-Enumeration (its SimpleType -> EnumerationType); names, descriptions, causality, variability,
+Enumeration, and each SimpleType to the matching Float64Type, Int32Type, BooleanType or
+EnumerationType; names, descriptions, causality, variability,
 initial, units, display units, min, max and start are copied as they are. FMI 3 has one value
 reference space where FMI 2 has one per type: Integer and Enumeration references move by 100 000,
 Boolean ones by 200 000 (Real ones stay). The guid
@@ -59,13 +60,13 @@ def convert(fmi2_xml: str | bytes) -> str:
     if types is not None:
         out = ET.SubElement(root, "TypeDefinitions")
         for simple in types.findall("SimpleType"):
-            enum = simple.find("Enumeration")
-            if enum is None:
-                raise ValueError(f"SimpleType {simple.get('name')}: only enumerations are converted")
-            t = ET.SubElement(out, "EnumerationType", {"name": simple.get("name")})
+            (kind,) = [c for c in simple if c.tag in TYPES]
+            t = ET.SubElement(out, f"{TYPES[kind.tag]}Type", {"name": simple.get("name")})
             if simple.get("description"):
                 t.set("description", simple.get("description"))
-            for item in enum.findall("Item"):
+            for key, value in kind.attrib.items():
+                t.set(key, value)
+            for item in kind.findall("Item"):
                 t.append(item)
     for tag in ("LogCategories", "DefaultExperiment"):
         if src.find(tag) is not None:

@@ -56,47 +56,10 @@ def losses(d: desc.Description | None = None) -> list[str]:
     return (d or desc.read()).losses
 
 
-def split_losses(row, d: desc.Description | None = None, fmu: Path = FMU_PATH) -> tuple[list[str], list[str]]:
-    """(work losses, heat losses). The description lists the work losses first; where the list
-    splits follows from eq. (10), input power = indicated power + the work losses, on `row`. Where
-    zero losses leave that open (at rest, or with losses switched off), the split of the FMU's
-    start values decides."""
-    names = losses(d)
-    candidates = _splits(row, names)
-    if len(candidates) > 1:
-        reference = _reference_split(str(fmu), tuple(names))
-        best = reference if reference in candidates else candidates[-1]
-    else:
-        best = candidates[0]
-    return names[:best], names[best:]
-
-
-def _splits(row, names) -> list[int]:
-    """Every k for which the first k losses sum to input power - indicated power (to round-off)."""
-    target = float(row["cycle.input_power"]) - float(row["cycle.indicated_power"])
-    tolerance = 1e-9 * max(abs(float(row["cycle.input_power"])), 1e-12)
-    sums = [0.0]
-    for n in names:
-        sums.append(sums[-1] + float(row[f"cycle.loss.{n}"]))
-    errors = [abs(x - target) for x in sums]
-    least = min(errors)
-    return [k for k, e in enumerate(errors) if e <= least + tolerance]
-
-
-_reference: dict = {}
-
-
-def _reference_split(fmu: str, names: tuple[str, ...]) -> int:
-    """The split at the FMU's start values (every loss of the default preset is on), cached."""
-    if (fmu, names) not in _reference:
-        md = model_description(Path(fmu))
-        speed = float(next(v.start for v in md.modelVariables if v.name == "speed"))
-        result = simulate({}, 2 * 2 * math.pi / speed, 2 * math.pi / speed,
-                          ["cycle.input_power", "cycle.indicated_power"] + [f"cycle.loss.{n}" for n in names],
-                          Path(fmu))
-        found = _splits(result[-1], list(names))
-        _reference[(fmu, names)] = found[0] if len(found) == 1 else len(names)
-    return _reference[(fmu, names)]
+def split_losses(d: desc.Description | None = None) -> tuple[list[str], list[str]]:
+    """(work losses, heat losses), by the registry's kinds (the switches' declared types)."""
+    kinds = (d or desc.read()).loss_kinds
+    return [n for n, k in kinds if k == "work"], [n for n, k in kinds if k == "heat"]
 
 
 def cycle_names(d: desc.Description | None = None) -> list[str]:

@@ -158,6 +158,8 @@ pub struct Instance {
     provisional: Option<Simulation>,
     /// The most crank-angle substeps one fmi2DoStep marches ([`MAX_SUBSTEPS_PER_STEP`]).
     max_substeps: f64,
+    /// Substeps marched by the steps so far, by the model's count (the tests of the bound).
+    marched: f64,
 }
 
 /// An FMI Boolean as the C headers write it.
@@ -247,6 +249,7 @@ impl Instance {
             state: InstanceState::start(),
             provisional: None,
             max_substeps: MAX_SUBSTEPS_PER_STEP,
+            marched: 0.0,
         })
     }
 

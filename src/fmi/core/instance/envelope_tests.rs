@@ -5,7 +5,7 @@
 use super::super::logger::tests::{memory_sink, Record};
 use super::*;
 use crate::model::params::{CrankAngleSource, NoticeStatus};
-use crate::model::presets;
+use crate::presets;
 use std::sync::{Arc, Mutex};
 
 type Records = Arc<Mutex<Vec<Record>>>;
@@ -195,19 +195,21 @@ fn last_message(records: &Records) -> String {
     records.lock().unwrap().last().unwrap().2.clone()
 }
 
-/// Substeps marched by the instance so far (from the angle turned: the model's own count).
+/// Substeps marched by the instance so far (the model's count).
 fn substeps_done(inst: &Instance) -> f64 {
-    let s = inst.state.simulation.as_ref().unwrap();
-    s.outputs().revolutions.abs() * 2.0 * std::f64::consts::PI / s.substep_angle()
+    inst.substeps_marched()
 }
 
 /// A step that needs more substeps than the bound stops at the bound with fmi2Discard and the
-/// time reached; the instance goes on from there.
+/// time reached; the instance goes on from there. With the revolution cache whole revolutions
+/// cost nothing, so the bound is reached with the cache off (every substep marched).
 #[test]
 fn work_per_call_is_bounded() {
     let (mut inst, records) = with_preset("omega");
     assert_eq!(inst.exit_initialization_mode(), Status::Ok);
     inst.set_max_substeps(5_000.0);
+    let sim = inst.state.simulation.as_mut().unwrap();
+    sim.set_revolution_cache(false);
     for (speed, h) in [(188.5, 1e9), (1000.0, 1e9), (-1000.0, 1e9)] {
         let before = substeps_done(&inst);
         let t = inst.time();
@@ -230,14 +232,24 @@ fn work_per_call_is_bounded() {
     assert!(x[0].is_finite());
 }
 
-/// The default bound: one revolution of a 1e9 s step at 3000 rpm returns within it.
+/// The default bound: a 1e9 s step at 3000 rpm marching every substep stops within it; with
+/// the revolution cache (the default) the same step is whole revolutions, taken in full.
 #[test]
 fn the_default_bound_stops_a_huge_step() {
-    let (mut inst, _) = with_preset("omega");
-    assert_eq!(inst.exit_initialization_mode(), Status::Ok);
-    assert_eq!(inst.set_real(&[vr("speed")], &[314.159]), Status::Ok);
-    assert_eq!(inst.do_step(0.0, 1e9, false), Status::Discard);
-    assert!(substeps_done(&inst) <= MAX_SUBSTEPS_PER_STEP);
+    for cache in [false, true] {
+        let (mut inst, _) = with_preset("omega");
+        assert_eq!(inst.exit_initialization_mode(), Status::Ok);
+        let sim = inst.state.simulation.as_mut().unwrap();
+        sim.set_revolution_cache(cache);
+        assert_eq!(inst.set_real(&[vr("speed")], &[314.159]), Status::Ok);
+        let expected = if cache { Status::Ok } else { Status::Discard };
+        assert_eq!(inst.do_step(0.0, 1e9, false), expected, "cache {cache}");
+        assert!(
+            substeps_done(&inst) <= MAX_SUBSTEPS_PER_STEP,
+            "cache {cache}"
+        );
+        assert_eq!(inst.time() == 1e9, cache);
+    }
 }
 
 /// A driven crank angle far out (the grid index beyond 2^53) is refused, never marched (it
@@ -257,8 +269,9 @@ fn huge_crank_angles_do_not_hang() {
 }
 
 /// Replaces every occurrence of `old`'s bytes in a serialized state's payload by `new`'s and
-/// recomputes the checksum: a crafted state that passes the CRC.
-fn craft(bytes: &[u8], old: f64, new: f64) -> Vec<u8> {
+/// recomputes the checksum: a crafted state that passes the CRC (None if `old` is not stored
+/// as such: a derived output, or a total kept as a compensated sum).
+fn craft(bytes: &[u8], old: f64, new: f64) -> Option<Vec<u8>> {
     let (old, new) = (old.to_le_bytes(), new.to_le_bytes());
     let body = bytes.len() - 4;
     let mut out = bytes[..body].to_vec();
@@ -269,10 +282,12 @@ fn craft(bytes: &[u8], old: f64, new: f64) -> Vec<u8> {
             found += 1;
         }
     }
-    assert!(found > 0, "value not in the state");
+    if found == 0 {
+        return None;
+    }
     let crc = crc32fast::hash(&out);
     out.extend_from_slice(&crc.to_le_bytes());
-    out
+    Some(out)
 }
 
 /// States with a valid checksum but NaN or 1e300 in the simulation's own numbers are refused
@@ -297,7 +312,10 @@ fn crafted_states_are_refused() {
     ];
     for (what, x) in numbers {
         for bad in [f64::NAN, f64::INFINITY, 1e300, -1e300] {
-            let crafted = craft(&good, x, bad);
+            let Some(crafted) = craft(&good, x, bad) else {
+                assert!(!matches!(what, "shaft angle" | "time"), "{what} not in the state");
+                continue;
+            };
             let result = inst.deserialize(&crafted);
             if what != "shaft angle" && bad.is_finite() {
                 // A huge but finite average, total or time is not refused as such (no

@@ -50,13 +50,11 @@ impl Instance {
         self.max_substeps = n;
     }
 
-    /// Crank-angle substeps marched since the start (from the angle turned: the model's own
-    /// count), for tests of the bound.
+    /// Crank-angle substeps the steps of this instance marched, by the model's count (whole
+    /// revolutions from its cache are free), for tests of the bound.
     #[cfg(test)]
     pub fn substeps_marched(&self) -> f64 {
-        self.state.simulation.as_ref().map_or(0.0, |s| {
-            s.outputs().revolutions.abs() * 2.0 * std::f64::consts::PI / s.substep_angle()
-        })
+        self.marched
     }
 
     /// Checks the arguments; the length of the step to take from the simulation's time.
@@ -111,7 +109,8 @@ impl Instance {
             ));
         };
         let t = simulation.time();
-        let (run, bounded) = bounded_run(simulation, inputs.speed, step, max_substeps);
+        let (run, bounded) = bounded_run(simulation, &inputs, step, max_substeps);
+        let work = simulation.substeps_for(&inputs, run);
         let failure = match simulation.advance(inputs, run) {
             Err(ModelError::Parameter(e)) => {
                 return Err(self.refuse(
@@ -129,6 +128,7 @@ impl Instance {
         };
         let raised = simulation.take_notices();
         let reached = simulation.time();
+        self.marched += work;
         if let Some(e) = failure {
             self.state.phase = Phase::Error;
             return Err(self.refuse(
@@ -155,13 +155,18 @@ impl Instance {
     }
 }
 
-/// The part of a step of `step` \[s\] at `speed` \[rad/s\] that marches at most `max_substeps`
-/// grid substeps, and whether the bound shortened it. In floating point, so it cannot overflow.
-fn bounded_run(simulation: &Simulation, speed: f64, step: f64, max_substeps: f64) -> (f64, bool) {
-    let substep = simulation.substep_angle();
-    let needed = (speed.abs() * step / substep).ceil() + 1.0;
-    if needed > max_substeps {
-        let run = (max_substeps - 1.0).max(0.0) * substep / speed.abs();
+/// The part of a step of `step` \[s\] with `inputs` that marches at most `max_substeps` grid
+/// substeps (the model's count: whole revolutions from its cache are free), and whether the
+/// bound shortened it. In floating point, so it cannot overflow.
+fn bounded_run(
+    simulation: &Simulation,
+    inputs: &crate::model::params::Inputs,
+    step: f64,
+    max_substeps: f64,
+) -> (f64, bool) {
+    if simulation.substeps_for(inputs, step) > max_substeps {
+        // As if every substep were marched: a shorter step than the bound needs, never longer.
+        let run = (max_substeps - 1.0).max(0.0) * simulation.substep_angle() / inputs.speed.abs();
         (run.min(step), true)
     } else {
         (step, false)

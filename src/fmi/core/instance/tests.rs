@@ -159,9 +159,9 @@ fn bad_values_are_refused_whole_and_named() {
     assert_eq!(inst.set_real(&[d, d], &[0.02, 0.03]), Status::Ok);
     assert_eq!(inst.state.parameters.piston.diameter, 0.03);
     assert_eq!(inst.set_boolean(&[vr("losses.pump")], &[-5]), Status::Ok);
-    assert!(inst.state.parameters.losses.pump);
+    assert!(inst.state.parameters.losses[crate::model::losses::Loss::Pump]);
     assert_eq!(inst.set_boolean(&[vr("losses.pump")], &[0]), Status::Ok);
-    assert!(!inst.state.parameters.losses.pump);
+    assert!(!inst.state.parameters.losses[crate::model::losses::Loss::Pump]);
 }
 
 #[test]

@@ -1,0 +1,469 @@
+//! The isothermal cycle (model reference §3–§7, §11): total mass, pressure, mass distribution and interface
+//! mass flows at any crank angle, the cycle constants evaluated once on the crank-angle grid, and
+//! every instantaneous heat flow and loss rate.
+
+use super::gas::Gas;
+pub use super::geometry::Geometry;
+use super::kinematics::{Mechanism, Volumes};
+use super::losses::{
+    conduction, finite_speed, hysteresis, mechanical_friction, pump, regenerator_flow,
+    regenerator_thermal, shuttle, tube_flow::TubeFlow, Loss, LossSet,
+};
+use super::params::*;
+use std::f64::consts::PI;
+
+mod constants;
+
+/// A validated machine: parameters, gas, mechanism and derived geometry.
+#[derive(Clone, Debug)]
+pub struct Model {
+    pub parameters: Parameters,
+    pub gas: Gas,
+    pub mechanism: Mechanism,
+    pub geometry: Geometry,
+    /// The volumes on the fixed crank-angle grid θ_k = k (2π/n), k = 0..n for n =
+    /// `parameters.substeps`: the mechanism depends on the parameters only, so the march and the
+    /// cycle constants read it instead of evaluating sines at every point (40 B a point).
+    grid: Vec<Volumes>,
+    /// Means over the grid that depend on the parameters only.
+    volume_means: VolumeMeans,
+}
+
+/// Parameter-only means over the crank-angle grid.
+#[derive(Clone, Copy, Debug)]
+struct VolumeMeans {
+    /// Mean volume of the whole working gas [m³].
+    total: f64,
+    /// Mean compression-space volume [m³].
+    compression: f64,
+    /// Mean of 1/(total volume) [1/m³].
+    inverse_total: f64,
+}
+
+/// Pressure and interface mass flows at one crank angle.
+#[derive(Clone, Copy, Debug)]
+struct Flows {
+    /// Uniform pressure p [Pa].
+    pressure: f64,
+    /// Interface mass flows, positive towards the cold end [kg/s]: compression→cooler,
+    /// cooler→regenerator, regenerator→freezer, freezer→expansion.
+    ck: f64,
+    kr: f64,
+    rf: f64,
+    fe: f64,
+    /// Representative regenerator flow (ṁ_kr + ṁ_rf)/2 [kg/s].
+    regenerator: f64,
+}
+
+/// The angle of grid point `k` of `n` a revolution [rad]: k (2π/n), the one definition the
+/// grid table and the march share (so that a grid point's volumes are bit for bit the table's).
+#[inline]
+pub fn grid_angle(k: i64, n: usize) -> f64 {
+    k as f64 * (2.0 * PI / n as f64)
+}
+
+/// Gas properties of one space, at its temperature and the cycle-mean pressure.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct SpaceProperties {
+    /// Temperature [K].
+    pub temperature: f64,
+    /// Viscosity [Pa s].
+    pub viscosity: f64,
+    /// Conductivity [W/(m K)].
+    pub conductivity: f64,
+    /// Isobaric specific heat [J/(kg K)].
+    pub cp: f64,
+}
+
+/// Quantities the equations define over a whole cycle (model reference §11), computed on the crank-angle
+/// grid for one operating point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CycleConstants {
+    /// The inputs these constants are for (the crank angle does not enter them).
+    pub operating_point: Inputs,
+    /// Crank-angle grid points per revolution [1].
+    pub substeps: usize,
+    /// Log-mean regenerator temperature, eq. (3) [K].
+    pub regenerator_temperature: f64,
+    /// Total gas mass m_t [kg].
+    pub gas_mass: f64,
+    /// Cycle-mean pressure ⟨p⟩ [Pa] (also the buffer pressure).
+    pub mean_pressure: f64,
+    /// Largest and smallest pressure on the grid [Pa].
+    pub max_pressure: f64,
+    pub min_pressure: f64,
+    /// Mean volume of the whole working gas [m³].
+    pub mean_total_volume: f64,
+    /// Mean compression-space volume [m³].
+    pub mean_compression_volume: f64,
+    /// Largest |ṁ_reg| on the grid [kg/s].
+    pub max_regenerator_flow: f64,
+    /// ⟨|ṁ_reg|⟩ [kg/s].
+    pub mean_regenerator_flow: f64,
+    /// Regenerator Reynolds numbers at the maximum and the mean flow [1].
+    pub regenerator_reynolds_max: f64,
+    pub regenerator_reynolds_mean: f64,
+    /// Regenerator thermal effectiveness ε_reg [1].
+    pub regenerator_effectiveness: f64,
+    /// Oscillation Peclet number of the gas spring [1].
+    pub hysteresis_peclet: f64,
+    pub hot: SpaceProperties,
+    pub regenerator: SpaceProperties,
+    pub cold: SpaceProperties,
+    /// At (T_h + T_c)/2: the gap gas.
+    pub gap: SpaceProperties,
+    /// γ at T_h [1].
+    pub gamma_hot: f64,
+    /// a/c of the finite-speed loss [s/m].
+    pub finite_speed_a_over_c: f64,
+    /// (1 − ε_reg) c_p ΔT (× ½ by option): regenerator loss per unit |ṁ_reg| [J/kg].
+    pub regenerator_loss_per_mass: f64,
+    /// Loss rates that are constant over a cycle [W] (zero for the time-resolved ones).
+    pub constant_loss: LossSet,
+    /// The constant factors of the instantaneous equations.
+    pub instant: InstantConstants,
+}
+
+/// The products and quotients of the instantaneous equations that are constant at an operating
+/// point, evaluated once with the operations and operands the equations use: every instant is bit
+/// for bit what evaluating them at each crank angle gives, with fewer divisions.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct InstantConstants {
+    /// m_t r [J/K].
+    pub mass_gas_constant: f64,
+    /// ω/r [kg K/(J s)].
+    pub speed_over_gas_constant: f64,
+    /// The regenerator's term V_r/T_r of Σ V_i/T_i [m³/K].
+    pub regenerator_reduced_volume: f64,
+    /// r T_h, r T_r, r T_c: pressure over density [J/kg].
+    pub rt_hot: f64,
+    pub rt_regenerator: f64,
+    pub rt_cold: f64,
+    /// The regenerator matrix at the regenerator viscosity.
+    pub regenerator: regenerator_flow::Matrix,
+    /// The tube bundles at the viscosity of their space (hot, hot, cold).
+    pub passage: TubeFlow,
+    pub cooler: TubeFlow,
+    pub freezer: TubeFlow,
+}
+
+/// The integrands of the time integration ([`super::balance::Energies`]) at one crank angle:
+/// the fields of [`Instant`] of the same names.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Rates {
+    pub pressure: f64,
+    pub heat_flow_expansion: f64,
+    pub heat_flow_compression: f64,
+    pub indicated_power: f64,
+    pub loss: LossSet,
+}
+
+/// Everything at one crank angle.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Instant {
+    pub volumes: Volumes,
+    /// Uniform pressure p [Pa].
+    pub pressure: f64,
+    /// Compression-space and expansion-space pressures with the flow drops [Pa].
+    pub pressure_compression: f64,
+    pub pressure_expansion: f64,
+    /// Interface mass flows, positive towards the cold end [kg/s]:
+    /// compression→cooler, cooler→regenerator, regenerator→freezer, freezer→expansion.
+    pub flow_ck: f64,
+    pub flow_kr: f64,
+    pub flow_rf: f64,
+    pub flow_fe: f64,
+    /// Representative regenerator flow (ṁ_kr + ṁ_rf)/2 [kg/s].
+    pub flow_regenerator: f64,
+    /// p dV_e/dt and p dV_c/dt [W].
+    pub heat_flow_expansion: f64,
+    pub heat_flow_compression: f64,
+    /// −p d(V_c + V_e)/dt [W].
+    pub indicated_power: f64,
+    /// Loss rates [W].
+    pub loss: LossSet,
+    /// Drive torque [N m].
+    pub shaft_torque: f64,
+}
+
+impl Instant {
+    /// The integrands of this instant.
+    #[inline]
+    pub fn rates(&self) -> Rates {
+        Rates {
+            pressure: self.pressure,
+            heat_flow_expansion: self.heat_flow_expansion,
+            heat_flow_compression: self.heat_flow_compression,
+            indicated_power: self.indicated_power,
+            loss: self.loss,
+        }
+    }
+}
+
+/// `x / t` for a positive finite `t`, without the division when `x` is a zero (±0/t is ±0):
+/// the quotient bit for bit. The dead volumes of a machine without a cooler or freezer are 0.
+#[inline(always)]
+fn per_temperature(x: f64, t: f64) -> f64 {
+    if x == 0.0 {
+        x
+    } else {
+        x / t
+    }
+}
+
+fn switch(on: bool, value: f64) -> f64 {
+    if on {
+        value
+    } else {
+        0.0
+    }
+}
+
+/// Log-mean regenerator temperature, eq. (3): T_r = (T_h − T_c)/ln(T_h/T_c) \[K\], for any
+/// positive `t_hot` and `t_cold` \[K\] in either order. Written as ΔT/ln_1p(ΔT/T_c), it tends
+/// to T without cancellation as T_h → T_c, and equals T at T_h = T_c (the limit of the equation).
+pub fn log_mean_temperature(t_hot: f64, t_cold: f64) -> f64 {
+    let delta = t_hot - t_cold;
+    if delta == 0.0 {
+        t_cold
+    } else {
+        delta / (delta / t_cold).ln_1p()
+    }
+}
+
+impl Model {
+    /// Validates the parameters and derives the geometry.
+    pub fn new(parameters: Parameters) -> Result<Model, ParameterError> {
+        parameters.validate()?;
+        let mechanism = Mechanism::new(&parameters);
+        let n = parameters.substeps as usize;
+        let grid: Vec<Volumes> = (0..n as i64)
+            .map(|k| mechanism.at(grid_angle(k, n)))
+            .collect();
+        let mut model = Model {
+            gas: Gas::new(parameters.gas),
+            geometry: Geometry::new(&parameters, &mechanism),
+            mechanism,
+            parameters,
+            grid,
+            volume_means: VolumeMeans {
+                total: 0.0,
+                compression: 0.0,
+                inverse_total: 0.0,
+            },
+        };
+        model.volume_means = model.volume_means();
+        Ok(model)
+    }
+
+    /// The grid's parameter-only means.
+    fn volume_means(&self) -> VolumeMeans {
+        let n = self.grid.len() as f64;
+        let (mut total, mut compression, mut inverse_total) = (0.0, 0.0, 0.0);
+        for v in &self.grid {
+            let t = self.total_volume(v);
+            total += t;
+            inverse_total += 1.0 / t;
+            compression += v.compression;
+        }
+        VolumeMeans {
+            total: total / n,
+            compression: compression / n,
+            inverse_total: inverse_total / n,
+        }
+    }
+
+    /// Grid points per revolution [1].
+    pub fn substeps(&self) -> usize {
+        self.grid.len()
+    }
+
+    /// Bytes of the grid table this model holds on the heap.
+    pub fn grid_bytes(&self) -> usize {
+        self.grid.capacity() * std::mem::size_of::<Volumes>()
+    }
+
+    /// Σ V_i/T_i and its θ-derivative at one crank angle [m³/K, m³/(K rad)], with the
+    /// regenerator's constant term `regen_reduced` = V_r/T_r.
+    #[inline(always)]
+    fn reduced_volume(
+        &self,
+        v: &Volumes,
+        t_hot: f64,
+        regen_reduced: f64,
+        t_cold: f64,
+    ) -> (f64, f64) {
+        let p = &self.parameters;
+        let s = (v.compression + p.dead_volume.cooler) / t_hot
+            + regen_reduced
+            + (v.expansion + p.dead_volume.freezer) / t_cold;
+        let ds = v.d_compression / t_hot + v.d_expansion / t_cold;
+        (s, ds)
+    }
+
+    /// Total working-gas volume at one crank angle [m³].
+    fn total_volume(&self, v: &Volumes) -> f64 {
+        let p = &self.parameters;
+        let gap = switch(p.options.include_gap_volume, self.geometry.gap_volume);
+        v.compression
+            + p.dead_volume.cooler
+            + self.geometry.regenerator_volume
+            + gap
+            + p.dead_volume.freezer
+            + v.expansion
+    }
+
+    /// Pressure and the interface flows at one set of volumes.
+    #[inline(always)]
+    fn flows(&self, c: &CycleConstants, v: &Volumes) -> Flows {
+        let op = &c.operating_point;
+        let (t_h, t_r, t_c) = (op.T_hot, c.regenerator_temperature, op.T_cold);
+        let p = &self.parameters;
+        let k = &c.instant;
+        let (s, ds) = self.reduced_volume(v, t_h, k.regenerator_reduced_volume, t_c);
+        let pressure = k.mass_gas_constant / s;
+        let dp = -pressure * ds / s;
+        // dm_i/dt = ω (p' V_i + p V_i')/(r T_i); flows follow from the compression side.
+        let w = k.speed_over_gas_constant;
+        let dm_c = w * (dp * v.compression + pressure * v.d_compression) / t_h;
+        let dm_k = per_temperature(w * dp * p.dead_volume.cooler, t_h);
+        let dm_r = w * dp * self.geometry.regenerator_gas_volume / t_r;
+        let dm_f = per_temperature(w * dp * p.dead_volume.freezer, t_c);
+        let ck = -dm_c;
+        let kr = ck - dm_k;
+        let rf = kr - dm_r;
+        let fe = rf - dm_f;
+        Flows {
+            pressure,
+            ck,
+            kr,
+            rf,
+            fe,
+            regenerator: 0.5 * (kr + rf),
+        }
+    }
+
+    /// Everything at crank angle `theta` [rad] for the cycle constants `c`.
+    #[inline]
+    pub fn instant(&self, c: &CycleConstants, theta: f64) -> Instant {
+        self.instant_at(c, &self.mechanism.at(theta))
+    }
+
+    /// Everything at grid point `k` (taken modulo the substeps) of the fixed grid: bit for bit
+    /// [`Model::instant`] at [`grid_angle`]`(k)` reduced to one revolution.
+    #[inline]
+    pub fn instant_on_grid(&self, c: &CycleConstants, k: usize) -> Instant {
+        self.evaluate(c, &self.grid[k % self.grid.len()])
+    }
+
+    /// The integrands at grid point `k` (< substeps): [`Model::instant_on_grid`]`.rates()`.
+    #[inline]
+    pub fn rates_on_grid(&self, c: &CycleConstants, k: usize) -> Rates {
+        self.evaluate(c, &self.grid[k]).rates()
+    }
+
+    /// Everything at one set of volumes.
+    pub fn instant_at(&self, c: &CycleConstants, v: &Volumes) -> Instant {
+        self.evaluate(c, v)
+    }
+
+    /// The integrands at crank angle `theta` [rad]: [`Model::instant`]`.rates()` without the
+    /// quantities only the outputs need (shaft torque, space pressures).
+    #[inline]
+    pub fn rates(&self, c: &CycleConstants, theta: f64) -> Rates {
+        self.evaluate(c, &self.mechanism.at(theta)).rates()
+    }
+
+    /// The instantaneous equations, inlined into each caller so that what a caller does not
+    /// use is not computed.
+    #[inline(always)]
+    fn evaluate(&self, c: &CycleConstants, v: &Volumes) -> Instant {
+        let p = &self.parameters;
+        let g = &self.geometry;
+        let k = &c.instant;
+        let on = &p.losses;
+        let op = &c.operating_point;
+        let omega = op.speed;
+        let Flows {
+            pressure,
+            ck,
+            kr,
+            rf,
+            fe,
+            regenerator: regen_flow,
+        } = self.flows(c, v);
+
+        let mut loss = c.constant_loss;
+        // Regenerator: time-resolved pressure drop at the local density.
+        let rho_r = pressure / k.rt_regenerator;
+        let u_r = regen_flow / (rho_r * g.regenerator_flow_area);
+        let dp_regen = switch(
+            on[Loss::RegeneratorFlow],
+            k.regenerator.pressure_drop(u_r, rho_r),
+        );
+        if p.options.regenerator_flow_mode == RegeneratorFlowMode::Instant {
+            loss[Loss::RegeneratorFlow] = dp_regen * regen_flow / rho_r;
+        }
+        loss[Loss::RegeneratorThermal] = c.regenerator_loss_per_mass * regen_flow.abs();
+
+        // The densities are evaluated only for the bundles that are there.
+        let tube = |flow_model: &TubeFlow, included: bool, flow: f64, rt: f64| {
+            if included && flow_model.bundle.flow_area > 0.0 {
+                let rho = pressure / rt;
+                (
+                    flow_model.pressure_drop(flow, rho),
+                    flow_model.power(flow, rho),
+                )
+            } else {
+                (0.0, 0.0)
+            }
+        };
+        let (dp_pass, w_pass) = tube(&k.passage, on[Loss::PassageFlow], ck, k.rt_hot);
+        let cooler_flow = 0.5 * (ck + kr);
+        let (dp_cool, w_cool) = tube(&k.cooler, on[Loss::CoolerFlow], cooler_flow, k.rt_hot);
+        let freezer_flow = 0.5 * (rf + fe);
+        let (dp_frz, w_frz) = tube(&k.freezer, on[Loss::FreezerFlow], freezer_flow, k.rt_cold);
+        loss[Loss::PassageFlow] = w_pass;
+        loss[Loss::CoolerFlow] = w_cool;
+        loss[Loss::FreezerFlow] = w_frz;
+
+        if p.options.finite_speed_mode == FiniteSpeedMode::Instant {
+            let piston_speed = omega * v.d_piston;
+            loss[Loss::FiniteSpeed] = switch(
+                on[Loss::FiniteSpeed],
+                finite_speed::instant_power(
+                    pressure,
+                    c.finite_speed_a_over_c,
+                    piston_speed,
+                    self.mechanism.piston_area,
+                ),
+            );
+        }
+
+        let heat_flow_expansion = omega * pressure * v.d_expansion;
+        let heat_flow_compression = omega * pressure * v.d_compression;
+        let gas_torque = -(pressure - c.mean_pressure) * (v.d_compression + v.d_expansion);
+        // The loss torque opposes the motion in either direction: torque × ω = the loss power.
+        let loss_torque = if omega != 0.0 {
+            loss.work() / omega
+        } else {
+            0.0
+        };
+        Instant {
+            volumes: *v,
+            pressure,
+            pressure_compression: pressure + dp_pass + dp_cool + 0.5 * dp_regen,
+            pressure_expansion: pressure - 0.5 * dp_regen - dp_frz,
+            flow_ck: ck,
+            flow_kr: kr,
+            flow_rf: rf,
+            flow_fe: fe,
+            flow_regenerator: regen_flow,
+            heat_flow_expansion,
+            heat_flow_compression,
+            indicated_power: -(heat_flow_expansion + heat_flow_compression),
+            loss,
+            shaft_torque: gas_torque + loss_torque,
+        }
+    }
+}
