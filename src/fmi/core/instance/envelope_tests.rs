@@ -313,7 +313,10 @@ fn crafted_states_are_refused() {
     for (what, x) in numbers {
         for bad in [f64::NAN, f64::INFINITY, 1e300, -1e300] {
             let Some(crafted) = craft(&good, x, bad) else {
-                assert!(!matches!(what, "shaft angle" | "time"), "{what} not in the state");
+                assert!(
+                    !matches!(what, "shaft angle" | "time"),
+                    "{what} not in the state"
+                );
                 continue;
             };
             let result = inst.deserialize(&crafted);
