@@ -73,7 +73,11 @@ def test_every_fmi2_function_is_exported_and_nothing_else(archive, tmp_path):
     exported = {line.split()[-1] for line in out.splitlines() if line.strip()}
     expected = {f"fmi2{n}" for n in COMMON + COSIMULATION + MODEL_EXCHANGE}
     assert len(expected) == 44
-    assert exported == expected
+    # The same library serves the FMI 3 FMU: its fmi3 functions (every function of the FMI 3.0
+    # headers, each checked against them in src/fmi/fmi3/tests.rs) and nothing else.
+    assert {n for n in exported if n.startswith("fmi2")} == expected
+    fmi3 = exported - expected
+    assert all(n.startswith("fmi3") for n in fmi3) and len(fmi3) == 75, sorted(fmi3)
 
 
 def test_the_library_needs_only_the_c_runtime(archive, tmp_path):

@@ -132,7 +132,11 @@ def test_every_fmi2_function_is_exported(unpacked, platform):
     names = exported(unpacked, platform)
     expected = {f"fmi2{n}" for n in COMMON + COSIMULATION + MODEL_EXCHANGE}
     assert {f"fmi2{n}" for n in COMMON + COSIMULATION} <= names
-    assert names == expected, (names - expected, expected - names)
+    fmi2 = {n for n in names if n.startswith("fmi2")}
+    assert fmi2 == expected, (fmi2 - expected, expected - fmi2)
+    # The rest: the fmi3 functions of the FMI 3 FMU, which shares this library.
+    fmi3 = names - expected
+    assert all(n.startswith("fmi3") for n in fmi3) and len(fmi3) == 75, sorted(fmi3)
 
 
 def test_win64_needs_only_what_windows_has(unpacked):
