@@ -12,6 +12,17 @@ use std::ffi::CStr;
 use std::panic::{self, AssertUnwindSafe};
 use std::ptr;
 
+/// Returns from a closure with the refusal when a slice could not be made.
+macro_rules! arg {
+    ($inst:expr, $function:expr, $slice:expr, $what:expr) => {
+        match $slice {
+            Some(s) => s,
+            None => return $inst.null_argument($function, $what),
+        }
+    };
+}
+pub(crate) use arg;
+
 /// What an `fmi2Component` points to.
 #[repr(C)]
 pub(crate) struct Component {
@@ -71,6 +82,39 @@ pub(crate) unsafe fn state_box<'a>(s: *mut c_void) -> Option<&'a mut StateBox> {
 pub(crate) unsafe fn instance_of<'a>(c: *mut c_void) -> Option<&'a mut Instance> {
     // SAFETY: forwarded to the caller.
     unsafe { component(c) }.map(|c| &mut c.instance)
+}
+
+/// A new instance handle for `args` (NULL, after logging why, when the core refuses them).
+pub(crate) fn new_component(
+    args: crate::fmi::core::instance::Instantiation<'_>,
+    sink: crate::fmi::core::logger::Sink,
+) -> *mut c_void {
+    match Instance::instantiate(args, sink) {
+        Some(instance) => Box::into_raw(Box::new(Component {
+            magic: COMPONENT_MAGIC,
+            instance,
+        }))
+        .cast(),
+        None => ptr::null_mut(),
+    }
+}
+
+/// Frees an instance handle (`FreeInstance` of every shell); NULL, a foreign or an already freed
+/// handle is ignored.
+///
+/// SAFETY (caller): `c` is NULL or a pointer made by [`new_component`].
+pub(crate) unsafe fn free_component(c: *mut c_void) {
+    let _ = panic::catch_unwind(|| {
+        // SAFETY: forwarded to the caller.
+        let Some(component) = (unsafe { component(c) }) else {
+            return;
+        };
+        component.instance.freed();
+        component.magic = 0;
+        // SAFETY: made by Box::into_raw in new_component and dropped once: the magic is
+        // cleared first, so a second free of the same handle is ignored.
+        drop(unsafe { Box::from_raw(c.cast::<Component>()) });
+    });
 }
 
 pub(crate) fn new_state(state: InstanceState) -> *mut c_void {
@@ -203,6 +247,138 @@ pub(crate) unsafe fn serialized(
     inst.serialize(function, &b.state)
 }
 
+/// `SetFMUstate` / `SetFMUState`: the instance takes the state behind `fmu_state`.
+///
+/// SAFETY (caller): `fmu_state` is NULL or a state handle of this FMU.
+pub(crate) unsafe fn restore_state(
+    inst: &mut Instance,
+    function: &'static str,
+    fmu_state: *mut c_void,
+) -> Status {
+    // SAFETY: NULL or a state this FMU returned (checked by its magic).
+    match unsafe { state_box(fmu_state) } {
+        Some(b) => inst.set_state(&b.state),
+        None => inst.invalid_argument(function, "FMUstate is NULL or not a state of this FMU"),
+    }
+}
+
+/// `FreeFMUstate` / `FreeFMUState`: frees the state behind `*fmu_state` and sets it to NULL.
+///
+/// SAFETY (caller): `fmu_state` is NULL or a valid pointer to NULL or a state handle.
+pub(crate) unsafe fn free_state(
+    inst: &mut Instance,
+    function: &'static str,
+    fmu_state: *mut *mut c_void,
+) -> Status {
+    if fmu_state.is_null() || !fmu_state.is_aligned() {
+        return inst.null_argument(function, "FMUstate");
+    }
+    if let Err(status) = inst.state_function(function) {
+        return status;
+    }
+    // SAFETY: a valid pointer by the FMI contract.
+    let current = unsafe { *fmu_state };
+    if current.is_null() {
+        return Status::Ok;
+    }
+    // SAFETY: a state this FMU returned (checked by its magic).
+    match unsafe { state_box(current) } {
+        Some(b) => {
+            b.magic = 0;
+            // SAFETY: made by Box::into_raw in new_state; freed once (magic cleared, and the
+            // handle set to NULL).
+            unsafe {
+                drop(Box::from_raw(current.cast::<StateBox>()));
+                *fmu_state = ptr::null_mut();
+            }
+            Status::Ok
+        }
+        None => inst.invalid_argument(function, "*FMUstate is not a state of this FMU"),
+    }
+}
+
+/// `SerializedFMUstateSize`: the size of the serialized state, through `size`.
+///
+/// SAFETY (caller): `fmu_state` is NULL or a state handle; `size` NULL or valid for writing.
+pub(crate) unsafe fn state_size(
+    inst: &mut Instance,
+    function: &'static str,
+    fmu_state: *mut c_void,
+    size: *mut usize,
+) -> Status {
+    // SAFETY: NULL or valid for one usize, by the caller's contract.
+    let out = arg!(inst, function, unsafe { slice_mut(size, 1) }, "size");
+    // SAFETY: forwarded.
+    match unsafe { serialized(inst, function, fmu_state) } {
+        Ok(bytes) => {
+            out[0] = bytes.len();
+            Status::Ok
+        }
+        Err(status) => status,
+    }
+}
+
+/// `SerializeFMUstate`: the serialized state into the importer's buffer of `size` bytes.
+///
+/// SAFETY (caller): `fmu_state` is NULL or a state handle; `buffer` NULL or valid for `size`.
+pub(crate) unsafe fn serialize_into(
+    inst: &mut Instance,
+    function: &'static str,
+    fmu_state: *mut c_void,
+    buffer: *mut u8,
+    size: usize,
+) -> Status {
+    // SAFETY: forwarded.
+    let bytes = match unsafe { serialized(inst, function, fmu_state) } {
+        Ok(bytes) => bytes,
+        Err(status) => return status,
+    };
+    if size < bytes.len() {
+        let needed = bytes.len();
+        return inst.invalid_argument(
+            function,
+            &format!("the buffer of {size} bytes is too small: the state needs {needed} (its SerializedFMUstateSize)"),
+        );
+    }
+    // SAFETY: valid for `size` >= the state's length, by the caller's contract.
+    let out = arg!(
+        inst,
+        function,
+        unsafe { slice_mut(buffer, bytes.len()) },
+        "serializedState"
+    );
+    out.copy_from_slice(&bytes);
+    Status::Ok
+}
+
+/// `SetDebugLogging` of every shell: the category names as strings, then the instance.
+///
+/// SAFETY (caller): `categories` is NULL or valid for `n` NUL-terminated strings.
+pub(crate) unsafe fn debug_logging(
+    inst: &mut Instance,
+    function: &'static str,
+    on: bool,
+    n: usize,
+    categories: *const *const c_char,
+) -> Status {
+    // SAFETY: forwarded to the caller.
+    let list = arg!(
+        inst,
+        function,
+        unsafe { slice(categories, n) },
+        "categories"
+    );
+    let mut names = Vec::with_capacity(list.len());
+    for (k, &p) in list.iter().enumerate() {
+        // SAFETY: forwarded to the caller.
+        match unsafe { string(p) } {
+            Some(name) => names.push(name),
+            None => return inst.null_argument(function, &format!("categories[{k}]")),
+        }
+    }
+    inst.set_debug_logging(on, &names)
+}
+
 /// Exported functions that take an instance handle first and return a status: each is
 /// `fn NAME(arguments) |instance, NAME_STRING| body`, run by [`with_instance`]. The first line
 /// names the shell's handle and status types.
@@ -223,13 +399,38 @@ macro_rules! exported {
 }
 pub(crate) use exported;
 
-/// Returns from a closure with the refusal when a slice could not be made.
-macro_rules! arg {
-    ($inst:expr, $function:expr, $slice:expr, $what:expr) => {
-        match $slice {
-            Some(s) => s,
-            None => return $inst.null_argument($function, $what),
+/// The six state functions of a shell, from their names in its standard (FMI 2 writes
+/// `FMUstate` and `DeSerialize`, FMI 3 `FMUState` and `Deserialize`) and its handle, status,
+/// state and byte types.
+macro_rules! state_functions {
+    ($handle:ty, $status:ty, $state:ty, $byte:ty;
+     $get:ident, $set:ident, $free:ident, $size:ident, $serialize:ident, $deserialize:ident) => {
+        $crate::fmi::handles::exported! {
+            $handle, $status;
+            fn $get(fmu_state: *mut $state) |inst, F| unsafe {
+                $crate::fmi::handles::store_state(inst, F, fmu_state, |i| i.get_state())
+            };
+            fn $set(fmu_state: $state) |inst, F| unsafe {
+                $crate::fmi::handles::restore_state(inst, F, fmu_state)
+            };
+            fn $free(fmu_state: *mut $state) |inst, F| unsafe {
+                $crate::fmi::handles::free_state(inst, F, fmu_state)
+            };
+            fn $size(fmu_state: $state, size: *mut usize) |inst, F| unsafe {
+                $crate::fmi::handles::state_size(inst, F, fmu_state, size)
+            };
+            fn $serialize(fmu_state: $state, serialized_state: *mut $byte, size: usize) |inst, F| unsafe {
+                $crate::fmi::handles::serialize_into(inst, F, fmu_state, serialized_state.cast(), size)
+            };
+            fn $deserialize(serialized_state: *const $byte, size: usize, fmu_state: *mut $state) |inst, F| {
+                // SAFETY: NULL or valid for `size` bytes, by the FMI contract.
+                let bytes = $crate::fmi::handles::arg!(inst, F, unsafe {
+                    $crate::fmi::handles::slice(serialized_state.cast::<u8>(), size)
+                }, "serializedState");
+                // SAFETY: *FMUstate is NULL or a state to reuse (as fmpy does).
+                unsafe { $crate::fmi::handles::store_state(inst, F, fmu_state, |i| i.deserialize(bytes)) }
+            };
         }
     };
 }
-pub(crate) use arg;
+pub(crate) use state_functions;

@@ -23,11 +23,11 @@
 
 use super::logger::c_sink;
 use super::types::*;
-use crate::fmi::core::instance::{Instance, Instantiation};
+use crate::fmi::core::instance::Instantiation;
 use crate::fmi::core::logger::Status;
 use crate::fmi::handles::{
-    arg, component, exported, serialized, slice, slice_mut, state_box, store_state, string,
-    with_instance, Component, StateBox, COMPONENT_MAGIC,
+    arg, debug_logging, exported, free_component, new_component, slice, slice_mut, state_functions,
+    string, with_instance,
 };
 use std::ffi::CStr;
 use std::panic;
@@ -65,6 +65,11 @@ accessors! {
     fmi2SetInteger(*const fmi2Integer, slice) => set_integer;
     fmi2SetBoolean(*const fmi2Boolean, slice) => set_boolean;
     fmi2SetString(*const fmi2String, slice) => set_string;
+}
+
+state_functions! {
+    fmi2Component, fmi2Status, fmi2FMUstate, fmi2Byte;
+    fmi2GetFMUstate, fmi2SetFMUstate, fmi2FreeFMUstate, fmi2SerializedFMUstateSize, fmi2SerializeFMUstate, fmi2DeSerializeFMUstate
 }
 
 const NO_ME: &str =
@@ -122,31 +127,15 @@ pub unsafe extern "C" fn fmi2Instantiate(
             resource_location: location.as_deref(),
             logging_on: logging_on != 0,
         };
-        match Instance::instantiate(args, sink) {
-            Some(instance) => Box::into_raw(Box::new(Component {
-                magic: COMPONENT_MAGIC,
-                instance,
-            }))
-            .cast(),
-            None => ptr::null_mut(),
-        }
+        new_component(args, sink)
     });
     made.unwrap_or(ptr::null_mut())
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    let _ = panic::catch_unwind(|| {
-        // SAFETY: NULL or a live handle by the FMI contract.
-        let Some(component) = (unsafe { component(c) }) else {
-            return;
-        };
-        component.instance.freed();
-        component.magic = 0;
-        // SAFETY: the handle came from Box::into_raw in fmi2Instantiate and is dropped once:
-        // its magic is cleared first, so a second free of the same handle is ignored.
-        drop(unsafe { Box::from_raw(c.cast::<Component>()) });
-    });
+    // SAFETY: NULL or a live handle by the FMI contract.
+    unsafe { free_component(c) }
 }
 
 /// Writes the one value of a status getter.
@@ -159,17 +148,7 @@ exported! {
     fmi2Component, fmi2Status;
     // --- logging, experiment, initialization, termination ------------------------------------
     fn fmi2SetDebugLogging(logging_on: fmi2Boolean, n_categories: usize, categories: *const fmi2String)
-        |inst, F| {
-            let list = arg!(inst, F, unsafe { slice(categories, n_categories) }, "categories");
-            let mut names = Vec::with_capacity(list.len());
-            for (k, &p) in list.iter().enumerate() {
-                match unsafe { string(p) } {
-                    Some(name) => names.push(name),
-                    None => return inst.null_argument(F, &format!("categories[{k}]")),
-                }
-            }
-            inst.set_debug_logging(logging_on != 0, &names)
-        };
+        |inst, F| unsafe { debug_logging(inst, F, logging_on != 0, n_categories, categories) };
     fn fmi2SetupExperiment(
         tolerance_defined: fmi2Boolean,
         tolerance: fmi2Real,
@@ -187,80 +166,6 @@ exported! {
     fn fmi2Reset() |inst, _F| inst.reset();
 
     // --- FMU state ---------------------------------------------------------------------------
-    fn fmi2GetFMUstate(fmu_state: *mut fmi2FMUstate)
-        |inst, F| unsafe { store_state(inst, F, fmu_state, Instance::get_state) };
-    fn fmi2SetFMUstate(fmu_state: fmi2FMUstate) |inst, F| {
-        if fmu_state.is_null() {
-            return inst.null_argument(F, "FMUstate");
-        }
-        // SAFETY: a state this FMU returned, by the FMI contract (checked by its magic).
-        match unsafe { state_box(fmu_state) } {
-            Some(b) => inst.set_state(&b.state),
-            None => inst.invalid_argument(F, "FMUstate is not a state of this FMU"),
-        }
-    };
-    fn fmi2FreeFMUstate(fmu_state: *mut fmi2FMUstate) |inst, F| {
-        if fmu_state.is_null() || !fmu_state.is_aligned() {
-            return inst.null_argument(F, "FMUstate");
-        }
-        if let Err(status) = inst.state_function(F) {
-            return status;
-        }
-        // SAFETY: a valid fmi2FMUstate* by the FMI contract.
-        let current = unsafe { *fmu_state };
-        if current.is_null() {
-            return Status::Ok;
-        }
-        // SAFETY: a state this FMU returned (checked by its magic).
-        match unsafe { state_box(current) } {
-            Some(b) => {
-                b.magic = 0;
-                // SAFETY: made by Box::into_raw in new_state; freed once (magic cleared, and
-                // *FMUstate set to NULL).
-                unsafe {
-                    drop(Box::from_raw(current.cast::<StateBox>()));
-                    *fmu_state = ptr::null_mut();
-                }
-                Status::Ok
-            }
-            None => inst.invalid_argument(F, "*FMUstate is not a state of this FMU"),
-        }
-    };
-    fn fmi2SerializedFMUstateSize(fmu_state: fmi2FMUstate, size: *mut usize) |inst, F| {
-        if size.is_null() || !size.is_aligned() {
-            return inst.null_argument(F, "size");
-        }
-        match unsafe { serialized(inst, F, fmu_state) } {
-            Ok(bytes) => {
-                // SAFETY: checked non-NULL and aligned.
-                unsafe { *size = bytes.len() };
-                Status::Ok
-            }
-            Err(status) => status,
-        }
-    };
-    fn fmi2SerializeFMUstate(fmu_state: fmi2FMUstate, serialized_state: *mut fmi2Byte, size: usize)
-        |inst, F| {
-            let bytes = match unsafe { serialized(inst, F, fmu_state) } {
-                Ok(bytes) => bytes,
-                Err(status) => return status,
-            };
-            if size < bytes.len() {
-                return inst.invalid_argument(
-                    F,
-                    &format!("the buffer of {size} bytes is too small: the state needs {} (fmi2SerializedFMUstateSize)", bytes.len()),
-                );
-            }
-            let out = arg!(inst, F, unsafe { slice_mut(serialized_state.cast::<u8>(), bytes.len()) }, "serializedState");
-            out.copy_from_slice(&bytes);
-            Status::Ok
-        };
-    fn fmi2DeSerializeFMUstate(serialized_state: *const fmi2Byte, size: usize, fmu_state: *mut fmi2FMUstate)
-        |inst, F| {
-            let bytes = arg!(inst, F, unsafe { slice(serialized_state.cast::<u8>(), size) }, "serializedState");
-            // SAFETY: *FMUstate is NULL or a state to reuse (as fmpy does).
-            unsafe { store_state(inst, F, fmu_state, |inst| inst.deserialize(bytes)) }
-        };
     fn fmi2GetDirectionalDerivative(
         _v_unknown_ref: *const fmi2ValueReference,
         _n_unknown: usize,

@@ -18,8 +18,8 @@ use super::types::*;
 use crate::fmi::core::instance::{Instance, Instantiation, CO_SIMULATION};
 use crate::fmi::core::logger::{Sink, Status};
 use crate::fmi::handles::{
-    arg, component, exported, serialized, slice, slice_mut, state_box, store_state, string,
-    Component, StateBox, COMPONENT_MAGIC,
+    arg, debug_logging, exported, free_component, new_component, slice, slice_mut, state_functions,
+    string,
 };
 use std::ffi::CString;
 use std::panic;
@@ -107,61 +107,28 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
             resource_location: None,
             logging_on,
         };
-        match Instance::instantiate(args, sink) {
-            Some(instance) => Box::into_raw(Box::new(Component {
-                magic: COMPONENT_MAGIC,
-                instance,
-            }))
-            .cast(),
-            None => ptr::null_mut(),
-        }
+        new_component(args, sink)
     });
     made.unwrap_or(ptr::null_mut())
 }
 
 /// Model exchange and scheduled execution: not provided (the description declares neither).
 #[no_mangle]
-pub unsafe extern "C" fn fmi3InstantiateModelExchange(
-    _instance_name: fmi3String,
-    _instantiation_token: fmi3String,
-    _resource_path: fmi3String,
-    _visible: fmi3Boolean,
-    _logging_on: fmi3Boolean,
-    _instance_environment: fmi3InstanceEnvironment,
-    _log_message: fmi3LogMessageCallback,
-) -> fmi3Instance {
+#[rustfmt::skip]
+pub unsafe extern "C" fn fmi3InstantiateModelExchange(_name: fmi3String, _token: fmi3String, _resources: fmi3String, _visible: fmi3Boolean, _logging_on: fmi3Boolean, _environment: fmi3InstanceEnvironment, _log: fmi3LogMessageCallback) -> fmi3Instance {
     ptr::null_mut()
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
-    _instance_name: fmi3String,
-    _instantiation_token: fmi3String,
-    _resource_path: fmi3String,
-    _visible: fmi3Boolean,
-    _logging_on: fmi3Boolean,
-    _instance_environment: fmi3InstanceEnvironment,
-    _log_message: fmi3LogMessageCallback,
-    _clock_update: fmi3ClockUpdateCallback,
-    _lock_preemption: fmi3LockPreemptionCallback,
-    _unlock_preemption: fmi3UnlockPreemptionCallback,
-) -> fmi3Instance {
+#[rustfmt::skip]
+pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(_name: fmi3String, _token: fmi3String, _resources: fmi3String, _visible: fmi3Boolean, _logging_on: fmi3Boolean, _environment: fmi3InstanceEnvironment, _log: fmi3LogMessageCallback, _clock_update: fmi3ClockUpdateCallback, _lock: fmi3LockPreemptionCallback, _unlock: fmi3UnlockPreemptionCallback) -> fmi3Instance {
     ptr::null_mut()
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3FreeInstance(c: fmi3Instance) {
-    let _ = panic::catch_unwind(|| {
-        // SAFETY: NULL or a live handle by the FMI contract.
-        let Some(component) = (unsafe { component(c) }) else {
-            return;
-        };
-        component.instance.freed();
-        component.magic = 0;
-        // SAFETY: made by Box::into_raw in fmi3InstantiateCoSimulation, dropped once (the
-        // magic is cleared first).
-        drop(unsafe { Box::from_raw(c.cast::<Component>()) });
-    });
+    // SAFETY: NULL or a live handle by the FMI contract.
+    unsafe { free_component(c) }
 }
 
 /// Reads `nvr` values of an integer-like type through the core's i32 getter.
@@ -184,6 +151,32 @@ fn get_widened<T>(
     status
 }
 
+/// Getters and setters of the types the FMU has no variable of: refused.
+macro_rules! no_variables_of {
+    ($($name:ident($values:ty)),* $(,)?) => {
+        exported! {
+            fmi3Instance, fmi3Status;
+            $(fn $name(_vr: *const fmi3ValueReference, _nvr: usize, _values: $values, _n: usize)
+                |inst, F| inst.unsupported(F, NO_TYPE);)*
+        }
+    };
+}
+
+#[rustfmt::skip]
+no_variables_of! {
+    fmi3GetFloat32(*mut fmi3Float32), fmi3GetInt8(*mut fmi3Int8), fmi3GetUInt8(*mut fmi3UInt8),
+    fmi3GetInt16(*mut fmi3Int16), fmi3GetUInt16(*mut fmi3UInt16), fmi3GetUInt32(*mut fmi3UInt32),
+    fmi3GetUInt64(*mut fmi3UInt64), fmi3GetString(*mut fmi3String),
+    fmi3SetFloat32(*const fmi3Float32), fmi3SetInt8(*const fmi3Int8), fmi3SetUInt8(*const fmi3UInt8),
+    fmi3SetInt16(*const fmi3Int16), fmi3SetUInt16(*const fmi3UInt16), fmi3SetUInt32(*const fmi3UInt32),
+    fmi3SetUInt64(*const fmi3UInt64), fmi3SetString(*const fmi3String),
+}
+
+state_functions! {
+    fmi3Instance, fmi3Status, fmi3FMUState, fmi3Byte;
+    fmi3GetFMUState, fmi3SetFMUState, fmi3FreeFMUState, fmi3SerializedFMUStateSize, fmi3SerializeFMUState, fmi3DeserializeFMUState
+}
+
 const NO_ME: &str = "the FMU implements Co-Simulation only (no ModelExchange in its description)";
 const NO_CLOCKS: &str = "the FMU has no clocks, no event mode and no configuration mode";
 const NO_TYPE: &str = "the FMU has no variable of this type";
@@ -191,17 +184,7 @@ const NO_TYPE: &str = "the FMU has no variable of this type";
 exported! {
     fmi3Instance, fmi3Status;
     fn fmi3SetDebugLogging(logging_on: fmi3Boolean, n_categories: usize, categories: *const fmi3String)
-        |inst, F| {
-            let list = arg!(inst, F, unsafe { slice(categories, n_categories) }, "categories");
-            let mut names = Vec::with_capacity(list.len());
-            for (k, &p) in list.iter().enumerate() {
-                match unsafe { string(p) } {
-                    Some(name) => names.push(name),
-                    None => return inst.null_argument(F, &format!("categories[{k}]")),
-                }
-            }
-            inst.set_debug_logging(logging_on, &names)
-        };
+        |inst, F| unsafe { debug_logging(inst, F, logging_on, n_categories, categories) };
     fn fmi3EnterInitializationMode(
         tolerance_defined: fmi3Boolean,
         tolerance: fmi3Float64,
@@ -270,65 +253,6 @@ exported! {
         inst.set_boolean(&vr, &ints)
     };
 
-    fn fmi3GetFMUState(fmu_state: *mut fmi3FMUState)
-        |inst, F| unsafe { store_state(inst, F, fmu_state, Instance::get_state) };
-    fn fmi3SetFMUState(fmu_state: fmi3FMUState) |inst, F| {
-        // SAFETY: a state this FMU returned, by the FMI contract (checked by its magic).
-        match unsafe { state_box(fmu_state) } {
-            Some(b) => inst.set_state(&b.state),
-            None => inst.invalid_argument(F, "FMUState is NULL or not a state of this FMU"),
-        }
-    };
-    fn fmi3FreeFMUState(fmu_state: *mut fmi3FMUState) |inst, F| {
-        if fmu_state.is_null() || !fmu_state.is_aligned() {
-            return inst.null_argument(F, "FMUState");
-        }
-        if let Err(status) = inst.state_function(F) {
-            return status;
-        }
-        // SAFETY: a valid fmi3FMUState* by the FMI contract.
-        let current = unsafe { *fmu_state };
-        if current.is_null() {
-            return Status::Ok;
-        }
-        if unsafe { state_box(current) }.is_none() {
-            return inst.invalid_argument(F, "*FMUState is not a state of this FMU");
-        }
-        // SAFETY: made by Box::into_raw in new_state (magic checked); freed once, the handle
-        // set to NULL.
-        unsafe {
-            (*current.cast::<StateBox>()).magic = 0;
-            drop(Box::from_raw(current.cast::<StateBox>()));
-            *fmu_state = ptr::null_mut();
-        }
-        Status::Ok
-    };
-    fn fmi3SerializedFMUStateSize(fmu_state: fmi3FMUState, size: *mut usize) |inst, F| {
-        let out = arg!(inst, F, unsafe { slice_mut(size, 1) }, "size");
-        match unsafe { serialized(inst, F, fmu_state) } {
-            Ok(bytes) => {
-                out[0] = bytes.len();
-                Status::Ok
-            }
-            Err(status) => status,
-        }
-    };
-    fn fmi3SerializeFMUState(fmu_state: fmi3FMUState, serialized_state: *mut fmi3Byte, size: usize) |inst, F| {
-        let bytes = match unsafe { serialized(inst, F, fmu_state) } {
-            Ok(bytes) => bytes,
-            Err(status) => return status,
-        };
-        if size < bytes.len() {
-            return inst.invalid_argument(F, &format!("the buffer of {size} bytes is too small: the state needs {} (fmi3SerializedFMUStateSize)", bytes.len()));
-        }
-        let out = arg!(inst, F, unsafe { slice_mut(serialized_state, bytes.len()) }, "serializedState");
-        out.copy_from_slice(&bytes);
-        Status::Ok
-    };
-    fn fmi3DeserializeFMUState(serialized_state: *const fmi3Byte, size: usize, fmu_state: *mut fmi3FMUState) |inst, F| {
-        let bytes = arg!(inst, F, unsafe { slice(serialized_state, size) }, "serializedState");
-        unsafe { store_state(inst, F, fmu_state, |inst| inst.deserialize(bytes)) }
-    };
 
     fn fmi3DoStep(
         current_communication_point: fmi3Float64,
@@ -358,25 +282,9 @@ exported! {
     fn fmi3ExitConfigurationMode() |inst, F| inst.unsupported(F, NO_CLOCKS);
     fn fmi3EvaluateDiscreteStates() |inst, F| inst.unsupported(F, NO_CLOCKS);
     fn fmi3UpdateDiscreteStates(_a: *mut fmi3Boolean, _b: *mut fmi3Boolean, _nominals_changed: *mut fmi3Boolean, _d: *mut fmi3Boolean, _e: *mut fmi3Boolean, _f: *mut fmi3Float64) |inst, F| inst.unsupported(F, NO_CLOCKS);
-    fn fmi3GetFloat32(_vr: *const fmi3ValueReference, _nvr: usize, _v: *mut fmi3Float32, _n: usize) |inst, F| inst.unsupported(F, NO_TYPE);
-    fn fmi3GetInt8(_vr: *const fmi3ValueReference, _nvr: usize, _v: *mut fmi3Int8, _n: usize) |inst, F| inst.unsupported(F, NO_TYPE);
-    fn fmi3GetUInt8(_vr: *const fmi3ValueReference, _nvr: usize, _v: *mut fmi3UInt8, _n: usize) |inst, F| inst.unsupported(F, NO_TYPE);
-    fn fmi3GetInt16(_vr: *const fmi3ValueReference, _nvr: usize, _v: *mut fmi3Int16, _n: usize) |inst, F| inst.unsupported(F, NO_TYPE);
-    fn fmi3GetUInt16(_vr: *const fmi3ValueReference, _nvr: usize, _v: *mut fmi3UInt16, _n: usize) |inst, F| inst.unsupported(F, NO_TYPE);
-    fn fmi3GetUInt32(_vr: *const fmi3ValueReference, _nvr: usize, _v: *mut fmi3UInt32, _n: usize) |inst, F| inst.unsupported(F, NO_TYPE);
-    fn fmi3GetUInt64(_vr: *const fmi3ValueReference, _nvr: usize, _v: *mut fmi3UInt64, _n: usize) |inst, F| inst.unsupported(F, NO_TYPE);
-    fn fmi3GetString(_vr: *const fmi3ValueReference, _nvr: usize, _v: *mut fmi3String, _n: usize) |inst, F| inst.unsupported(F, NO_TYPE);
     fn fmi3GetBinary(_vr: *const fmi3ValueReference, _nvr: usize, _s: *mut usize, _v: *mut fmi3Binary, _n: usize) |inst, F| inst.unsupported(F, NO_TYPE);
-    fn fmi3GetClock(_vr: *const fmi3ValueReference, _nvr: usize, _v: *mut fmi3Clock) |inst, F| inst.unsupported(F, NO_CLOCKS);
-    fn fmi3SetFloat32(_vr: *const fmi3ValueReference, _nvr: usize, _v: *const fmi3Float32, _n: usize) |inst, F| inst.unsupported(F, NO_TYPE);
-    fn fmi3SetInt8(_vr: *const fmi3ValueReference, _nvr: usize, _v: *const fmi3Int8, _n: usize) |inst, F| inst.unsupported(F, NO_TYPE);
-    fn fmi3SetUInt8(_vr: *const fmi3ValueReference, _nvr: usize, _v: *const fmi3UInt8, _n: usize) |inst, F| inst.unsupported(F, NO_TYPE);
-    fn fmi3SetInt16(_vr: *const fmi3ValueReference, _nvr: usize, _v: *const fmi3Int16, _n: usize) |inst, F| inst.unsupported(F, NO_TYPE);
-    fn fmi3SetUInt16(_vr: *const fmi3ValueReference, _nvr: usize, _v: *const fmi3UInt16, _n: usize) |inst, F| inst.unsupported(F, NO_TYPE);
-    fn fmi3SetUInt32(_vr: *const fmi3ValueReference, _nvr: usize, _v: *const fmi3UInt32, _n: usize) |inst, F| inst.unsupported(F, NO_TYPE);
-    fn fmi3SetUInt64(_vr: *const fmi3ValueReference, _nvr: usize, _v: *const fmi3UInt64, _n: usize) |inst, F| inst.unsupported(F, NO_TYPE);
-    fn fmi3SetString(_vr: *const fmi3ValueReference, _nvr: usize, _v: *const fmi3String, _n: usize) |inst, F| inst.unsupported(F, NO_TYPE);
     fn fmi3SetBinary(_vr: *const fmi3ValueReference, _nvr: usize, _s: *const usize, _v: *const fmi3Binary, _n: usize) |inst, F| inst.unsupported(F, NO_TYPE);
+    fn fmi3GetClock(_vr: *const fmi3ValueReference, _nvr: usize, _v: *mut fmi3Clock) |inst, F| inst.unsupported(F, NO_CLOCKS);
     fn fmi3SetClock(_vr: *const fmi3ValueReference, _nvr: usize, _v: *const fmi3Clock) |inst, F| inst.unsupported(F, NO_CLOCKS);
     fn fmi3GetNumberOfVariableDependencies(_vr: fmi3ValueReference, _n: *mut usize) |inst, F| inst.unsupported(F, "the description declares no dependencies");
     fn fmi3GetVariableDependencies(_d: fmi3ValueReference, _e: *mut usize, _i: *mut fmi3ValueReference, _ei: *mut usize, _k: *mut fmi3DependencyKind, _n: usize) |inst, F| inst.unsupported(F, "the description declares no dependencies");

@@ -8,17 +8,17 @@ use libc::{c_char, c_uint, c_void};
 pub type fmi3Instance = *mut c_void;
 pub type fmi3InstanceEnvironment = *mut c_void;
 pub type fmi3FMUState = *mut c_void;
-pub type fmi3ValueReference = u32;
-pub type fmi3Float32 = f32;
-pub type fmi3Float64 = f64;
-pub type fmi3Int8 = i8;
-pub type fmi3UInt8 = u8;
-pub type fmi3Int16 = i16;
-pub type fmi3UInt16 = u16;
-pub type fmi3Int32 = i32;
-pub type fmi3UInt32 = u32;
-pub type fmi3Int64 = i64;
-pub type fmi3UInt64 = u64;
+/// Type aliases of the platform types.
+macro_rules! aliases {
+    ($($name:ident = $ty:ty),* $(,)?) => { $(pub type $name = $ty;)* };
+}
+
+#[rustfmt::skip]
+aliases! {
+    fmi3ValueReference = u32, fmi3Float32 = f32, fmi3Float64 = f64,
+    fmi3Int8 = i8, fmi3UInt8 = u8, fmi3Int16 = i16, fmi3UInt16 = u16,
+    fmi3Int32 = i32, fmi3UInt32 = u32, fmi3Int64 = i64, fmi3UInt64 = u64,
+}
 pub type fmi3Boolean = bool;
 pub type fmi3Char = c_char;
 pub type fmi3String = *const fmi3Char;
@@ -31,28 +31,12 @@ pub type fmi3DependencyKind = c_uint;
 pub type fmi3IntervalQualifier = c_uint;
 
 /// `fmi3LogMessageCallback`: a plain string message (no printf format, unlike FMI 2).
-pub type fmi3LogMessageCallback = Option<
-    unsafe extern "C" fn(
-        instanceEnvironment: fmi3InstanceEnvironment,
-        status: fmi3Status,
-        category: fmi3String,
-        message: fmi3String,
-    ),
->;
+#[rustfmt::skip]
+pub type fmi3LogMessageCallback = Option<unsafe extern "C" fn(instanceEnvironment: fmi3InstanceEnvironment, status: fmi3Status, category: fmi3String, message: fmi3String)>;
 
 /// `fmi3IntermediateUpdateCallback` (never called: no intermediate update).
-pub type fmi3IntermediateUpdateCallback = Option<
-    unsafe extern "C" fn(
-        instanceEnvironment: fmi3InstanceEnvironment,
-        intermediateUpdateTime: fmi3Float64,
-        intermediateVariableSetRequested: fmi3Boolean,
-        intermediateVariableGetAllowed: fmi3Boolean,
-        intermediateStepFinished: fmi3Boolean,
-        canReturnEarly: fmi3Boolean,
-        earlyReturnRequested: *mut fmi3Boolean,
-        earlyReturnTime: *mut fmi3Float64,
-    ),
->;
+#[rustfmt::skip]
+pub type fmi3IntermediateUpdateCallback = Option<unsafe extern "C" fn(instanceEnvironment: fmi3InstanceEnvironment, intermediateUpdateTime: fmi3Float64, intermediateVariableSetRequested: fmi3Boolean, intermediateVariableGetAllowed: fmi3Boolean, intermediateStepFinished: fmi3Boolean, canReturnEarly: fmi3Boolean, earlyReturnRequested: *mut fmi3Boolean, earlyReturnTime: *mut fmi3Float64)>;
 
 /// The scheduled-execution callbacks (never called: no scheduled execution).
 pub type fmi3ClockUpdateCallback =
