@@ -109,8 +109,7 @@ impl Instance {
             ));
         };
         let t = simulation.time();
-        let (run, bounded) = bounded_run(simulation, &inputs, step, max_substeps);
-        let work = simulation.substeps_for(&inputs, run);
+        let (run, bounded, work) = bounded_run(simulation, &inputs, step, max_substeps);
         let failure = match simulation.advance(inputs, run) {
             Err(ModelError::Parameter(e)) => {
                 return Err(self.refuse(
@@ -157,18 +156,21 @@ impl Instance {
 
 /// The part of a step of `step` \[s\] with `inputs` that marches at most `max_substeps` grid
 /// substeps (the model's count: whole revolutions from its cache are free), and whether the
-/// bound shortened it. In floating point, so it cannot overflow.
+/// bound shortened it, and the substeps that part marches. In floating point, so it cannot
+/// overflow.
 fn bounded_run(
     simulation: &Simulation,
     inputs: &crate::model::params::Inputs,
     step: f64,
     max_substeps: f64,
-) -> (f64, bool) {
-    if simulation.substeps_for(inputs, step) > max_substeps {
+) -> (f64, bool, f64) {
+    let needed = simulation.substeps_for(inputs, step);
+    if needed > max_substeps {
         // As if every substep were marched: a shorter step than the bound needs, never longer.
         let run = (max_substeps - 1.0).max(0.0) * simulation.substep_angle() / inputs.speed.abs();
-        (run.min(step), true)
+        let run = run.min(step);
+        (run, true, simulation.substeps_for(inputs, run))
     } else {
-        (step, false)
+        (step, false, needed)
     }
 }
