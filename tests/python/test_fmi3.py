@@ -6,8 +6,13 @@
 - Through fmpy's FMU3Slave every call returns fmi3OK, and the FMI 3 shell keeps the core's
   conformance: refusals (out of range: Discard, nothing changed; a call out of phase: Error), the
   state functions and serialization, the bound of work per call, the envelope.
+- The aarch64-linux binary, run under qemu-user by a cross-built C importer
+  (tests/platform/importer3.c), gives the x86_64-linux numbers to 1e-9.
 """
 
+import shutil
+import subprocess
+import sys
 import tempfile
 import zipfile
 from pathlib import Path
@@ -49,7 +54,7 @@ def test_the_descriptions_agree_variable_by_variable():
     assert MD3.instantiationToken == read_model_description(str(FMU)).guid
     assert len({v.valueReference for v in MD3.modelVariables}) == len(MD3.modelVariables), "one space"
     binaries = sorted(p.name for p in (unzip_dir_of(FMU3) / "binaries").iterdir())
-    assert binaries == ["x86_64-linux", "x86_64-windows"]
+    assert binaries == ["aarch64-linux", "x86_64-linux", "x86_64-windows"]
 
 
 def unzip_dir_of(fmu):
@@ -166,3 +171,50 @@ def test_fmi3_refusals_states_bound_and_envelope():
     assert any("bound of work per call" in m for _, _, m in s.log)
     s.fmu.freeInstance()
 
+
+
+def importer3_arguments(name):
+    """A preset as importer3 arguments (f:/i:/e:/b:VR=VALUE) and every Float64 output (o:VR)."""
+    prefix = {"Float64": "f", "Int32": "i", "Enumeration": "e", "Boolean": "b"}
+    args = []
+    for k, x in preset(name).items():
+        v = VARS3[k]
+        value = int(x) if v.type != "Float64" else repr(float(x))
+        args.append(f"{prefix[v.type]}:{v.valueReference}={value}")
+    outputs = [v.valueReference for v in MD3.modelVariables if v.causality == "output" and v.type == "Float64"]
+    return args + [f"o:{r}" for r in outputs]
+
+
+def run_importer(cmd):
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr[-2000:]
+    rows = [line.split() for line in r.stdout.splitlines()[1:]]
+    return np.array([[float(t), float(x)] for t, _, x in rows])
+
+
+@pytest.mark.parametrize("name", ["omega", "ppg102"])
+def test_aarch64_under_qemu_gives_the_x86_64_numbers(name, tmp_path):
+    """The aarch64-linux binary, run by the FMI 3 importer cross-built with zig under Debian's
+    qemu-user-static (with the arm64 C runtime of libc6-arm64-cross as its root), gives the
+    x86_64-linux numbers to 1e-9 relative (another instruction set: fused multiply-adds may
+    round differently)."""
+    unpacked = unzip_dir_of(FMU3)
+    source = Path(__file__).resolve().parents[1] / "platform" / "importer3.c"
+    native, arm = tmp_path / "importer3", tmp_path / "importer3-aarch64"
+    subprocess.run(["gcc", "-O2", "-Wall", "-Wextra", "-Werror", "-o", str(native), str(source), "-ldl"], check=True)
+    subprocess.run([sys.executable, "-m", "ziglang", "cc", "-target", "aarch64-linux-gnu.2.17", "-O2", "-Wall",
+                    "-Wextra", "-Werror", "-o", str(arm), str(source), "-ldl"], check=True)
+    qemu = shutil.which("qemu-aarch64-static")
+    assert qemu, "qemu-user-static is installed by scripts/setup --with-wine"
+    args = [MD3.instantiationToken, "0.2", "0.01", *importer3_arguments(name)]
+    x86 = run_importer([str(native), str(unpacked / "binaries" / "x86_64-linux" / "StirlingCryocooler.so"), *args])
+    a64 = run_importer([qemu, "-L", "/usr/aarch64-linux-gnu", str(arm),
+                        str(unpacked / "binaries" / "aarch64-linux" / "StirlingCryocooler.so"), *args])
+    assert x86.shape == a64.shape and len(x86) > 20 * 20
+    assert np.array_equal(x86[:, 0], a64[:, 0]), "the same times"
+    n_out = len([a for a in args if a.startswith("o:")])
+    x, y = x86[:, 1].reshape(-1, n_out), a64[:, 1].reshape(-1, n_out)
+    scale = np.maximum(np.abs(x).max(axis=0), 1e-300)
+    worst = float(np.max(np.abs(x - y) / scale))
+    print(f"{name}: aarch64 vs x86_64 worst relative difference {worst:.3e}")
+    assert worst <= 1e-9, worst
