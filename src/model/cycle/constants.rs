@@ -45,6 +45,17 @@ struct RegeneratorTerms {
 impl Model {
     /// The cycle constants at an operating point on the grid of `parameters.substeps` points.
     pub fn cycle_constants(&self, op: Inputs) -> Result<CycleConstants, ParameterError> {
+        Ok(self.cycle_constants_and_sums(op)?.0)
+    }
+
+    /// [`Model::cycle_constants`], and the grid sums of the integrands at them
+    /// ([`Model::grid_rate_sums`]) when the constants needed that pass: efficiency-mode friction
+    /// (eq. 25') is the cycle mean of the other input terms, so its constants come with one
+    /// revolution's integrals that a caller can keep instead of a second pass.
+    pub fn cycle_constants_and_sums(
+        &self,
+        op: Inputs,
+    ) -> Result<(CycleConstants, Option<Rates>), ParameterError> {
         op.validate()?;
         let base = self.cycle_base(op);
         let regenerator = self.regenerator_terms(&base);
@@ -82,11 +93,22 @@ impl Model {
         };
         let p = &self.parameters;
         if p.friction.mode == FrictionMode::Efficiency && p.losses[Loss::MechanicalFriction] {
-            // Eq. (25') needs the cycle average of every other input term: the instants of the
-            // constants built so far.
-            c.constant_loss[Loss::MechanicalFriction] = self.efficiency_friction(&c);
+            // Eq. (25') needs the cycle average of every other input term: the grid sums at the
+            // constants built so far, friction 0. The time-resolved sums do not depend on the
+            // constant rates, so the same pass gives the sums at the final constants.
+            let resolved = self.resolved_rate_sums(&c);
+            let n = self.grid.len() as f64;
+            let with_constants = |c: &CycleConstants| {
+                let mut sums = resolved;
+                sums.loss.add_scaled(&c.constant_loss, n);
+                sums
+            };
+            let friction = self.efficiency_friction(&c, &with_constants(&c));
+            c.constant_loss[Loss::MechanicalFriction] = friction;
+            // Bit for bit Model::grid_rate_sums at the final constants.
+            return Ok((c, Some(with_constants(&c))));
         }
-        Ok(c)
+        Ok((c, None))
     }
 
     /// The one pass over the grid at an operating point. Pressure and flows are evaluated for a
@@ -370,21 +392,14 @@ impl Model {
     /// Eq. (25'): (1/η_m − 1) × the cycle average of every other input term \[W\]. Turning
     /// backwards, the indicated power changes sign while the mechanism transmits as much: it
     /// counts with the sign of the speed, so friction is the same either way.
-    fn efficiency_friction(&self, c: &CycleConstants) -> f64 {
+    fn efficiency_friction(&self, c: &CycleConstants, sums: &Rates) -> f64 {
         let direction = if c.operating_point.speed < 0.0 {
             -1.0
         } else {
             1.0
         };
-        let other = self
-            .grid
-            .iter()
-            .map(|v| {
-                let i = self.instant_at(c, v);
-                direction * i.indicated_power + i.loss.work()
-            })
-            .sum::<f64>()
-            / self.grid.len() as f64;
+        // `sums`: the grid sums of the integrands at `c`, whose friction is still 0.
+        let other = (direction * sums.indicated_power + sums.loss.work()) / self.grid.len() as f64;
         mechanical_friction::efficiency_power(self.parameters.friction.mechanical_efficiency, other)
     }
 }

@@ -362,6 +362,35 @@ impl Model {
         self.evaluate(c, &self.grid[k]).rates()
     }
 
+    /// The sums over the grid's points (one revolution from a boundary, in grid order) of the
+    /// integrands: the pressure \[Pa\], heat flows, indicated power and loss rates \[W\]. Over a
+    /// periodic revolution the march's trapezoids add up to these sums times one substep's
+    /// duration (each point weighs ½ + ½), so one revolution's integrals come from one
+    /// rates-only pass with no per-segment energies. The constant loss rates enter once, n times
+    /// each.
+    pub fn grid_rate_sums(&self, c: &CycleConstants) -> Rates {
+        let mut sum = self.resolved_rate_sums(c);
+        sum.loss
+            .add_scaled(&c.constant_loss, self.grid.len() as f64);
+        sum
+    }
+
+    /// [`Model::grid_rate_sums`] without the constant loss rates (those sums are 0).
+    fn resolved_rate_sums(&self, c: &CycleConstants) -> Rates {
+        let mut resolved = *c;
+        resolved.constant_loss = LossSet::default();
+        let mut sum = Rates::default();
+        for v in &self.grid {
+            let r = self.evaluate(&resolved, v).rates();
+            sum.pressure += r.pressure;
+            sum.heat_flow_expansion += r.heat_flow_expansion;
+            sum.heat_flow_compression += r.heat_flow_compression;
+            sum.indicated_power += r.indicated_power;
+            sum.loss.add_scaled(&r.loss, 1.0);
+        }
+        sum
+    }
+
     /// Everything at one set of volumes.
     pub fn instant_at(&self, c: &CycleConstants, v: &Volumes) -> Instant {
         self.evaluate(c, v)

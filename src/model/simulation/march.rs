@@ -5,7 +5,7 @@
 //! [`super::revolution`] replace k of them by k times one.
 
 use super::super::balance::{self, Balance, Energies};
-use super::super::cycle::{grid_angle, CycleConstants, Instant, Model};
+use super::super::cycle::{grid_angle, CycleConstants, Instant, Model, Rates};
 use super::super::outputs::CycleAverages;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -186,8 +186,7 @@ pub(super) fn march(
 }
 
 /// The integrals of one revolution from a boundary, in the direction of rotation: the energies
-/// (what the revolution's averages come from) and the running totals' increments, summed one
-/// segment at a time as the march sums them into the totals.
+/// (what the revolution's averages come from) and the running totals' increments.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct RevolutionIntegral {
     pub energies: Energies,
@@ -195,17 +194,38 @@ pub struct RevolutionIntegral {
     pub net_cooling: CompensatedSum,
 }
 
-/// Marches one revolution at constant inputs from θ = 0 (speed ≠ 0).
+impl RevolutionIntegral {
+    /// One revolution at constant inputs from θ = 0 (speed ≠ 0), from the sums of the
+    /// integrands over the grid ([`Model::grid_rate_sums`]): the march's n trapezoids of one
+    /// substep each weigh every grid point by one substep's duration, so the revolution is the
+    /// sums times that duration. It equals the march to round-off (a few ulps, the summation
+    /// order), without building an instant or a segment's energies per point.
+    pub fn from_rate_sums(c: &CycleConstants, sums: &Rates) -> RevolutionIntegral {
+        let n = c.substeps;
+        let dt = Grid::new(n).substep / c.operating_point.speed.abs();
+        let energies = Energies {
+            duration: n as f64 * dt,
+            indicated_work: dt * sums.indicated_power,
+            expansion_heat: dt * sums.heat_flow_expansion,
+            compression_heat: dt * sums.heat_flow_compression,
+            pressure_time: dt * sums.pressure,
+            loss: sums.loss.map(|x| dt * x),
+        };
+        let exact = |sum| CompensatedSum {
+            sum,
+            compensation: 0.0,
+        };
+        RevolutionIntegral {
+            input: exact(energies.input()),
+            net_cooling: exact(energies.net_cooling()),
+            energies,
+        }
+    }
+}
+
+/// One revolution at constant inputs from θ = 0 (speed ≠ 0): one rates-only pass over the grid.
 pub(super) fn revolution_integral(model: &Model, c: &CycleConstants) -> RevolutionIntegral {
-    let mut r = RevolutionIntegral::default();
-    let start = model.instant_on_grid(c, 0);
-    let turn = (2.0 * PI).copysign(c.operating_point.speed);
-    march(model, c, &start, 0.0, turn, |e, _| {
-        accumulate(&mut r.energies, e);
-        r.input.add(e.input());
-        r.net_cooling.add(e.net_cooling());
-    });
-    r
+    RevolutionIntegral::from_rate_sums(c, &model.grid_rate_sums(c))
 }
 
 /// One revolution at constant inputs from θ = 0 on the grid: the library's cycle totals.

@@ -249,8 +249,12 @@ impl Simulation {
             });
         }
         if !inputs.same_operating_point(&self.state.inputs) {
-            self.constants = self.model.cycle_constants(inputs)?;
-            self.revolution_cache = None;
+            let (constants, sums) = self.model.cycle_constants_and_sums(inputs)?;
+            self.constants = constants;
+            // Constants that needed the grid sums (efficiency friction) bring the revolution.
+            self.revolution_cache = sums
+                .filter(|_| inputs.speed != 0.0)
+                .map(|s| RevolutionIntegral::from_rate_sums(&constants, &s));
             if inputs.speed * self.state.inputs.speed < 0.0 {
                 // Reversed: the revolution under way is no revolution; the next starts at the
                 // next boundary (at rest, `rest` does the same).
