@@ -254,7 +254,7 @@ def cooldown_fmu(fmu: Fmu) -> None:
     cycle_average with 1 s steps (the step a thermal model would take without the ripple)."""
     from contextlib import redirect_stdout
 
-    from cooldown import cooldown
+    from .cooldown import cooldown
 
     def seconds(**kwargs) -> float:
         # The FMU's notices (fmpy's logger prints them) go to stderr: stdout is one figure a line.
@@ -264,7 +264,7 @@ def cooldown_fmu(fmu: Fmu) -> None:
     out("cooldown_fmu_s", f"{seconds():.3f} (crank_angle, 0.1 s steps)")
     if "time_resolution" not in fmu.vr:
         return
-    for step in (0.1, 1.0, 5.0):
+    for step in (0.1, 1.0, 2.0, 5.0):
         out(f"cooldown_fmu_s_cycle_average_{step:g}s_steps",
             f"{seconds(step=step, time_resolution='cycle_average'):.3f}")
 

@@ -25,6 +25,13 @@ from . import fmu
 GAS_CONSTANT = 8.314462618  # J/(mol K)
 STEFAN_BOLTZMANN = 5.670374419e-8  # W/(m² K⁴)
 RPM = math.pi / 30.0  # rad/s per rpm
+# The verb's communication step (s) in each time resolution. The march resolves the ripple within
+# a revolution (0.1 s is 3 revolutions at full speed). The cycle-averaged model has no ripple and
+# its cost is the master's calls per step, so it takes the longest step that keeps the cooldown
+# within the tolerances of the 0.1 s march (energy totals 0.1 %, time to 80 K 1 %): at
+# 1 s the input energy is 0.09 % off; at 2 s it is 0.19 % off (the speed controller's and the
+# explicit coupling's discretization, not the FMU), so 1 s.
+DEFAULT_STEP = {"crank_angle": 0.1, "cycle_average": 1.0}
 
 
 def debye_heat_capacity(temperature: np.ndarray, debye_temperature: float, atoms: int,
@@ -263,13 +270,20 @@ def plot(result: dict, path: Path) -> None:
 def main() -> None:
     parser = cli.parser("scripts/cooldown", __doc__)
     parser.add_argument("--stop-time", type=float, default=1800.0, help="simulated time (s), default 1800")
-    parser.add_argument("--step", type=float, default=0.1, help="communication step (s), default 0.1")
+    parser.add_argument("--step", type=float, default=None,
+                        help=f"communication step (s), default {DEFAULT_STEP['crank_angle']:g} with the crank-angle march "
+                             f"(the cold mass sees the ripple within a revolution) and "
+                             f"{DEFAULT_STEP['cycle_average']:g} with cycle_average (no ripple to resolve; the longest "
+                             f"step whose energy totals and time to 80 K stay within 0.1 %% and 1 %% of the march at "
+                             f"0.1 s, tests/python/test_cycle_average.py; at 2 s the input energy is 0.19 %% off)")
     parser.add_argument("--t-hot", type=float, default=300.0, help="hot-end (radiator) temperature (K)")
     parser.add_argument("--out", type=Path, default=fmu.ROOT / "report", help="output folder")
     parser.add_argument("--fmu", type=Path, default=fmu.FMU_PATH, help="the .fmu (default: $STIRLING_FMU, the linux64 package the verb built, target/fmu/linux64/)")
     parser.add_argument("--time-resolution", choices=["crank_angle", "cycle_average"], default="crank_angle",
                         help="the FMU's time_resolution: the crank-angle march (default) or the cycle-averaged model")
     args = parser.parse_args()
+    if args.step is None:
+        args.step = DEFAULT_STEP[args.time_resolution]
     if not args.stop_time > 0 or not args.step > 0 or args.step > args.stop_time:
         raise UserError("--stop-time and --step must be positive times (s), the step no longer than the run")
     started = time.perf_counter()
