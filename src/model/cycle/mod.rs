@@ -125,8 +125,8 @@ pub struct CycleConstants {
 }
 
 /// The products and quotients of the instantaneous equations that are constant at an operating
-/// point, evaluated once with the operations and operands the equations use: every instant is bit
-/// for bit what evaluating them at each crank angle gives, with fewer divisions.
+/// point, evaluated once: the instants need fewer divisions, and the inverse temperatures turn the
+/// seven divisions by a temperature at each point into products (the same values to round-off).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct InstantConstants {
     /// m_t r [J/K].
@@ -135,6 +135,11 @@ pub struct InstantConstants {
     pub speed_over_gas_constant: f64,
     /// The regenerator's term V_r/T_r of Σ V_i/T_i [m³/K].
     pub regenerator_reduced_volume: f64,
+    /// 1/T_h, 1/T_r, 1/T_c \[1/K\]: the volumes and flows multiply by them (a division fewer at
+    /// each of seven places a point; the same values to round-off).
+    pub inverse_t_hot: f64,
+    pub inverse_t_regenerator: f64,
+    pub inverse_t_cold: f64,
     /// r T_h, r T_r, r T_c: pressure over density [J/kg].
     pub rt_hot: f64,
     pub rt_regenerator: f64,
@@ -197,17 +202,6 @@ impl Instant {
             indicated_power: self.indicated_power,
             loss: self.loss,
         }
-    }
-}
-
-/// `x / t` for a positive finite `t`, without the division when `x` is a zero (±0/t is ±0):
-/// the quotient bit for bit. The dead volumes of a machine without a cooler or freezer are 0.
-#[inline(always)]
-fn per_temperature(x: f64, t: f64) -> f64 {
-    if x == 0.0 {
-        x
-    } else {
-        x / t
     }
 }
 
@@ -284,20 +278,20 @@ impl Model {
     }
 
     /// Σ V_i/T_i and its θ-derivative at one crank angle [m³/K, m³/(K rad)], with the
-    /// regenerator's constant term `regen_reduced` = V_r/T_r.
+    /// regenerator's constant term `regen_reduced` = V_r/T_r and the inverse temperatures.
     #[inline(always)]
     fn reduced_volume(
         &self,
         v: &Volumes,
-        t_hot: f64,
+        inverse_t_hot: f64,
         regen_reduced: f64,
-        t_cold: f64,
+        inverse_t_cold: f64,
     ) -> (f64, f64) {
         let p = &self.parameters;
-        let s = (v.compression + p.dead_volume.cooler) / t_hot
+        let s = (v.compression + p.dead_volume.cooler) * inverse_t_hot
             + regen_reduced
-            + (v.expansion + p.dead_volume.freezer) / t_cold;
-        let ds = v.d_compression / t_hot + v.d_expansion / t_cold;
+            + (v.expansion + p.dead_volume.freezer) * inverse_t_cold;
+        let ds = v.d_compression * inverse_t_hot + v.d_expansion * inverse_t_cold;
         (s, ds)
     }
 
@@ -316,19 +310,18 @@ impl Model {
     /// Pressure and the interface flows at one set of volumes.
     #[inline(always)]
     fn flows(&self, c: &CycleConstants, v: &Volumes) -> Flows {
-        let op = &c.operating_point;
-        let (t_h, t_r, t_c) = (op.T_hot, c.regenerator_temperature, op.T_cold);
         let p = &self.parameters;
         let k = &c.instant;
-        let (s, ds) = self.reduced_volume(v, t_h, k.regenerator_reduced_volume, t_c);
+        let (inv_h, inv_r, inv_c) = (k.inverse_t_hot, k.inverse_t_regenerator, k.inverse_t_cold);
+        let (s, ds) = self.reduced_volume(v, inv_h, k.regenerator_reduced_volume, inv_c);
         let pressure = k.mass_gas_constant / s;
         let dp = -pressure * ds / s;
         // dm_i/dt = ω (p' V_i + p V_i')/(r T_i); flows follow from the compression side.
         let w = k.speed_over_gas_constant;
-        let dm_c = w * (dp * v.compression + pressure * v.d_compression) / t_h;
-        let dm_k = per_temperature(w * dp * p.dead_volume.cooler, t_h);
-        let dm_r = w * dp * self.geometry.regenerator_gas_volume / t_r;
-        let dm_f = per_temperature(w * dp * p.dead_volume.freezer, t_c);
+        let dm_c = w * (dp * v.compression + pressure * v.d_compression) * inv_h;
+        let dm_k = w * dp * p.dead_volume.cooler * inv_h;
+        let dm_r = w * dp * self.geometry.regenerator_gas_volume * inv_r;
+        let dm_f = w * dp * p.dead_volume.freezer * inv_c;
         let ck = -dm_c;
         let kr = ck - dm_k;
         let rf = kr - dm_r;
