@@ -2,9 +2,11 @@
 //! operating points and writes a calibrated `.ssv` preset and a JSON record of the fit.
 //! `scripts/calibrate` launches it after converting display units to SI, and draws the report.
 //!
+//! ```text
 //! calibrate --data POINTS.csv --fit NAME[=LOW:HIGH][,NAME...] [--preset P] [--set NAME=VALUE]...
 //!           [--out NEW.ssv] [--json FIT.json] [--skip-invalid] [--jacobian forward|central]
 //!           [--label DATA-NAME] [--name PRESET-NAME] [--max-iterations N]
+//! ```
 //!
 //! Every value is SI. Exit status: 0 fitted, 1 bad input, 2 bad usage, 3 no convergence.
 

@@ -103,7 +103,7 @@ impl Problem {
         self.unknowns.iter().map(|u| real(u.variable, p)).collect()
     }
 
-    /// The σ of every measurement, in the order of [`Problem::residuals`].
+    /// The σ of every measurement, point by point and output by output (the residuals' order).
     pub fn weights(&self) -> Vec<f64> {
         let rms: Vec<f64> = (0..self.outputs.len())
             .map(|k| {

@@ -9,22 +9,22 @@ use serde::{Deserialize, Serialize};
 /// Time integrals over a span (a revolution, a step) [J, s].
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Energies {
-    /// Length of the span [s].
+    /// Length of the span \[s\].
     pub duration: f64,
-    /// ∫ −p d(V_c + V_e) [J].
+    /// ∫ −p d(V_c + V_e) \[J\].
     pub indicated_work: f64,
-    /// ∫ p dV_e, heat absorbed by the expansion space [J].
+    /// ∫ p dV_e, heat absorbed by the expansion space \[J\].
     pub expansion_heat: f64,
-    /// ∫ p dV_c, heat absorbed by the compression space (negative) [J].
+    /// ∫ p dV_c, heat absorbed by the compression space (negative) \[J\].
     pub compression_heat: f64,
     /// ∫ p dt [Pa s].
     pub pressure_time: f64,
-    /// ∫ loss rate dt [J].
+    /// ∫ loss rate dt \[J\].
     pub loss: LossSet,
 }
 
 impl Energies {
-    /// Adds the trapezoid between two instants `dt` [s] apart.
+    /// Adds the trapezoid between two instants `dt` \[s\] apart.
     #[inline]
     pub fn add_trapezoid(&mut self, a: &Instant, b: &Instant, dt: f64) {
         self.add_trapezoid_rates(&a.rates(), &b.rates(), dt);
@@ -43,7 +43,7 @@ impl Energies {
         self.loss.add_scaled(&b.loss, w);
     }
 
-    /// The trapezoid between two integrands `dt` [s] apart, alone.
+    /// The trapezoid between two integrands `dt` \[s\] apart, alone.
     ///
     /// `Energies::default()` followed by [`Energies::add_trapezoid_rates`], without the additions
     /// to the zeros of the default: it differs from that only where that gives +0 and this −0
@@ -65,12 +65,12 @@ impl Energies {
         }
     }
 
-    /// Shaft work put in, eq. (10) [J].
+    /// Shaft work put in, eq. (10) \[J\].
     pub fn input(&self) -> f64 {
         self.indicated_work + self.loss.work()
     }
 
-    /// Net heat taken from the cold end, eq. (11) [J].
+    /// Net heat taken from the cold end, eq. (11) \[J\].
     pub fn net_cooling(&self) -> f64 {
         self.expansion_heat - self.loss.heat()
     }
@@ -79,18 +79,18 @@ impl Energies {
 /// The two balances of a span, each with its residual.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Balance {
-    /// P_in + Q_net − (heat rejected at the hot end) [W]; the hot-end heat is counted from the
+    /// P_in + Q_net − (heat rejected at the hot end) \[W\]; the hot-end heat is counted from the
     /// compression-space heat and the losses: −Q̇_c + ΣẆ_loss − ΣQ̇_leak.
     pub energy_residual: f64,
-    /// Carnot factor of the cold heat T0/T_c − 1 [1].
+    /// Carnot factor of the cold heat T0/T_c − 1 \[1\].
     pub carnot_factor: f64,
-    /// Exergy not delivered by the cycle itself: Ẇ_i − Q̇_i θ_c [W] (0 for T0 = T_h).
+    /// Exergy not delivered by the cycle itself: Ẇ_i − Q̇_i θ_c \[W\] (0 for T0 = T_h).
     pub rejection_exergy: f64,
-    /// Ex_in − (Ex_cooling + Σ X_j + X_rejection) [W].
+    /// Ex_in − (Ex_cooling + Σ X_j + X_rejection) \[W\].
     pub exergy_residual: f64,
 }
 
-/// Exergy reference temperature T0 [K] at an operating point.
+/// Exergy reference temperature T0 \[K\] at an operating point.
 pub fn reference_temperature(p: &Parameters, op: &Inputs) -> f64 {
     match p.exergy.reference {
         ExergyReference::HotEnd => op.T_hot,
@@ -98,7 +98,7 @@ pub fn reference_temperature(p: &Parameters, op: &Inputs) -> f64 {
     }
 }
 
-/// Averages [W] of the energies of a span, with the exergy split of model reference §9, and the balances.
+/// Averages \[W\] of the energies of a span, with the exergy split of model reference §9, and the balances.
 pub fn averages(e: &Energies, p: &Parameters, op: &Inputs) -> (CycleAverages, Balance) {
     if e.duration <= 0.0 {
         return (CycleAverages::default(), Balance::default_closed());

@@ -39,13 +39,13 @@ impl TransportFit {
 /// The range over which a gas's fits were checked against CoolProp.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ValidityRange {
-    /// Lowest temperature [K].
+    /// Lowest temperature \[K\].
     pub temperature_min: f64,
-    /// Highest temperature [K].
+    /// Highest temperature \[K\].
     pub temperature_max: f64,
-    /// Lowest pressure [Pa].
+    /// Lowest pressure \[Pa\].
     pub pressure_min: f64,
-    /// Highest pressure [Pa].
+    /// Highest pressure \[Pa\].
     pub pressure_max: f64,
 }
 
@@ -78,30 +78,30 @@ impl Gas {
         UNIVERSAL_GAS_CONSTANT / self.molar_mass
     }
 
-    /// Isobaric specific heat of the ideal gas at `temperature` [K], in J/(kg K).
+    /// Isobaric specific heat of the ideal gas at `temperature` \[K\], in J/(kg K).
     pub fn cp(&self, temperature: f64) -> f64 {
         let x = (temperature / 100.0).ln();
         let d = &self.cp_over_r;
         self.gas_constant() * (((d[3] * x + d[2]) * x + d[1]) * x + d[0])
     }
 
-    /// Ratio of specific heats γ = cp/cv [1] at `temperature` [K].
+    /// Ratio of specific heats γ = cp/cv \[1\] at `temperature` \[K\].
     pub fn gamma(&self, temperature: f64) -> f64 {
         let cp = self.cp(temperature);
         cp / (cp - self.gas_constant())
     }
 
-    /// Ideal-gas density [kg/m³] at `pressure` [Pa] and `temperature` [K].
+    /// Ideal-gas density [kg/m³] at `pressure` \[Pa\] and `temperature` \[K\].
     pub fn density(&self, pressure: f64, temperature: f64) -> f64 {
         pressure / (self.gas_constant() * temperature)
     }
 
-    /// Dynamic viscosity [Pa s] at `temperature` [K] and `density` [kg/m³].
+    /// Dynamic viscosity [Pa s] at `temperature` \[K\] and `density` [kg/m³].
     pub fn viscosity(&self, temperature: f64, density: f64) -> f64 {
         self.viscosity.eval(temperature, density)
     }
 
-    /// Thermal conductivity [W/(m K)] at `temperature` [K] and `density` [kg/m³].
+    /// Thermal conductivity [W/(m K)] at `temperature` \[K\] and `density` [kg/m³].
     pub fn conductivity(&self, temperature: f64, density: f64) -> f64 {
         self.conductivity.eval(temperature, density)
     }

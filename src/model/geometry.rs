@@ -9,22 +9,22 @@ use std::f64::consts::PI;
 /// Geometry derived once from the parameters.
 #[derive(Clone, Copy, Debug)]
 pub struct Geometry {
-    /// Piston swept volume V_c0 [m³].
+    /// Piston swept volume V_c0 \[m³\].
     pub piston_swept_volume: f64,
-    /// Displacer swept volume V_e0 [m³].
+    /// Displacer swept volume V_e0 \[m³\].
     pub displacer_swept_volume: f64,
-    /// Regenerator void volume V_r = ε A_front L_r [m³].
+    /// Regenerator void volume V_r = ε A_front L_r \[m³\].
     pub regenerator_volume: f64,
-    /// Regenerator free-flow area A0 = ε A_front [m²].
+    /// Regenerator free-flow area A0 = ε A_front \[m²\].
     pub regenerator_flow_area: f64,
-    /// Regenerator hydraulic diameter d_h = 4ε/a_v [m].
+    /// Regenerator hydraulic diameter d_h = 4ε/a_v \[m\].
     pub regenerator_hydraulic_diameter: f64,
-    /// Regenerator wetted area a_v A_front L_r [m²].
+    /// Regenerator wetted area a_v A_front L_r \[m²\].
     pub regenerator_wetted_area: f64,
-    /// Displacer gap volume π D_d g_d L_d [m³].
+    /// Displacer gap volume π D_d g_d L_d \[m³\].
     pub gap_volume: f64,
     /// The volume at T_r in the pressure: V_r, plus the gap volume with
-    /// `options.include_gap_volume` [m³].
+    /// `options.include_gap_volume` \[m³\].
     pub regenerator_gas_volume: f64,
     pub cooler: TubeBundle,
     pub freezer: TubeBundle,

@@ -7,9 +7,9 @@ use std::f64::consts::PI;
 /// The variable volumes and the piston motion at one crank angle.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Volumes {
-    /// Compression-space volume V_c [m³].
+    /// Compression-space volume V_c \[m³\].
     pub compression: f64,
-    /// Expansion-space volume V_e [m³].
+    /// Expansion-space volume V_e \[m³\].
     pub expansion: f64,
     /// dV_c/dθ [m³/rad].
     pub d_compression: f64,
@@ -65,11 +65,11 @@ pub struct Mechanism {
     /// cos φ and sin φ of the phase lead of the displacer.
     cos_phase: f64,
     sin_phase: f64,
-    /// Piston area A_p [m²].
+    /// Piston area A_p \[m²\].
     pub piston_area: f64,
-    /// Displacer area A_d [m²].
+    /// Displacer area A_d \[m²\].
     pub displacer_area: f64,
-    /// Displacer rod area [m²].
+    /// Displacer rod area \[m²\].
     pub rod_area: f64,
     /// Full displacer stroke Z_d [m].
     displacer_stroke: f64,
@@ -118,12 +118,12 @@ impl Mechanism {
         mechanism
     }
 
-    /// Piston swept volume V_c0 = A_p Z_p [m³].
+    /// Piston swept volume V_c0 = A_p Z_p \[m³\].
     pub fn piston_swept_volume(&self, piston_stroke: f64) -> f64 {
         self.piston_area * piston_stroke
     }
 
-    /// Displacer swept volume V_e0 = A_d Z_d [m³].
+    /// Displacer swept volume V_e0 = A_d Z_d \[m³\].
     pub fn displacer_swept_volume(&self) -> f64 {
         self.displacer_area * self.displacer_stroke
     }
@@ -171,7 +171,7 @@ impl Mechanism {
         )
     }
 
-    /// Volumes and derivatives at crank angle `theta` [rad].
+    /// Volumes and derivatives at crank angle `theta` \[rad\].
     #[inline]
     pub fn at(&self, theta: f64) -> Volumes {
         let (sin, cos) = theta.sin_cos();

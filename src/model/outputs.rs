@@ -8,70 +8,70 @@ use serde::{Deserialize, Serialize};
 #[allow(non_snake_case)] // `COP` is the FMU variable name `cycle.COP`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct CycleAverages {
-    /// Shaft input power P_in, eq. (10) [W].
+    /// Shaft input power P_in, eq. (10) \[W\].
     pub input_power: f64,
-    /// Net cooling power Q_net, eq. (11) [W].
+    /// Net cooling power Q_net, eq. (11) \[W\].
     pub net_cooling_power: f64,
-    /// Indicated power Ẇ_i, eq. (9) [W].
+    /// Indicated power Ẇ_i, eq. (9) \[W\].
     pub indicated_power: f64,
-    /// Indicated cooling power Q̇_i = n ∮ p dV_e, eq. (7) [W].
+    /// Indicated cooling power Q̇_i = n ∮ p dV_e, eq. (7) \[W\].
     pub indicated_cooling_power: f64,
-    /// Heat rejected at the hot end, P_in + Q_net [W].
+    /// Heat rejected at the hot end, P_in + Q_net \[W\].
     pub heat_rejected: f64,
-    /// Cycle-mean working-gas pressure [Pa].
+    /// Cycle-mean working-gas pressure \[Pa\].
     pub mean_pressure: f64,
-    /// Coefficient of performance Q_net / P_in [1].
+    /// Coefficient of performance Q_net / P_in \[1\].
     pub COP: f64,
     /// COP × (T_h − T_c)/T_c: COP over the Carnot COP where that is defined, 0 at T_c = T_h,
     /// negative for T_c > T_h \[1\].
     pub carnot_fraction: f64,
-    /// Cooling exergy / input exergy [1].
+    /// Cooling exergy / input exergy \[1\].
     pub exergy_efficiency: f64,
-    /// Loss rates [W].
+    /// Loss rates \[W\].
     pub loss: LossSet,
-    /// Exergy destroyed by each loss (§9) [W].
+    /// Exergy destroyed by each loss (§9) \[W\].
     pub exergy_loss: LossSet,
 }
 
 /// Running totals since the start of the simulation.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct EnergyTotals {
-    /// Shaft work put in [J].
+    /// Shaft work put in \[J\].
     pub input: f64,
-    /// Net heat taken from the cold end [J].
+    /// Net heat taken from the cold end \[J\].
     pub net_cooling: f64,
 }
 
 /// Everything the model reports at one instant.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Outputs {
-    /// Uniform working-gas pressure of the isothermal model (eq. 4) [Pa].
+    /// Uniform working-gas pressure of the isothermal model (eq. 4) \[Pa\].
     pub pressure: f64,
-    /// Compression-space pressure, p plus the flow pressure drops up to mid-regenerator [Pa].
+    /// Compression-space pressure, p plus the flow pressure drops up to mid-regenerator \[Pa\].
     pub pressure_compression: f64,
-    /// Expansion-space pressure, p minus the flow pressure drops from mid-regenerator [Pa].
+    /// Expansion-space pressure, p minus the flow pressure drops from mid-regenerator \[Pa\].
     pub pressure_expansion: f64,
-    /// Compression-space volume V_c [m³].
+    /// Compression-space volume V_c \[m³\].
     pub volume_compression: f64,
-    /// Expansion-space volume V_e [m³].
+    /// Expansion-space volume V_e \[m³\].
     pub volume_expansion: f64,
     /// Representative regenerator mass flow (positive towards the cold end) [kg/s].
     pub mass_flow_regenerator: f64,
-    /// Heat absorbed by the expansion space, p dV_e/dt [W].
+    /// Heat absorbed by the expansion space, p dV_e/dt \[W\].
     pub heat_flow_expansion: f64,
-    /// Heat absorbed by the compression space, p dV_c/dt (negative: rejected) [W].
+    /// Heat absorbed by the compression space, p dV_c/dt (negative: rejected) \[W\].
     pub heat_flow_compression: f64,
     /// Torque the drive applies to the shaft [N m].
     pub shaft_torque: f64,
-    /// Instantaneous loss rates [W].
+    /// Instantaneous loss rates \[W\].
     pub loss: LossSet,
     /// Averages over the last completed revolution.
     pub cycle: CycleAverages,
     /// Running totals.
     pub energy: EnergyTotals,
-    /// Shaft revolutions since the start [1].
+    /// Shaft revolutions since the start \[1\].
     pub revolutions: f64,
-    /// Working-gas mass m_t [kg].
+    /// Working-gas mass m_t \[kg\].
     pub gas_mass: f64,
 }
 

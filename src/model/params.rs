@@ -116,59 +116,59 @@ pub enum ExergyReference {
 /// Piston of the compressor.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Piston {
-    /// Bore [m].
+    /// Bore \[m\].
     pub diameter: f64,
-    /// Full stroke [m] (twice the crank radius for crank kinematics).
+    /// Full stroke \[m\] (twice the crank radius for crank kinematics).
     pub stroke: f64,
 }
 
 /// Displacer and its radial gap.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Displacer {
-    /// Diameter [m].
+    /// Diameter \[m\].
     pub diameter: f64,
-    /// Full stroke [m].
+    /// Full stroke \[m\].
     pub stroke: f64,
-    /// Length, over which the gap spans the temperature difference [m].
+    /// Length, over which the gap spans the temperature difference \[m\].
     pub length: f64,
-    /// Radial displacer–cylinder gap (clearance) g_d [m].
+    /// Radial displacer–cylinder gap (clearance) g_d \[m\].
     pub gap: f64,
-    /// Rod diameter [m] (0: no rod).
+    /// Rod diameter \[m\] (0: no rod).
     pub rod_diameter: f64,
 }
 
 /// Crank mechanism (crank kinematics only).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Crank {
-    /// Connecting-rod length [m]; must exceed half of each stroke.
+    /// Connecting-rod length \[m\]; must exceed half of each stroke.
     pub rod_length: f64,
 }
 
 /// Dead (clearance) volumes of the two variable spaces.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct DeadVolume {
-    /// Compression-space dead volume V_dc [m³].
+    /// Compression-space dead volume V_dc \[m³\].
     pub compression: f64,
-    /// Expansion-space dead volume V_de [m³].
+    /// Expansion-space dead volume V_de \[m³\].
     pub expansion: f64,
-    /// Cooler void volume V_k, at T_hot [m³] (0: no cooler).
+    /// Cooler void volume V_k, at T_hot \[m³\] (0: no cooler).
     pub cooler: f64,
-    /// Freezer void volume V_f, at T_cold [m³] (0: no freezer).
+    /// Freezer void volume V_f, at T_cold \[m³\] (0: no freezer).
     pub freezer: f64,
 }
 
 /// Wire-mesh regenerator.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Regenerator {
-    /// Outer diameter of the matrix annulus [m].
+    /// Outer diameter of the matrix annulus \[m\].
     pub outer_diameter: f64,
-    /// Inner diameter of the matrix annulus [m] (0: a full cylinder).
+    /// Inner diameter of the matrix annulus \[m\] (0: a full cylinder).
     pub inner_diameter: f64,
-    /// Length [m].
+    /// Length \[m\].
     pub length: f64,
-    /// Porosity ε [1]; the void (dead) volume is ε × frontal area × length.
+    /// Porosity ε \[1\]; the void (dead) volume is ε × frontal area × length.
     pub porosity: f64,
-    /// Screen wire diameter d_w [m].
+    /// Screen wire diameter d_w \[m\].
     pub wire_diameter: f64,
     /// Wetted area per matrix volume a_v [1/m]; 0 means screens, a_v = 4(1 − ε)/d_w.
     pub specific_area: f64,
@@ -177,11 +177,11 @@ pub struct Regenerator {
 /// A bundle of parallel smooth tubes (cooler, freezer or passage).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Tubes {
-    /// Number of tubes [1]; 0: no such component.
+    /// Number of tubes \[1\]; 0: no such component.
     pub count: i32,
-    /// Inner diameter [m].
+    /// Inner diameter \[m\].
     pub diameter: f64,
-    /// Length [m].
+    /// Length \[m\].
     pub length: f64,
 }
 
@@ -190,20 +190,20 @@ pub struct Tubes {
 pub struct Conduction {
     /// Mean thermal conductivity of the wall between T_cold and T_hot [W/(m K)].
     pub conductivity: f64,
-    /// Outer diameter of the wall [m].
+    /// Outer diameter of the wall \[m\].
     pub outer_diameter: f64,
-    /// Inner diameter of the wall [m].
+    /// Inner diameter of the wall \[m\].
     pub inner_diameter: f64,
-    /// Length of the path [m].
+    /// Length of the path \[m\].
     pub length: f64,
 }
 
 /// Gas charge of the fixed-mass mode (issue #6).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Charge {
-    /// Fill pressure [Pa] (fixed-mass mode).
+    /// Fill pressure \[Pa\] (fixed-mass mode).
     pub fill_pressure: f64,
-    /// Fill temperature [K] of the whole machine (fixed-mass mode).
+    /// Fill temperature \[K\] of the whole machine (fixed-mass mode).
     pub fill_temperature: f64,
 }
 
@@ -212,11 +212,11 @@ pub struct Charge {
 pub struct Friction {
     /// Correlation or mechanical efficiency.
     pub mode: FrictionMode,
-    /// CAFS multiplier C_fric [1] (correlation mode).
+    /// CAFS multiplier C_fric \[1\] (correlation mode).
     pub multiplier: f64,
     /// Swept volume the friction pressure acts on (correlation mode).
     pub volume: FrictionVolume,
-    /// Mechanical efficiency η_m [1] (efficiency mode).
+    /// Mechanical efficiency η_m \[1\] (efficiency mode).
     pub mechanical_efficiency: f64,
 }
 
@@ -244,9 +244,9 @@ pub struct Options {
 /// Clearance pump loss constants (model reference §8.8).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Pump {
-    /// Nusselt number of the gap flow [1] (8.23: laminar, parallel plates, both walls).
+    /// Nusselt number of the gap flow \[1\] (8.23: laminar, parallel plates, both walls).
     pub gap_nusselt: f64,
-    /// ṁ_gap = factor × n V_gap p_a/(r T_m) [1] (2 by default).
+    /// ṁ_gap = factor × n V_gap p_a/(r T_m) \[1\] (2 by default).
     pub mass_flow_factor: f64,
 }
 
@@ -255,7 +255,7 @@ pub struct Pump {
 pub struct Exergy {
     /// Hot end or a fixed temperature.
     pub reference: ExergyReference,
-    /// Fixed reference temperature T0 [K].
+    /// Fixed reference temperature T0 \[K\].
     pub reference_temperature: f64,
 }
 
@@ -283,9 +283,9 @@ pub enum TimeResolution {
 pub struct Parameters {
     pub gas: Species,
     pub kinematics: Kinematics,
-    /// Phase by which the displacer leads the piston φ [rad].
+    /// Phase by which the displacer leads the piston φ \[rad\].
     pub phase_shift: f64,
-    /// Cycle-mean pressure [Pa] (mean-pressure charge mode).
+    /// Cycle-mean pressure \[Pa\] (mean-pressure charge mode).
     pub mean_pressure: f64,
     /// How the gas mass is set (FMU parameter `charge_mode`, named by issue #6).
     pub charge_mode: ChargeMode,
@@ -304,7 +304,7 @@ pub struct Parameters {
     pub exergy: Exergy,
     pub options: Options,
     pub losses: LossSwitches,
-    /// Substeps per revolution of the crank-angle integration (grid of the cycle constants) [1].
+    /// Substeps per revolution of the crank-angle integration (grid of the cycle constants) \[1\].
     pub substeps: i32,
     /// Where the crank angle comes from.
     pub crank_angle_source: CrankAngleSource,
@@ -318,13 +318,13 @@ pub struct Parameters {
 #[allow(non_snake_case)]
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Inputs {
-    /// Unwrapped shaft angle θ [rad], 0 with the displacer at top dead centre.
+    /// Unwrapped shaft angle θ \[rad\], 0 with the displacer at top dead centre.
     pub crank_angle: f64,
     /// Shaft speed ω [rad/s].
     pub speed: f64,
-    /// Expansion-space (cold-end) temperature [K].
+    /// Expansion-space (cold-end) temperature \[K\].
     pub T_cold: f64,
-    /// Compression-space (hot-end) temperature [K].
+    /// Compression-space (hot-end) temperature \[K\].
     pub T_hot: f64,
 }
 

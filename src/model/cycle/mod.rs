@@ -55,7 +55,7 @@ struct Flows {
     regenerator: f64,
 }
 
-/// The angle of grid point `k` of `n` a revolution [rad]: k (2π/n), the one definition the
+/// The angle of grid point `k` of `n` a revolution \[rad\]: k (2π/n), the one definition the
 /// grid table and the march share (so that a grid point's volumes are bit for bit the table's).
 #[inline]
 pub fn grid_angle(k: i64, n: usize) -> f64 {
@@ -65,7 +65,7 @@ pub fn grid_angle(k: i64, n: usize) -> f64 {
 /// Gas properties of one space, at its temperature and the cycle-mean pressure.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct SpaceProperties {
-    /// Temperature [K].
+    /// Temperature \[K\].
     pub temperature: f64,
     /// Viscosity [Pa s].
     pub viscosity: f64,
@@ -81,44 +81,44 @@ pub struct SpaceProperties {
 pub struct CycleConstants {
     /// The inputs these constants are for (the crank angle does not enter them).
     pub operating_point: Inputs,
-    /// Crank-angle grid points per revolution [1].
+    /// Crank-angle grid points per revolution \[1\].
     pub substeps: usize,
-    /// Log-mean regenerator temperature, eq. (3) [K].
+    /// Log-mean regenerator temperature, eq. (3) \[K\].
     pub regenerator_temperature: f64,
-    /// Total gas mass m_t [kg].
+    /// Total gas mass m_t \[kg\].
     pub gas_mass: f64,
-    /// Cycle-mean pressure ⟨p⟩ [Pa] (also the buffer pressure).
+    /// Cycle-mean pressure ⟨p⟩ \[Pa\] (also the buffer pressure).
     pub mean_pressure: f64,
-    /// Largest and smallest pressure on the grid [Pa].
+    /// Largest and smallest pressure on the grid \[Pa\].
     pub max_pressure: f64,
     pub min_pressure: f64,
-    /// Mean volume of the whole working gas [m³].
+    /// Mean volume of the whole working gas \[m³\].
     pub mean_total_volume: f64,
-    /// Mean compression-space volume [m³].
+    /// Mean compression-space volume \[m³\].
     pub mean_compression_volume: f64,
     /// Largest |ṁ_reg| on the grid [kg/s].
     pub max_regenerator_flow: f64,
     /// ⟨|ṁ_reg|⟩ [kg/s].
     pub mean_regenerator_flow: f64,
-    /// Regenerator Reynolds numbers at the maximum and the mean flow [1].
+    /// Regenerator Reynolds numbers at the maximum and the mean flow \[1\].
     pub regenerator_reynolds_max: f64,
     pub regenerator_reynolds_mean: f64,
-    /// Regenerator thermal effectiveness ε_reg [1].
+    /// Regenerator thermal effectiveness ε_reg \[1\].
     pub regenerator_effectiveness: f64,
-    /// Oscillation Peclet number of the gas spring [1].
+    /// Oscillation Peclet number of the gas spring \[1\].
     pub hysteresis_peclet: f64,
     pub hot: SpaceProperties,
     pub regenerator: SpaceProperties,
     pub cold: SpaceProperties,
     /// At (T_h + T_c)/2: the gap gas.
     pub gap: SpaceProperties,
-    /// γ at T_h [1].
+    /// γ at T_h \[1\].
     pub gamma_hot: f64,
     /// a/c of the finite-speed loss [s/m].
     pub finite_speed_a_over_c: f64,
     /// (1 − ε_reg) c_p ΔT (× ½ by option): regenerator loss per unit |ṁ_reg| [J/kg].
     pub regenerator_loss_per_mass: f64,
-    /// Loss rates that are constant over a cycle [W] (zero for the time-resolved ones).
+    /// Loss rates that are constant over a cycle \[W\] (zero for the time-resolved ones).
     pub constant_loss: LossSet,
     /// The constant factors of the instantaneous equations.
     pub instant: InstantConstants,
@@ -167,9 +167,9 @@ pub struct Rates {
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Instant {
     pub volumes: Volumes,
-    /// Uniform pressure p [Pa].
+    /// Uniform pressure p \[Pa\].
     pub pressure: f64,
-    /// Compression-space and expansion-space pressures with the flow drops [Pa].
+    /// Compression-space and expansion-space pressures with the flow drops \[Pa\].
     pub pressure_compression: f64,
     pub pressure_expansion: f64,
     /// Interface mass flows, positive towards the cold end [kg/s]:
@@ -180,12 +180,12 @@ pub struct Instant {
     pub flow_fe: f64,
     /// Representative regenerator flow (ṁ_kr + ṁ_rf)/2 [kg/s].
     pub flow_regenerator: f64,
-    /// p dV_e/dt and p dV_c/dt [W].
+    /// p dV_e/dt and p dV_c/dt \[W\].
     pub heat_flow_expansion: f64,
     pub heat_flow_compression: f64,
-    /// −p d(V_c + V_e)/dt [W].
+    /// −p d(V_c + V_e)/dt \[W\].
     pub indicated_power: f64,
-    /// Loss rates [W].
+    /// Loss rates \[W\].
     pub loss: LossSet,
     /// Drive torque [N m].
     pub shaft_torque: f64,
@@ -267,7 +267,7 @@ impl Model {
         }
     }
 
-    /// Grid points per revolution [1].
+    /// Grid points per revolution \[1\].
     pub fn substeps(&self) -> usize {
         self.grid.len()
     }
@@ -336,7 +336,7 @@ impl Model {
         }
     }
 
-    /// Everything at crank angle `theta` [rad] for the cycle constants `c`.
+    /// Everything at crank angle `theta` \[rad\] for the cycle constants `c`.
     #[inline]
     pub fn instant(&self, c: &CycleConstants, theta: f64) -> Instant {
         self.instant_at(c, &self.mechanism.at(theta))
@@ -389,7 +389,7 @@ impl Model {
         self.evaluate(c, v)
     }
 
-    /// The integrands at crank angle `theta` [rad]: [`Model::instant`]`.rates()` without the
+    /// The integrands at crank angle `theta` \[rad\]: [`Model::instant`]`.rates()` without the
     /// quantities only the outputs need (shaft torque, space pressures).
     #[inline]
     pub fn rates(&self, c: &CycleConstants, theta: f64) -> Rates {

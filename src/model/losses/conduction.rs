@@ -1,7 +1,7 @@
 //! Solid conduction, eq. (28): Q = k A ΔT / L through a cylinder wall.
 
-/// Conducted heat [W] through a wall of conductivity `conductivity` [W/(m K)] between diameters
-/// `inner_diameter` and `outer_diameter` [m] over length `length` [m] for `delta_t` [K].
+/// Conducted heat \[W\] through a wall of conductivity `conductivity` [W/(m K)] between diameters
+/// `inner_diameter` and `outer_diameter` \[m\] over length `length` \[m\] for `delta_t` \[K\].
 pub fn power(
     conductivity: f64,
     outer_diameter: f64,

@@ -1,21 +1,21 @@
 //! Piston finite-speed loss of Petrescu et al., eqs. (20)–(21): the gas pressure on a moving
 //! piston differs from the bulk pressure by Δp = p a |w_p| / c, a = √(3γ), c = √(3 r T).
 
-/// a/c [s/m] for a gas of ratio of specific heats `gamma` [1], gas constant `gas_constant`
-/// [J/(kg K)] at the piston-side temperature `temperature` [K].
+/// a/c [s/m] for a gas of ratio of specific heats `gamma` \[1\], gas constant `gas_constant`
+/// [J/(kg K)] at the piston-side temperature `temperature` \[K\].
 pub fn a_over_c(gamma: f64, gas_constant: f64, temperature: f64) -> f64 {
     (3.0 * gamma).sqrt() / (3.0 * gas_constant * temperature).sqrt()
 }
 
-/// Instantaneous loss rate p (a/c) w_p² A_p [W] at pressure `pressure` [Pa], piston speed
-/// `piston_speed` [m/s] and piston area `piston_area` [m²].
+/// Instantaneous loss rate p (a/c) w_p² A_p \[W\] at pressure `pressure` \[Pa\], piston speed
+/// `piston_speed` [m/s] and piston area `piston_area` \[m²\].
 #[inline]
 pub fn instant_power(pressure: f64, a_over_c: f64, piston_speed: f64, piston_area: f64) -> f64 {
     pressure * a_over_c * piston_speed * piston_speed * piston_area
 }
 
 /// Mean-value variant: W = 2 Δp V_c0 per cycle with Δp = p_mean (a/c) w̄_p, w̄_p = 2 Z_p n;
-/// returns the power [W] at cycle frequency `frequency` [Hz].
+/// returns the power \[W\] at cycle frequency `frequency` \[Hz\].
 pub fn mean_power(
     mean_pressure: f64,
     a_over_c: f64,

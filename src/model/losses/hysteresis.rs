@@ -24,14 +24,14 @@ pub fn kornhauser(peclet: f64) -> f64 {
     0.56 * peclet.powf(0.69 - 1.0)
 }
 
-/// Oscillation Peclet number ω D_h²/(4α) [1] at angular speed `omega` [rad/s], hydraulic
-/// diameter `hydraulic_diameter` [m] and thermal diffusivity `diffusivity` [m²/s].
+/// Oscillation Peclet number ω D_h²/(4α) \[1\] at angular speed `omega` [rad/s], hydraulic
+/// diameter `hydraulic_diameter` \[m\] and thermal diffusivity `diffusivity` [m²/s].
 pub fn peclet(omega: f64, hydraulic_diameter: f64, diffusivity: f64) -> f64 {
     omega * hydraulic_diameter * hydraulic_diameter / (4.0 * diffusivity)
 }
 
-/// Work lost per cycle [J]: `gamma` [1], mean pressure `p_ave` [Pa], mean volume `v_ave` [m³],
-/// pressure amplitude `p_amplitude` [Pa] and the value `f` of the hysteresis function [1].
+/// Work lost per cycle \[J\]: `gamma` \[1\], mean pressure `p_ave` \[Pa\], mean volume `v_ave` \[m³\],
+/// pressure amplitude `p_amplitude` \[Pa\] and the value `f` of the hysteresis function \[1\].
 pub fn work_per_cycle(gamma: f64, p_ave: f64, v_ave: f64, p_amplitude: f64, f: f64) -> f64 {
     let ratio = p_amplitude / p_ave;
     std::f64::consts::PI * (gamma - 1.0) / gamma * p_ave * v_ave * ratio * ratio * f

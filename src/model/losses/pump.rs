@@ -4,27 +4,27 @@
 /// Inputs of the pump loss, all SI.
 #[derive(Clone, Copy, Debug)]
 pub struct Gap {
-    /// Displacer diameter D_d [m].
+    /// Displacer diameter D_d \[m\].
     pub diameter: f64,
-    /// Radial gap g_d [m].
+    /// Radial gap g_d \[m\].
     pub gap: f64,
-    /// Gap length L_d [m].
+    /// Gap length L_d \[m\].
     pub length: f64,
-    /// Nusselt number of the gap flow [1].
+    /// Nusselt number of the gap flow \[1\].
     pub nusselt: f64,
-    /// ṁ_gap = factor × n V_gap p_a/(r T_m) [1].
+    /// ṁ_gap = factor × n V_gap p_a/(r T_m) \[1\].
     pub mass_flow_factor: f64,
 }
 
 impl Gap {
-    /// Gap volume π D_d g_d L_d [m³].
+    /// Gap volume π D_d g_d L_d \[m³\].
     pub fn volume(&self) -> f64 {
         std::f64::consts::PI * self.diameter * self.gap * self.length
     }
 
-    /// Pump heat [W] at frequency `frequency` [Hz], pressure amplitude `p_amplitude` [Pa], gas
-    /// constant `r` [J/(kg K)], mean gap temperature `t_mean` [K], gas conductivity `k` [W/(m K)]
-    /// and specific heat `cp` [J/(kg K)] there, and end temperature difference `delta_t` [K].
+    /// Pump heat \[W\] at frequency `frequency` \[Hz\], pressure amplitude `p_amplitude` \[Pa\], gas
+    /// constant `r` [J/(kg K)], mean gap temperature `t_mean` \[K\], gas conductivity `k` [W/(m K)]
+    /// and specific heat `cp` [J/(kg K)] there, and end temperature difference `delta_t` \[K\].
     #[allow(clippy::too_many_arguments)]
     pub fn power(
         &self,

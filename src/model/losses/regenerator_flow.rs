@@ -6,8 +6,8 @@ const VISCOUS: f64 = 175.0;
 /// Tanaka's inertial coefficient [1].
 const INERTIAL: f64 = 1.6;
 
-/// Signed pressure drop [Pa] across a matrix of length `length` [m] and hydraulic diameter
-/// `hydraulic_diameter` [m] for the superficial-pore velocity `velocity` [m/s] of gas of density
+/// Signed pressure drop \[Pa\] across a matrix of length `length` \[m\] and hydraulic diameter
+/// `hydraulic_diameter` \[m\] for the superficial-pore velocity `velocity` [m/s] of gas of density
 /// `density` [kg/m³] and viscosity `viscosity` [Pa s]:
 /// Δp = f (L/d_h) ρ u|u|/2, written without 1/Re so that it is finite at u = 0.
 #[inline]
@@ -36,8 +36,8 @@ pub struct Matrix {
 }
 
 impl Matrix {
-    /// Gas of viscosity `viscosity` [Pa s] in a matrix of length `length` [m] and hydraulic
-    /// diameter `hydraulic_diameter` [m].
+    /// Gas of viscosity `viscosity` [Pa s] in a matrix of length `length` \[m\] and hydraulic
+    /// diameter `hydraulic_diameter` \[m\].
     pub fn new(viscosity: f64, length: f64, hydraulic_diameter: f64) -> Matrix {
         Matrix {
             viscous_coefficient: VISCOUS * viscosity,
@@ -46,7 +46,7 @@ impl Matrix {
         }
     }
 
-    /// [`pressure_drop`] at `velocity` [m/s] and `density` [kg/m³] [Pa].
+    /// [`pressure_drop`] at `velocity` [m/s] and `density` [kg/m³] \[Pa\].
     #[inline]
     pub fn pressure_drop(&self, velocity: f64, density: f64) -> f64 {
         let viscous = self.viscous_coefficient * velocity / self.twice_hydraulic_diameter;
@@ -55,14 +55,14 @@ impl Matrix {
     }
 }
 
-/// Friction factor f = 175/Re + 1.6 [1] at Reynolds number `reynolds` [1].
+/// Friction factor f = 175/Re + 1.6 \[1\] at Reynolds number `reynolds` \[1\].
 pub fn friction_factor(reynolds: f64) -> f64 {
     VISCOUS / reynolds + INERTIAL
 }
 
-/// The paper's cycle-constant dissipation (`regen_flow_mode = max`) [W]:
+/// The paper's cycle-constant dissipation (`regen_flow_mode = max`) \[W\]:
 /// Ẇ = ½ Δp_max u_max A0 with the engine-average density `mean_density` [kg/m³],
-/// the largest regenerator mass flow `max_mass_flow` [kg/s] and the free-flow area `flow_area` [m²].
+/// the largest regenerator mass flow `max_mass_flow` [kg/s] and the free-flow area `flow_area` \[m²\].
 pub fn max_mode_power(
     max_mass_flow: f64,
     mean_density: f64,

@@ -6,9 +6,9 @@ const C1: f64 = 0.33;
 /// Tanaka's exponent C2 [1].
 const C2: f64 = 0.67;
 
-/// Thermal effectiveness ε [1] of the regenerator at the mean absolute mass flow
-/// `mean_mass_flow` [kg/s] through free-flow area `flow_area` [m²] with hydraulic diameter
-/// `hydraulic_diameter` [m], wetted area `wetted_area` [m²] and the gas's viscosity [Pa s],
+/// Thermal effectiveness ε \[1\] of the regenerator at the mean absolute mass flow
+/// `mean_mass_flow` [kg/s] through free-flow area `flow_area` \[m²\] with hydraulic diameter
+/// `hydraulic_diameter` \[m\], wetted area `wetted_area` \[m²\] and the gas's viscosity [Pa s],
 /// conductivity [W/(m K)] and specific heat [J/(kg K)].
 pub fn effectiveness(
     mean_mass_flow: f64,

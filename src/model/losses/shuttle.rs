@@ -7,9 +7,9 @@
 //! 29 mW on the calibrated OMEGA). ΔT = T_h − T_c carries its sign: with T_c > T_h the heat flows
 //! out of the cold end.
 
-/// Shuttle heat [W]: displacer stroke `stroke` [m], gas conductivity `gas_conductivity`
-/// [W/(m K)], displacer diameter `diameter` [m], temperature difference `delta_t` [K], radial gap
-/// `gap` [m] and displacer length `length` [m].
+/// Shuttle heat \[W\]: displacer stroke `stroke` \[m\], gas conductivity `gas_conductivity`
+/// [W/(m K)], displacer diameter `diameter` \[m\], temperature difference `delta_t` \[K\], radial gap
+/// `gap` \[m\] and displacer length `length` \[m\].
 pub fn power(
     stroke: f64,
     gas_conductivity: f64,

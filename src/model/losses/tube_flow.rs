@@ -1,22 +1,22 @@
 //! Flow friction in smooth tubes (cooler, freezer, passage), eqs. (17)–(19): Darcy friction
 //! factor 64/Re in laminar flow (Re < 2000) and Blasius 0.3164 Re^−0.25 above.
 
-/// Laminar–turbulent switch of eq. (18) [1].
+/// Laminar–turbulent switch of eq. (18) \[1\].
 pub const TRANSITION_REYNOLDS: f64 = 2000.0;
 
 /// A bundle of parallel tubes with its constants computed once.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TubeBundle {
-    /// Inner diameter d [m].
+    /// Inner diameter d \[m\].
     pub diameter: f64,
-    /// Length L [m].
+    /// Length L \[m\].
     pub length: f64,
-    /// Total free-flow area N π d²/4 [m²].
+    /// Total free-flow area N π d²/4 \[m²\].
     pub flow_area: f64,
 }
 
 impl TubeBundle {
-    /// `count` tubes of inner diameter `diameter` [m] and length `length` [m].
+    /// `count` tubes of inner diameter `diameter` \[m\] and length `length` \[m\].
     pub fn new(count: i32, diameter: f64, length: f64) -> TubeBundle {
         TubeBundle {
             diameter,
@@ -25,13 +25,13 @@ impl TubeBundle {
         }
     }
 
-    /// Reynolds number [1] of the mass flow `mass_flow` [kg/s] at viscosity `viscosity` [Pa s].
+    /// Reynolds number \[1\] of the mass flow `mass_flow` [kg/s] at viscosity `viscosity` [Pa s].
     #[inline]
     pub fn reynolds(&self, mass_flow: f64, viscosity: f64) -> f64 {
         mass_flow.abs() * self.diameter / (self.flow_area * viscosity)
     }
 
-    /// Signed pressure drop Δp = f (L/d) ρ u|u|/2 [Pa] for `mass_flow` [kg/s] of gas of
+    /// Signed pressure drop Δp = f (L/d) ρ u|u|/2 \[Pa\] for `mass_flow` [kg/s] of gas of
     /// `density` [kg/m³] and `viscosity` [Pa s].
     #[inline]
     pub fn pressure_drop(&self, mass_flow: f64, density: f64, viscosity: f64) -> f64 {
@@ -46,7 +46,7 @@ impl TubeBundle {
         }
     }
 
-    /// Dissipated power Δp u A = Δp ṁ/ρ [W] (never negative).
+    /// Dissipated power Δp u A = Δp ṁ/ρ \[W\] (never negative).
     #[inline]
     pub fn power(&self, mass_flow: f64, density: f64, viscosity: f64) -> f64 {
         if self.flow_area <= 0.0 {
@@ -104,7 +104,7 @@ impl TubeFlow {
         }
     }
 
-    /// [`TubeBundle::pressure_drop`] at this viscosity [Pa].
+    /// [`TubeBundle::pressure_drop`] at this viscosity \[Pa\].
     #[inline]
     pub fn pressure_drop(&self, mass_flow: f64, density: f64) -> f64 {
         let b = &self.bundle;
@@ -122,7 +122,7 @@ impl TubeFlow {
         }
     }
 
-    /// [`TubeBundle::power`] at this viscosity [W].
+    /// [`TubeBundle::power`] at this viscosity \[W\].
     #[inline]
     pub fn power(&self, mass_flow: f64, density: f64) -> f64 {
         if self.bundle.flow_area <= 0.0 {

@@ -170,7 +170,7 @@ impl Simulation {
         s
     }
 
-    /// Validates the parameters and inputs and starts at `start_time` [s]. Until a revolution
+    /// Validates the parameters and inputs and starts at `start_time` \[s\]. Until a revolution
     /// completes, the cycle averages are those of the steady cycle at the current inputs.
     pub fn new(
         parameters: Parameters,
@@ -436,12 +436,12 @@ impl Simulation {
         self.instant_theta = start_theta;
     }
 
-    /// Current time [s].
+    /// Current time \[s\].
     pub fn time(&self) -> f64 {
         self.state.time
     }
 
-    /// Crank angle reached [rad].
+    /// Crank angle reached \[rad\].
     pub fn crank_angle(&self) -> f64 {
         self.state.theta
     }
