@@ -55,7 +55,7 @@ struct Flows {
     regenerator: f64,
 }
 
-/// The angle of grid point `k` of `n` a revolution [rad]: k (2π/n), the one definition the
+/// The angle of grid point `k` of `n` a revolution \[rad\]: k (2π/n), the one definition the
 /// grid table and the march share (so that a grid point's volumes are bit for bit the table's).
 #[inline]
 pub fn grid_angle(k: i64, n: usize) -> f64 {
@@ -65,7 +65,7 @@ pub fn grid_angle(k: i64, n: usize) -> f64 {
 /// Gas properties of one space, at its temperature and the cycle-mean pressure.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct SpaceProperties {
-    /// Temperature [K].
+    /// Temperature \[K\].
     pub temperature: f64,
     /// Viscosity [Pa s].
     pub viscosity: f64,
@@ -81,52 +81,52 @@ pub struct SpaceProperties {
 pub struct CycleConstants {
     /// The inputs these constants are for (the crank angle does not enter them).
     pub operating_point: Inputs,
-    /// Crank-angle grid points per revolution [1].
+    /// Crank-angle grid points per revolution \[1\].
     pub substeps: usize,
-    /// Log-mean regenerator temperature, eq. (3) [K].
+    /// Log-mean regenerator temperature, eq. (3) \[K\].
     pub regenerator_temperature: f64,
-    /// Total gas mass m_t [kg].
+    /// Total gas mass m_t \[kg\].
     pub gas_mass: f64,
-    /// Cycle-mean pressure ⟨p⟩ [Pa] (also the buffer pressure).
+    /// Cycle-mean pressure ⟨p⟩ \[Pa\] (also the buffer pressure).
     pub mean_pressure: f64,
-    /// Largest and smallest pressure on the grid [Pa].
+    /// Largest and smallest pressure on the grid \[Pa\].
     pub max_pressure: f64,
     pub min_pressure: f64,
-    /// Mean volume of the whole working gas [m³].
+    /// Mean volume of the whole working gas \[m³\].
     pub mean_total_volume: f64,
-    /// Mean compression-space volume [m³].
+    /// Mean compression-space volume \[m³\].
     pub mean_compression_volume: f64,
     /// Largest |ṁ_reg| on the grid [kg/s].
     pub max_regenerator_flow: f64,
     /// ⟨|ṁ_reg|⟩ [kg/s].
     pub mean_regenerator_flow: f64,
-    /// Regenerator Reynolds numbers at the maximum and the mean flow [1].
+    /// Regenerator Reynolds numbers at the maximum and the mean flow \[1\].
     pub regenerator_reynolds_max: f64,
     pub regenerator_reynolds_mean: f64,
-    /// Regenerator thermal effectiveness ε_reg [1].
+    /// Regenerator thermal effectiveness ε_reg \[1\].
     pub regenerator_effectiveness: f64,
-    /// Oscillation Peclet number of the gas spring [1].
+    /// Oscillation Peclet number of the gas spring \[1\].
     pub hysteresis_peclet: f64,
     pub hot: SpaceProperties,
     pub regenerator: SpaceProperties,
     pub cold: SpaceProperties,
     /// At (T_h + T_c)/2: the gap gas.
     pub gap: SpaceProperties,
-    /// γ at T_h [1].
+    /// γ at T_h \[1\].
     pub gamma_hot: f64,
     /// a/c of the finite-speed loss [s/m].
     pub finite_speed_a_over_c: f64,
     /// (1 − ε_reg) c_p ΔT (× ½ by option): regenerator loss per unit |ṁ_reg| [J/kg].
     pub regenerator_loss_per_mass: f64,
-    /// Loss rates that are constant over a cycle [W] (zero for the time-resolved ones).
+    /// Loss rates that are constant over a cycle \[W\] (zero for the time-resolved ones).
     pub constant_loss: LossSet,
     /// The constant factors of the instantaneous equations.
     pub instant: InstantConstants,
 }
 
 /// The products and quotients of the instantaneous equations that are constant at an operating
-/// point, evaluated once with the operations and operands the equations use: every instant is bit
-/// for bit what evaluating them at each crank angle gives, with fewer divisions.
+/// point, evaluated once: the instants need fewer divisions, and the inverse temperatures turn the
+/// seven divisions by a temperature at each point into products (the same values to round-off).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct InstantConstants {
     /// m_t r [J/K].
@@ -135,6 +135,11 @@ pub struct InstantConstants {
     pub speed_over_gas_constant: f64,
     /// The regenerator's term V_r/T_r of Σ V_i/T_i [m³/K].
     pub regenerator_reduced_volume: f64,
+    /// 1/T_h, 1/T_r, 1/T_c \[1/K\]: the volumes and flows multiply by them (a division fewer at
+    /// each of seven places a point; the same values to round-off).
+    pub inverse_t_hot: f64,
+    pub inverse_t_regenerator: f64,
+    pub inverse_t_cold: f64,
     /// r T_h, r T_r, r T_c: pressure over density [J/kg].
     pub rt_hot: f64,
     pub rt_regenerator: f64,
@@ -162,9 +167,9 @@ pub struct Rates {
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Instant {
     pub volumes: Volumes,
-    /// Uniform pressure p [Pa].
+    /// Uniform pressure p \[Pa\].
     pub pressure: f64,
-    /// Compression-space and expansion-space pressures with the flow drops [Pa].
+    /// Compression-space and expansion-space pressures with the flow drops \[Pa\].
     pub pressure_compression: f64,
     pub pressure_expansion: f64,
     /// Interface mass flows, positive towards the cold end [kg/s]:
@@ -175,12 +180,12 @@ pub struct Instant {
     pub flow_fe: f64,
     /// Representative regenerator flow (ṁ_kr + ṁ_rf)/2 [kg/s].
     pub flow_regenerator: f64,
-    /// p dV_e/dt and p dV_c/dt [W].
+    /// p dV_e/dt and p dV_c/dt \[W\].
     pub heat_flow_expansion: f64,
     pub heat_flow_compression: f64,
-    /// −p d(V_c + V_e)/dt [W].
+    /// −p d(V_c + V_e)/dt \[W\].
     pub indicated_power: f64,
-    /// Loss rates [W].
+    /// Loss rates \[W\].
     pub loss: LossSet,
     /// Drive torque [N m].
     pub shaft_torque: f64,
@@ -197,17 +202,6 @@ impl Instant {
             indicated_power: self.indicated_power,
             loss: self.loss,
         }
-    }
-}
-
-/// `x / t` for a positive finite `t`, without the division when `x` is a zero (±0/t is ±0):
-/// the quotient bit for bit. The dead volumes of a machine without a cooler or freezer are 0.
-#[inline(always)]
-fn per_temperature(x: f64, t: f64) -> f64 {
-    if x == 0.0 {
-        x
-    } else {
-        x / t
     }
 }
 
@@ -273,7 +267,7 @@ impl Model {
         }
     }
 
-    /// Grid points per revolution [1].
+    /// Grid points per revolution \[1\].
     pub fn substeps(&self) -> usize {
         self.grid.len()
     }
@@ -284,20 +278,20 @@ impl Model {
     }
 
     /// Σ V_i/T_i and its θ-derivative at one crank angle [m³/K, m³/(K rad)], with the
-    /// regenerator's constant term `regen_reduced` = V_r/T_r.
+    /// regenerator's constant term `regen_reduced` = V_r/T_r and the inverse temperatures.
     #[inline(always)]
     fn reduced_volume(
         &self,
         v: &Volumes,
-        t_hot: f64,
+        inverse_t_hot: f64,
         regen_reduced: f64,
-        t_cold: f64,
+        inverse_t_cold: f64,
     ) -> (f64, f64) {
         let p = &self.parameters;
-        let s = (v.compression + p.dead_volume.cooler) / t_hot
+        let s = (v.compression + p.dead_volume.cooler) * inverse_t_hot
             + regen_reduced
-            + (v.expansion + p.dead_volume.freezer) / t_cold;
-        let ds = v.d_compression / t_hot + v.d_expansion / t_cold;
+            + (v.expansion + p.dead_volume.freezer) * inverse_t_cold;
+        let ds = v.d_compression * inverse_t_hot + v.d_expansion * inverse_t_cold;
         (s, ds)
     }
 
@@ -316,19 +310,18 @@ impl Model {
     /// Pressure and the interface flows at one set of volumes.
     #[inline(always)]
     fn flows(&self, c: &CycleConstants, v: &Volumes) -> Flows {
-        let op = &c.operating_point;
-        let (t_h, t_r, t_c) = (op.T_hot, c.regenerator_temperature, op.T_cold);
         let p = &self.parameters;
         let k = &c.instant;
-        let (s, ds) = self.reduced_volume(v, t_h, k.regenerator_reduced_volume, t_c);
+        let (inv_h, inv_r, inv_c) = (k.inverse_t_hot, k.inverse_t_regenerator, k.inverse_t_cold);
+        let (s, ds) = self.reduced_volume(v, inv_h, k.regenerator_reduced_volume, inv_c);
         let pressure = k.mass_gas_constant / s;
         let dp = -pressure * ds / s;
         // dm_i/dt = ω (p' V_i + p V_i')/(r T_i); flows follow from the compression side.
         let w = k.speed_over_gas_constant;
-        let dm_c = w * (dp * v.compression + pressure * v.d_compression) / t_h;
-        let dm_k = per_temperature(w * dp * p.dead_volume.cooler, t_h);
-        let dm_r = w * dp * self.geometry.regenerator_gas_volume / t_r;
-        let dm_f = per_temperature(w * dp * p.dead_volume.freezer, t_c);
+        let dm_c = w * (dp * v.compression + pressure * v.d_compression) * inv_h;
+        let dm_k = w * dp * p.dead_volume.cooler * inv_h;
+        let dm_r = w * dp * self.geometry.regenerator_gas_volume * inv_r;
+        let dm_f = w * dp * p.dead_volume.freezer * inv_c;
         let ck = -dm_c;
         let kr = ck - dm_k;
         let rf = kr - dm_r;
@@ -343,7 +336,7 @@ impl Model {
         }
     }
 
-    /// Everything at crank angle `theta` [rad] for the cycle constants `c`.
+    /// Everything at crank angle `theta` \[rad\] for the cycle constants `c`.
     #[inline]
     pub fn instant(&self, c: &CycleConstants, theta: f64) -> Instant {
         self.instant_at(c, &self.mechanism.at(theta))
@@ -362,12 +355,41 @@ impl Model {
         self.evaluate(c, &self.grid[k]).rates()
     }
 
+    /// The sums over the grid's points (one revolution from a boundary, in grid order) of the
+    /// integrands: the pressure \[Pa\], heat flows, indicated power and loss rates \[W\]. Over a
+    /// periodic revolution the march's trapezoids add up to these sums times one substep's
+    /// duration (each point weighs ½ + ½), so one revolution's integrals come from one
+    /// rates-only pass with no per-segment energies. The constant loss rates enter once, n times
+    /// each.
+    pub fn grid_rate_sums(&self, c: &CycleConstants) -> Rates {
+        let mut sum = self.resolved_rate_sums(c);
+        sum.loss
+            .add_scaled(&c.constant_loss, self.grid.len() as f64);
+        sum
+    }
+
+    /// [`Model::grid_rate_sums`] without the constant loss rates (those sums are 0).
+    fn resolved_rate_sums(&self, c: &CycleConstants) -> Rates {
+        let mut resolved = *c;
+        resolved.constant_loss = LossSet::default();
+        let mut sum = Rates::default();
+        for v in &self.grid {
+            let r = self.evaluate(&resolved, v).rates();
+            sum.pressure += r.pressure;
+            sum.heat_flow_expansion += r.heat_flow_expansion;
+            sum.heat_flow_compression += r.heat_flow_compression;
+            sum.indicated_power += r.indicated_power;
+            sum.loss.add_scaled(&r.loss, 1.0);
+        }
+        sum
+    }
+
     /// Everything at one set of volumes.
     pub fn instant_at(&self, c: &CycleConstants, v: &Volumes) -> Instant {
         self.evaluate(c, v)
     }
 
-    /// The integrands at crank angle `theta` [rad]: [`Model::instant`]`.rates()` without the
+    /// The integrands at crank angle `theta` \[rad\]: [`Model::instant`]`.rates()` without the
     /// quantities only the outputs need (shaft torque, space pressures).
     #[inline]
     pub fn rates(&self, c: &CycleConstants, theta: f64) -> Rates {

@@ -170,7 +170,7 @@ impl Simulation {
         s
     }
 
-    /// Validates the parameters and inputs and starts at `start_time` [s]. Until a revolution
+    /// Validates the parameters and inputs and starts at `start_time` \[s\]. Until a revolution
     /// completes, the cycle averages are those of the steady cycle at the current inputs.
     pub fn new(
         parameters: Parameters,
@@ -246,7 +246,7 @@ impl Simulation {
         let constants = if inputs.same_operating_point(&self.state.inputs) {
             None
         } else {
-            Some(self.model.cycle_constants(inputs)?)
+            Some(self.model.cycle_constants_and_sums(inputs)?)
         };
         let integrated = self.state.parameters.crank_angle_source == CrankAngleSource::Integrated;
         if integrated && inputs.crank_angle.to_bits() != self.state.inputs.crank_angle.to_bits() {
@@ -254,9 +254,12 @@ impl Simulation {
                 "the crank_angle input is ignored with crank_angle_source = integrated (the shaft turns with speed from the start angle); set crank_angle_source = input to drive it".into()
             });
         }
-        if let Some(constants) = constants {
+        if let Some((constants, sums)) = constants {
             self.constants = constants;
-            self.revolution_cache = None;
+            // Constants that needed the grid sums (efficiency friction) bring the revolution.
+            self.revolution_cache = sums
+                .filter(|_| inputs.speed != 0.0)
+                .map(|s| RevolutionIntegral::from_rate_sums(&constants, &s));
             if inputs.speed * self.state.inputs.speed < 0.0 {
                 // Reversed: the revolution under way is no revolution; the next starts at the
                 // next boundary (at rest, `rest` does the same).
@@ -472,12 +475,12 @@ impl Simulation {
         self.instant_theta = start_theta;
     }
 
-    /// Current time [s].
+    /// Current time \[s\].
     pub fn time(&self) -> f64 {
         self.state.time
     }
 
-    /// Crank angle reached [rad].
+    /// Crank angle reached \[rad\].
     pub fn crank_angle(&self) -> f64 {
         self.state.theta
     }
