@@ -268,6 +268,20 @@ pub enum CrankAngleSource {
     Integrated,
 }
 
+/// The status an FMU call returns when it logs a notice (FMU parameter `notice_status`). The
+/// model itself only raises notices; this is how strict the caller wants to be about them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum NoticeStatus {
+    /// Notices inform only (default).
+    Ok,
+    /// A call that logs a notice returns a warning.
+    Warning,
+    /// A call that logs a notice returns a discard.
+    Discard,
+    /// A call that logs a notice returns an error.
+    Error,
+}
+
 /// How time is resolved (FMU parameter `time_resolution`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum TimeResolution {
@@ -308,6 +322,8 @@ pub struct Parameters {
     pub substeps: i32,
     /// Where the crank angle comes from.
     pub crank_angle_source: CrankAngleSource,
+    /// How a caller reports notices (not used by the physics).
+    pub notice_status: NoticeStatus,
     /// Crank-angle march or cycle averages.
     pub time_resolution: TimeResolution,
 }

@@ -21,6 +21,7 @@ from fmpy.fmi2 import (
 from support import (
     CYCLE,
     DECLARED_CATEGORIES,
+    ENUMS,
     DISCARD,
     ERROR,
     MD,
@@ -245,19 +246,31 @@ def test_outputs_in_initialization_mode_are_those_after_it():
     s.free()
 
 
-def test_a_correlation_range_warning_comes_once():
+def test_a_correlation_range_notice_comes_once_and_informs():
     s = Slave()
     assert status_of(s.fmu.setupExperiment, None, 0.0, None) == OK
     assert status_of(s.fmu.enterInitializationMode) == OK
     assert s.set(T_cold=30.0) == OK
-    assert status_of(s.fmu.exitInitializationMode) == WARNING
-    warnings = s.messages(WARNING, "logStatusWarning")
-    assert len(warnings) == 1 and "T_cold" in warnings[0], s.log
+    assert status_of(s.fmu.exitInitializationMode) == OK, "a notice does not change the status"
+    notices = s.messages(OK, "logNoticeRange")
+    assert len(notices) == 1 and "T_cold" in notices[0], s.log
     statuses = [s.step(k * H, H) for k in range(20)]
     assert set(statuses) == {OK}
     assert s.set(T_cold=35.0) == OK
-    assert s.step(20 * H, H) == OK, "the same reason is warned once per simulation"
-    assert len(s.messages(WARNING)) == 1
+    assert s.step(20 * H, H) == OK, "the same reason is told once per simulation"
+    assert len(s.messages(category="logNoticeRange")) == 1
+    assert not s.messages(WARNING)
+    s.free()
+
+
+def test_notice_status_escalates_notices():
+    s = Slave()
+    assert status_of(s.fmu.setupExperiment, None, 0.0, None) == OK
+    assert status_of(s.fmu.enterInitializationMode) == OK
+    assert s.set(T_cold=30.0, notice_status=ENUMS["NoticeStatus"]["warning"]) == OK
+    assert status_of(s.fmu.exitInitializationMode) == WARNING
+    assert len(s.messages(WARNING, "logNoticeRange")) == 1, s.log
+    assert s.step(0.0, H) == OK, "the instance goes on"
     s.free()
 
 
@@ -299,13 +312,13 @@ def test_variable_steps_and_a_shortened_last_step():
 
 def test_t_cold_above_t_hot_steps():
     # Every input inside its declared range simulates: T_cold above T_hot is a regime, not an
-    # error. (Its notice is logged; until notices return fmi2OK, the FMI layer's work, the step
-    # may return fmi2Warning.)
+    # error. Its notice is logged once, under logNoticeRegime, and the step returns fmi2OK.
     s = started()
     assert s.step(0.0, H) == OK
     before = s.reals()
     assert s.set(T_cold=300.0) == OK
-    assert s.step(H, H) in (OK, WARNING)
+    assert s.step(H, H) == OK
+    assert len(s.messages(OK, "logNoticeRegime")) == 1, s.log
     assert s.get("time") == pytest.approx(2 * H)
     assert all(math.isfinite(x) for x in s.reals())
     assert s.reals() != before
@@ -623,15 +636,42 @@ def test_cycle_outputs_are_finite_and_consistent_after_steps():
 
 def test_values_that_would_overflow_are_outside_the_declared_range():
     """A wire diameter of 1e-300 m would overflow the regenerator correlations: it is below the
-    declared minimum and refused at the set call; the declared minimum itself simulates finitely
-    (its validity notices may come as Warning until the FMI layer returns OK for notices)."""
+    declared minimum and refused at the set call; the declared minimum itself simulates finitely,
+    with every call fmi2OK (its validity notices are logged, not returned)."""
     s = Slave()
     assert status_of(s.fmu.setupExperiment, None, 0.0, None) == OK
     assert status_of(s.fmu.enterInitializationMode) == OK
     assert s.set(regenerator__wire_diameter=1e-300) == DISCARD
     assert "below its minimum" in s.log[-1][2], s.log[-1]
     assert s.set(regenerator__wire_diameter=float(VARS["regenerator.wire_diameter"].min)) == OK
-    assert status_of(s.fmu.exitInitializationMode) in (OK, WARNING)
-    assert s.step(0.0, H) in (OK, WARNING)
+    assert status_of(s.fmu.exitInitializationMode) == OK
+    assert s.step(0.0, H) == OK
     assert all(math.isfinite(x) for x in s.reals())
+    s.free()
+
+
+def test_a_huge_step_is_whole_revolutions_and_returns_ok():
+    """1e9 s at 3000 rpm (4.8e10 revolutions) at constant inputs: whole revolutions come from
+    the revolution cache, so the step is taken in full, with fmi2OK and finite outputs."""
+    s = Slave()
+    assert s.start(values={"speed": 314.159}) == OK
+    assert s.step(0.0, 1e9) == OK
+    assert s.fmu.getRealStatus(fmi2LastSuccessfulTime) == 1e9
+    assert all(x == x and abs(x) != float("inf") for x in s.reals())
+    s.free()
+
+
+def test_a_step_past_the_bound_of_work_stops_there_and_the_instance_goes_on():
+    """With 10^6 substeps a revolution, a 1e9 s step must march more than the bound of work per
+    call (10^6 substeps: the partial revolutions and the cache's one revolution): it stops at the
+    bound with fmi2Discard and the time reached (FMI 2.0 section 4.2.3); the importer goes on."""
+    s = Slave()
+    assert s.start(values={"speed": 314.159, "substeps": 1000000}) == OK
+    assert s.step(0.0, 1e9) == DISCARD
+    reached = s.fmu.getRealStatus(fmi2LastSuccessfulTime)
+    assert 0.0 < reached < 1e9
+    assert s.fmu.getBooleanStatus(fmi2Terminated) == 0
+    assert any("bound of work per call" in m for m in s.messages(DISCARD, "logStatusDiscard")), s.log
+    assert s.step(reached, H) == OK
+    assert all(x == x and abs(x) != float("inf") for x in s.reals())
     s.free()

@@ -242,14 +242,19 @@ impl Simulation {
         if inputs == self.state.inputs {
             return Ok(());
         }
+        // Everything that can fail comes before the first change.
+        let constants = if inputs.same_operating_point(&self.state.inputs) {
+            None
+        } else {
+            Some(self.model.cycle_constants_and_sums(inputs)?)
+        };
         let integrated = self.state.parameters.crank_angle_source == CrankAngleSource::Integrated;
         if integrated && inputs.crank_angle.to_bits() != self.state.inputs.crank_angle.to_bits() {
             self.state.notice(Category::Input, "crank_angle_ignored", || {
                 "the crank_angle input is ignored with crank_angle_source = integrated (the shaft turns with speed from the start angle); set crank_angle_source = input to drive it".into()
             });
         }
-        if !inputs.same_operating_point(&self.state.inputs) {
-            let (constants, sums) = self.model.cycle_constants_and_sums(inputs)?;
+        if let Some((constants, sums)) = constants {
             self.constants = constants;
             // Constants that needed the grid sums (efficiency friction) bring the revolution.
             self.revolution_cache = sums
@@ -268,6 +273,41 @@ impl Simulation {
         self.instant_theta = self.step_start_angle();
         self.instant = instant_at(&self.model, &self.constants, self.instant_theta);
         self.refresh_outputs();
+        Ok(())
+    }
+
+    /// Sets `inputs` and advances by `h` \[s\], or refuses with nothing changed: the inputs and
+    /// the step are both checked before either takes effect (what an FMU's step needs, so that a
+    /// refused step leaves no trace).
+    pub fn advance(&mut self, inputs: Inputs, h: f64) -> Result<(), ModelError> {
+        inputs.validate()?;
+        let start = match self.state.parameters.crank_angle_source {
+            CrankAngleSource::Input => inputs.crank_angle,
+            CrankAngleSource::Integrated => self.state.theta,
+        };
+        self.check_step(start, inputs.speed, h)?;
+        self.set_inputs(inputs)?;
+        self.step(h)
+    }
+
+    /// Whether a step of `h` \[s\] at `omega` \[rad/s\] from the angle `start` \[rad\] can be
+    /// taken: `h` finite and positive, and, marching the crank angle, every grid index on the way
+    /// exact.
+    fn check_step(&self, start: f64, omega: f64, h: f64) -> Result<(), ModelError> {
+        if !(h.is_finite() && h > 0.0) {
+            return Err(ModelError::Step(format!(
+                "step size {h} s is invalid: allowed a finite value > 0"
+            )));
+        }
+        let averaged = self.state.parameters.time_resolution == TimeResolution::CycleAverage;
+        let grid = Grid::new(self.constants.substeps);
+        let farthest = self.state.theta.abs().max(start.abs()) + 2.0 * PI;
+        if !averaged && !grid.holds(farthest + (omega * h).abs()) {
+            return Err(ModelError::Step(format!(
+                "a step of {h} s at {omega} rad/s turns the shaft by {:e} rad, more than the crank-angle grid can index ({MAX_GRID_INDEX:e} substeps): take shorter steps",
+                omega * h
+            )));
+        }
         Ok(())
     }
 
@@ -303,9 +343,17 @@ impl Simulation {
     /// be built for new inputs; whole revolutions from the cache are free, and in
     /// `cycle_average` nothing is marched but that one revolution.
     pub fn substeps_in(&self, h: f64) -> f64 {
+        self.substeps_for(&self.state.inputs, h)
+    }
+
+    /// As [`Simulation::substeps_in`], for a step with `inputs` set first (the cache counts only
+    /// if they keep the operating point): what [`Simulation::advance`] will march.
+    pub fn substeps_for(&self, inputs: &Inputs, h: f64) -> f64 {
         let grid = Grid::new(self.constants.substeps);
-        let omega = self.state.inputs.speed;
-        let build = if self.revolution_cache.is_some() || omega == 0.0 {
+        let omega = inputs.speed;
+        let cached =
+            self.revolution_cache.is_some() && inputs.same_operating_point(&self.state.inputs);
+        let build = if cached || omega == 0.0 {
             0.0
         } else {
             grid.n as f64
@@ -321,7 +369,10 @@ impl Simulation {
         if !(self.use_revolution_cache && all.is_finite() && omega != 0.0) {
             return all;
         }
-        let theta0 = self.step_start_angle();
+        let theta0 = match self.state.parameters.crank_angle_source {
+            CrankAngleSource::Input => inputs.crank_angle,
+            CrankAngleSource::Integrated => self.state.theta,
+        };
         match revolution::whole_revolutions(&grid, theta0, theta0 + omega * h) {
             Some(w) => w.marched_segments(&grid, theta0, theta0 + omega * h) + build,
             None => all,
@@ -345,21 +396,9 @@ impl Simulation {
     /// nothing changed, for an invalid `h` or, marching the crank angle, a step whose grid index
     /// would pass [`MAX_GRID_INDEX`].
     pub fn step(&mut self, h: f64) -> Result<(), ModelError> {
-        if !(h.is_finite() && h > 0.0) {
-            return Err(ModelError::Step(format!(
-                "step size {h} s is invalid: allowed a finite value > 0"
-            )));
-        }
         let omega = self.state.inputs.speed;
+        self.check_step(self.step_start_angle(), omega, h)?;
         let averaged = self.state.parameters.time_resolution == TimeResolution::CycleAverage;
-        let grid = Grid::new(self.constants.substeps);
-        let farthest = self.state.theta.abs().max(self.step_start_angle().abs()) + 2.0 * PI;
-        if !averaged && !grid.holds(farthest + (omega * h).abs()) {
-            return Err(ModelError::Step(format!(
-                "a step of {h} s at {omega} rad/s turns the shaft by {:e} rad, more than the crank-angle grid can index ({MAX_GRID_INDEX:e} substeps): take shorter steps",
-                omega * h
-            )));
-        }
         let theta0 = self.continue_angle(self.step_start_angle());
         // The instant at the step start is usually the one the last step ended on.
         let start = if theta0.to_bits() == self.instant_theta.to_bits() {
@@ -490,5 +529,59 @@ impl Simulation {
             revolutions: self.state.turned / (2.0 * PI),
             gas_mass: self.constants.gas_mass,
         };
+    }
+}
+
+/// Additions for callers that bound and check the work (the FMU layer).
+impl Simulation {
+    /// Whether notices are waiting to be taken.
+    pub fn has_pending_notices(&self) -> bool {
+        !self.state.pending_notices.is_empty()
+    }
+
+    /// The keys of the warnings raised so far.
+    pub fn raised_notices(&self) -> impl Iterator<Item = &str> {
+        self.state.warned.iter().map(String::as_str)
+    }
+
+    /// The crank-angle substep \[rad\] of the integration grid.
+    pub fn substep_angle(&self) -> f64 {
+        Grid::new(self.constants.substeps).substep
+    }
+
+    /// Checks that the simulation's own numbers are finite and consistent: time, shaft angle and
+    /// angle turned, the revolution under way, averages, totals and outputs. For restored states.
+    pub fn check_numbers(&self) -> Result<(), String> {
+        let s = &self.state;
+        let r = &s.revolution;
+        let scalars = [
+            ("time", s.time),
+            ("crank angle reached", s.theta),
+            ("angle turned", s.turned),
+            ("revolution duration", r.duration),
+            ("revolution indicated work", r.indicated_work),
+            ("revolution expansion heat", r.expansion_heat),
+            ("revolution compression heat", r.compression_heat),
+            ("revolution pressure time", r.pressure_time),
+        ];
+        if let Some((name, v)) = scalars.iter().find(|(_, v)| !v.is_finite()) {
+            return Err(format!("{name} = {v} is not finite"));
+        }
+        if !r.loss.all_finite() {
+            return Err("the losses of the revolution under way are not finite".into());
+        }
+        if r.duration < 0.0 {
+            return Err(format!("revolution duration = {} is negative", r.duration));
+        }
+        if !s.averages.all_finite() {
+            return Err("the cycle averages are not finite".into());
+        }
+        if !(s.totals.input.is_finite() && s.totals.net_cooling.is_finite()) {
+            return Err("the energy totals are not finite".into());
+        }
+        if !self.outputs.all_finite() {
+            return Err("the outputs at the restored angle are not finite".into());
+        }
+        Ok(())
     }
 }

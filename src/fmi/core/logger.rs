@@ -1,11 +1,14 @@
-//! The instance's logger: the importer's `fmi2CallbackLogger`, the log categories of
+//! The instance's logger: a sink for the importer's logger callback (made by the shell), the log categories of
 //! `modelDescription.xml` and which of them are switched on.
 //!
 //! - Categories (exactly the description's `<LogCategories>`, checked by a test):
-//!   `logStatusWarning`, `logStatusDiscard`, `logStatusError`, `logStatusFatal`, `logFmiCalls`, and `logAll` (all of
-//!   them). A message always carries one of the first four: never a NULL category.
-//! - At `fmi2Instantiate` the three status categories are on (a non-OK status always comes with
-//!   its reason) and `logFmiCalls` is on exactly when `loggingOn` is true.
+//!   `logStatusWarning`, `logStatusDiscard`, `logStatusError`, `logStatusFatal`, `logFmiCalls`,
+//!   one category per kind of notice (`logNoticeRange`, `logNoticeIgnoredInput`,
+//!   `logNoticeCrankAngleJump`, `logNoticeRegime`, `logNoticeReversedRotation`), and `logAll`
+//!   (all of them). A message always carries one of them: never a NULL category.
+//! - At `fmi2Instantiate` the status and notice categories are on (a non-OK status always comes
+//!   with its reason, a notice is always told) and `logFmiCalls` is on exactly when `loggingOn` is
+//!   true.
 //!   `fmi2SetDebugLogging(c, on, 0, NULL)` switches every category to `on`; with a list, only the
 //!   listed ones (`logAll`: all). An unknown name refuses the whole call and changes nothing.
 //!   `fmi2Reset` keeps these settings: they belong to the importer, not to the model.
@@ -13,32 +16,20 @@
 //!   written `%%` (importers run `vsnprintf` on it) and `#` is written `##` (FMI 2.0 §2.1.5:
 //!   `#r<vr>#` references a variable). Status `fmi2Pending` is never logged.
 
-use super::types::{
-    fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Discard, fmi2Error, fmi2Fatal, fmi2OK,
-    fmi2Status, fmi2Warning,
-};
-use std::ffi::CString;
-
 /// The statuses an FMI function returns.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Status {
-    Ok,
-    Warning,
-    Discard,
-    Error,
-    Fatal,
+    Ok = 0,
+    Warning = 1,
+    Discard = 2,
+    Error = 3,
+    Fatal = 4,
 }
 
 impl Status {
-    /// The C value.
-    pub fn to_c(self) -> fmi2Status {
-        match self {
-            Status::Ok => fmi2OK,
-            Status::Warning => fmi2Warning,
-            Status::Discard => fmi2Discard,
-            Status::Error => fmi2Error,
-            Status::Fatal => fmi2Fatal,
-        }
+    /// The C value, the same in FMI 2 (`fmi2OK` = 0 … `fmi2Fatal` = 4) and FMI 3 (`fmi3OK` …).
+    pub fn to_c(self) -> u32 {
+        self as u32
     }
 }
 
@@ -50,15 +41,28 @@ pub enum Category {
     StatusError,
     StatusFatal,
     FmiCalls,
+    NoticeRange,
+    NoticeIgnoredInput,
+    NoticeCrankAngleJump,
+    NoticeRegime,
+    NoticeReversedRotation,
 }
 
+/// How many categories there are (other than `logAll`).
+const COUNT: usize = 10;
+
 impl Category {
-    const ALL: [Category; 5] = [
+    pub const ALL: [Category; COUNT] = [
         Category::StatusWarning,
         Category::StatusDiscard,
         Category::StatusError,
         Category::StatusFatal,
         Category::FmiCalls,
+        Category::NoticeRange,
+        Category::NoticeIgnoredInput,
+        Category::NoticeCrankAngleJump,
+        Category::NoticeRegime,
+        Category::NoticeReversedRotation,
     ];
 
     /// The name in `<LogCategories>`.
@@ -69,6 +73,11 @@ impl Category {
             Category::StatusError => "logStatusError",
             Category::StatusFatal => "logStatusFatal",
             Category::FmiCalls => "logFmiCalls",
+            Category::NoticeRange => "logNoticeRange",
+            Category::NoticeIgnoredInput => "logNoticeIgnoredInput",
+            Category::NoticeCrankAngleJump => "logNoticeCrankAngleJump",
+            Category::NoticeRegime => "logNoticeRegime",
+            Category::NoticeReversedRotation => "logNoticeReversedRotation",
         }
     }
 
@@ -92,66 +101,22 @@ impl Category {
 pub const LOG_ALL: &str = "logAll";
 
 /// Every name `fmi2SetDebugLogging` accepts, in the description's order.
-pub const DECLARED_CATEGORIES: [&str; 6] = [
+pub const DECLARED_CATEGORIES: [&str; COUNT + 1] = [
     "logStatusWarning",
     "logStatusDiscard",
     "logStatusError",
     "logStatusFatal",
     "logFmiCalls",
+    "logNoticeRange",
+    "logNoticeIgnoredInput",
+    "logNoticeCrankAngleJump",
+    "logNoticeRegime",
+    "logNoticeReversedRotation",
     LOG_ALL,
 ];
 
 /// Where messages go: (status, category name, message already escaped for printf).
 pub type Sink = Box<dyn FnMut(Status, &'static str, &str) + Send>;
-
-/// The importer's `componentEnvironment`, an opaque pointer that is only handed back to the
-/// importer's own logger.
-struct Environment(fmi2ComponentEnvironment);
-
-// SAFETY: the FMU never dereferences the pointer; it passes it back to the importer's logger,
-// which FMI allows to be called from whichever thread calls into the instance (FMI 2.0 §2.1.3:
-// one instance is never called concurrently, but may be called from different threads).
-unsafe impl Send for Environment {}
-
-impl Environment {
-    /// The pointer (a method, so that closures capture the whole `Send` wrapper).
-    fn get(&self) -> fmi2ComponentEnvironment {
-        self.0
-    }
-}
-
-/// A sink calling the importer's C logger with its `componentEnvironment` and the instance name
-/// (copied: the importer's strings are only valid during `fmi2Instantiate`).
-pub fn c_sink(
-    logger: fmi2CallbackLogger,
-    environment: fmi2ComponentEnvironment,
-    instance_name: &str,
-) -> Option<Sink> {
-    let logger = logger?;
-    let environment = Environment(environment);
-    let name = to_c_string(instance_name);
-    Some(Box::new(move |status, category, message| {
-        let category = to_c_string(category);
-        let message = to_c_string(message);
-        // SAFETY: `logger` is the importer's fmi2CallbackLogger, valid for the instance's life
-        // (FMI 2.0 §2.1.5); every string argument is a NUL-terminated copy that outlives the
-        // call; the message is a printf format with every `%` escaped, so no varargs are read.
-        unsafe {
-            logger(
-                environment.get(),
-                name.as_ptr(),
-                status.to_c(),
-                category.as_ptr(),
-                message.as_ptr(),
-            )
-        }
-    }))
-}
-
-/// A C string of `s`, with any NUL byte written as `\0`.
-fn to_c_string(s: &str) -> CString {
-    CString::new(s.replace('\0', "\\0")).expect("no NUL bytes left")
-}
 
 /// `s` as a printf format string that prints `s`, with `#` escaped as FMI requires.
 pub fn escape(s: &str) -> String {
@@ -169,13 +134,13 @@ pub fn escape(s: &str) -> String {
 /// The logger of one instance.
 pub struct Logger {
     sink: Sink,
-    enabled: [bool; 5],
+    enabled: [bool; COUNT],
 }
 
 impl Logger {
     /// A logger with the categories of `fmi2Instantiate(…, loggingOn)`.
     pub fn new(sink: Sink, logging_on: bool) -> Logger {
-        let mut enabled = [true; 5];
+        let mut enabled = [true; COUNT];
         enabled[Category::FmiCalls.index()] = logging_on;
         Logger { sink, enabled }
     }
@@ -187,7 +152,11 @@ impl Logger {
 
     /// Logs `message` with `status` under the status's category, if that category is on.
     pub fn log(&mut self, status: Status, message: &str) {
-        let category = Category::of(status);
+        self.log_in(Category::of(status), status, message);
+    }
+
+    /// Logs `message` with `status` under `category`, if that category is on.
+    pub fn log_in(&mut self, category: Category, status: Status, message: &str) {
         if self.enabled(category) {
             (self.sink)(status, category.name(), &escape(message));
         }
@@ -203,7 +172,7 @@ impl Logger {
             return Err(unknown.clone());
         }
         if categories.is_empty() {
-            self.enabled = [on; 5];
+            self.enabled = [on; COUNT];
         }
         for name in categories {
             for c in Category::ALL {

@@ -1,7 +1,7 @@
 //! The FMU state: everything `fmi2GetFMUstate` saves and `fmi2SetFMUstate` restores, and its
 //! serialized form.
 //!
-//! A state is the instance's [`ModelState`]: the phase of the state machine, the experiment, the
+//! A state is the instance's [`InstanceState`]: the phase of the state machine, the experiment, the
 //! parameter and input values set, and the running [`Simulation`] (time, integrator state, cycle
 //! accumulators, warnings already raised). It holds no pointer, so it restores in another instance
 //! and another process. The logger settings are not part of it (they belong to the importer).
@@ -13,14 +13,14 @@
 //! | 8 | magic `STIRLFMU` |
 //! | 4 | format version ([`FORMAT_VERSION`]) |
 //! | 4 + n | length and bytes of the GUID of the build that wrote it |
-//! | 8 + m | length and bytes of the payload: the `ModelState` in postcard (serde) |
+//! | 8 + m | length and bytes of the payload: the `InstanceState` in postcard (serde) |
 //! | 4 | CRC-32 (IEEE) of everything before |
 //!
 //! Reading checks, in order: the size, the magic, the version, the GUID, the lengths, the checksum,
 //! that postcard decodes the payload exactly, and that the state is one the FMU can be in (finite
 //! times and values, valid parameters once initialized). Anything else is refused with a reason.
 
-use super::instance::Phase;
+use super::phase::Phase;
 use crate::model::params::{Inputs, Parameters};
 use crate::model::simulation::Simulation;
 use crate::variables::{self, BaseType, Causality};
@@ -28,9 +28,10 @@ use serde::{Deserialize, Serialize};
 
 /// The leading bytes of a serialized state.
 pub const MAGIC: [u8; 8] = *b"STIRLFMU";
-/// Bumped whenever [`ModelState`]'s serialized shape or anything inside it changes. Version 2
-/// holds the parameters once (version 1 had them both beside and inside the simulation).
-pub const FORMAT_VERSION: u32 = 2;
+/// Bumped whenever [`InstanceState`]'s serialized shape or anything inside it changes. Version 4
+/// holds the parameters once (registry) and the model's notices as data (envelope); versions 2
+/// and 3 each had one of the two, version 1 neither.
+pub const FORMAT_VERSION: u32 = 4;
 
 /// `fmi2SetupExperiment`'s arguments.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -58,7 +59,7 @@ impl Experiment {
 /// Everything that makes up the FMU state.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(into = "SavedState", from = "SavedState")]
-pub struct ModelState {
+pub struct InstanceState {
     /// Where the instance is in the FMI state machine.
     pub phase: Phase,
     pub experiment: Experiment,
@@ -70,7 +71,7 @@ pub struct ModelState {
     pub simulation: Option<Simulation>,
 }
 
-/// The serialized shape of a [`ModelState`]: the parameters once, on their own until the
+/// The serialized shape of a [`InstanceState`]: the parameters once, on their own until the
 /// simulation starts and inside it from then on (they are `fixed`: the simulation's are the
 /// instance's).
 #[derive(Serialize, Deserialize)]
@@ -91,8 +92,8 @@ enum Run {
     Simulating(Simulation),
 }
 
-impl From<ModelState> for SavedState {
-    fn from(s: ModelState) -> SavedState {
+impl From<InstanceState> for SavedState {
+    fn from(s: InstanceState) -> SavedState {
         let run = match s.simulation {
             Some(sim) => {
                 debug_assert_eq!(*sim.parameters(), s.parameters, "fixed parameters changed");
@@ -109,13 +110,13 @@ impl From<ModelState> for SavedState {
     }
 }
 
-impl From<SavedState> for ModelState {
-    fn from(s: SavedState) -> ModelState {
+impl From<SavedState> for InstanceState {
+    fn from(s: SavedState) -> InstanceState {
         let (parameters, simulation) = match s.run {
             Run::Configuring(p) => (p, None),
             Run::Simulating(sim) => (*sim.parameters(), Some(sim)),
         };
-        ModelState {
+        InstanceState {
             phase: s.phase,
             experiment: s.experiment,
             parameters,
@@ -125,10 +126,10 @@ impl From<SavedState> for ModelState {
     }
 }
 
-impl ModelState {
+impl InstanceState {
     /// The state right after `fmi2Instantiate` (and `fmi2Reset`).
-    pub fn start() -> ModelState {
-        ModelState {
+    pub fn start() -> InstanceState {
+        InstanceState {
             phase: Phase::Instantiated,
             experiment: Experiment::DEFAULT,
             parameters: variables::start_parameters(),
@@ -147,46 +148,93 @@ impl ModelState {
         if !e.start_time.is_finite() || !finite(e.stop_time) || !finite(e.tolerance) {
             return Err("a non-finite start time, stop time or tolerance".into());
         }
-        let outputs = Default::default();
-        for v in variables::VARIABLES
-            .iter()
-            .filter(|v| v.base == BaseType::Real)
-        {
-            if matches!(v.causality, Causality::Parameter | Causality::Input) {
-                let x = variables::get_real(
-                    v.value_reference,
-                    &self.parameters,
-                    &self.inputs,
-                    &outputs,
-                    0.0,
-                );
-                if !x.is_some_and(f64::is_finite) {
-                    return Err(format!("a non-finite value of {}", v.name));
-                }
-            }
+        if e.tolerance.is_some_and(|t| t < 0.0) || e.stop_time.is_some_and(|s| s < e.start_time) {
+            return Err("a negative tolerance or a stop time before the start time".into());
         }
+        check_values("", &self.parameters, &self.inputs)?;
         let initialized = matches!(self.phase, Phase::StepComplete | Phase::Terminated);
         match &self.simulation {
-            None if initialized => Err(format!("phase {:?} without a simulation", self.phase)),
+            None if initialized => Err(format!(
+                "phase {} without a simulation",
+                self.phase.describe()
+            )),
             Some(_) if matches!(self.phase, Phase::Instantiated | Phase::InitializationMode) => {
-                Err(format!("phase {:?} with a simulation", self.phase))
+                Err(format!("phase {} with a simulation", self.phase.describe()))
             }
             Some(s) => {
                 s.parameters()
                     .validate()
                     .map_err(|e| format!("invalid parameters: {e}"))?;
-                if !s.time().is_finite() {
-                    return Err("a non-finite simulation time".into());
-                }
-                Ok(())
+                check_simulation(s, self)
             }
             None => Ok(()),
         }
     }
 }
 
+/// Every Real parameter and input finite and within its declared min/max.
+fn check_values(whose: &str, parameters: &Parameters, inputs: &Inputs) -> Result<(), String> {
+    let outputs = Default::default();
+    for v in variables::VARIABLES
+        .iter()
+        .filter(|v| v.base == BaseType::Real)
+        .filter(|v| matches!(v.causality, Causality::Parameter | Causality::Input))
+    {
+        let x = variables::get_real(v.value_reference, parameters, inputs, &outputs, 0.0);
+        let Some(x) = x.filter(|x| x.is_finite()) else {
+            return Err(format!("a non-finite {whose}value of {}", v.name));
+        };
+        if v.min.is_some_and(|m| x < m) || v.max.is_some_and(|m| x > m) {
+            return Err(format!(
+                "{whose}{} = {x} outside its declared range {}..{}",
+                v.name,
+                v.min.unwrap_or(f64::NEG_INFINITY),
+                v.max.unwrap_or(f64::INFINITY)
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The shaft angle beyond which the crank-angle grid index (angle / substep) is no longer an
+/// exact integer in floating point: 2^53 substeps.
+pub(crate) fn max_shaft_angle(s: &Simulation) -> f64 {
+    9_007_199_254_740_992.0 * s.substep_angle()
+}
+
+/// The running simulation's own numbers: finite, in range and consistent with the rest.
+fn check_simulation(s: &Simulation, state: &InstanceState) -> Result<(), String> {
+    if *s.parameters() != state.parameters {
+        return Err("the simulation's parameters differ from the parameters set".into());
+    }
+    check_values("simulation ", s.parameters(), s.inputs())?;
+    s.check_numbers()?;
+    let theta = s.crank_angle();
+    if theta.abs() > max_shaft_angle(s) {
+        return Err(format!(
+            "a shaft angle of {theta} rad, beyond the {:e} rad the grid resolves",
+            max_shaft_angle(s)
+        ));
+    }
+    let e = &state.experiment;
+    let tolerance = 1e-9 * s.time().abs().max(1.0);
+    if s.time() < e.start_time - tolerance || e.stop_time.is_some_and(|t| s.time() > t + tolerance)
+    {
+        return Err(format!(
+            "a simulation time {} s outside the experiment's {}..{} s",
+            s.time(),
+            e.start_time,
+            e.stop_time.unwrap_or(f64::INFINITY)
+        ));
+    }
+    if s.has_pending_notices() {
+        return Err("notices pending (a state is saved between calls, when none is)".into());
+    }
+    Ok(())
+}
+
 /// The serialized form of a state.
-pub fn serialize(state: &ModelState) -> Vec<u8> {
+pub fn serialize(state: &InstanceState) -> Vec<u8> {
     let payload = postcard::to_stdvec(state).expect("the model state is serializable");
     let guid = variables::GUID.as_bytes();
     let mut out = Vec::with_capacity(8 + 4 + 4 + guid.len() + 8 + payload.len() + 4);
@@ -229,7 +277,7 @@ impl<'a> Reader<'a> {
 }
 
 /// The state of a serialized form, or why it is refused.
-pub fn deserialize(bytes: &[u8]) -> Result<ModelState, String> {
+pub fn deserialize(bytes: &[u8]) -> Result<InstanceState, String> {
     let mut r = Reader(bytes);
     if r.take(MAGIC.len(), "the magic")? != MAGIC {
         return Err("not a serialized state of this FMU (wrong magic bytes)".into());
@@ -261,7 +309,7 @@ pub fn deserialize(bytes: &[u8]) -> Result<ModelState, String> {
     if crc32fast::hash(&bytes[..body_len]) != crc {
         return Err("checksum mismatch: the bytes were changed".into());
     }
-    let (state, rest): (ModelState, _) =
+    let (state, rest): (InstanceState, _) =
         postcard::take_from_bytes(payload).map_err(|e| format!("undecodable payload: {e}"))?;
     if !rest.is_empty() {
         return Err(format!("{} undecoded payload bytes", rest.len()));
@@ -276,8 +324,8 @@ pub fn deserialize(bytes: &[u8]) -> Result<ModelState, String> {
 mod tests {
     use super::*;
 
-    fn sample() -> ModelState {
-        let mut s = ModelState::start();
+    fn sample() -> InstanceState {
+        let mut s = InstanceState::start();
         s.phase = Phase::InitializationMode;
         s.experiment = Experiment {
             set_up: true,

@@ -1,0 +1,590 @@
+//! One FMU instance and its FMI 2.0 co-simulation state machine, in safe Rust: the C ABI
+//! (a shell, such as [`crate::fmi::fmi2`]) only turns pointers into slices and strings and calls
+//! these methods.
+//!
+//! State machine (FMI 2.0.5 §4.2.4) and the choices made where the standard leaves room:
+//!
+//! - Phases: Instantiated → (fmi2SetupExperiment) fmi2EnterInitializationMode → Initialization
+//!   Mode → fmi2ExitInitializationMode → Step Complete → fmi2Terminate → Terminated;
+//!   fmi2Reset from any phase but Fatal → Instantiated with every start value.
+//!   `fmi2DoStep` never returns Pending (stepInProgress never occurs); it returns Discard when
+//!   the bound of work per call stopped it short ([`step`]), and the instance then stays in Step
+//!   Complete (not stepFailed) so that the importer can go on from the time reached.
+//! - Notices (a range left, an ignored or jumping crank_angle, T_cold ≥ T_hot, reversed
+//!   rotation) are logged once each in their own category and return the status the
+//!   `notice_status` parameter chooses, fmi2OK by default ([`super::notices`]).
+//! - A *refused* call (a call in a phase where it is not allowed, a NULL pointer, an unknown value
+//!   reference, a non-finite or out-of-range value, a step that does not continue the last one,
+//!   invalid parameters at fmi2ExitInitializationMode) returns fmi2Error (fmi2Discard for a value
+//!   outside the variable's min/max or enumeration), logs why, and leaves the instance exactly as
+//!   it was: the importer can correct the call and go on. In particular invalid parameters keep
+//!   the instance in Initialization Mode.
+//! - The outputs are checked after initialization and after every step: a model outside its
+//!   domain (non-finite outputs) refuses fmi2ExitInitializationMode (staying in Initialization
+//!   Mode) or fails the step; an OK status never comes with a NaN or infinite output.
+//! - Only a failure inside the model's step moves the instance to the Error phase (with the
+//!   simulation as it was before that step), where
+//!   fmi2Reset, fmi2SetFMUstate, the other state functions, fmi2SetDebugLogging, fmi2FreeInstance
+//!   and (for debugging) the getters are allowed. A panic moves it to Fatal: only
+//!   fmi2FreeInstance remains.
+//! - Getters are allowed in Initialization Mode, Step Complete, Terminated and Error (not in
+//!   Instantiated, as in the standard's table). In Initialization Mode outputs come from a
+//!   provisional simulation built from the values set so far (and reused at
+//!   fmi2ExitInitializationMode when nothing changed since).
+//! - Parameters (all `fixed`) are settable in Instantiated and Initialization Mode; inputs in
+//!   Instantiated (the compatible choice), Initialization Mode and Step Complete. An input takes
+//!   effect at the next fmi2DoStep, which validates the whole operating point then (so inputs that
+//!   depend on each other, such as T_cold < T_hot, may be set one at a time); getting an input
+//!   returns the value set.
+//! - A batched set is all or nothing: the first refused element refuses the whole call.
+//! - fmi2DoStep(t, h): t must equal the instance time within 1e-9·max(1, |time|); h must be finite
+//!   and > 0; with a defined stopTime, t + h must not pass it (same tolerance). The model steps to
+//!   exactly t + h (not an accumulated sum), with the inputs in force at t.
+//! - fmi2GetRealStatus(fmi2LastSuccessfulTime) and fmi2GetBooleanStatus(fmi2Terminated) (true
+//!   once terminated) answer; every other kind returns fmi2Discard.
+
+mod access;
+#[cfg(test)]
+mod envelope_tests;
+mod step;
+
+pub use step::MAX_SUBSTEPS_PER_STEP;
+
+pub use super::phase::Phase;
+
+use super::logger::{Category, Logger, Sink, Status};
+use super::state::{self, Experiment, InstanceState};
+use crate::model::outputs::Outputs;
+use crate::model::simulation::Simulation;
+use crate::variables::{self, BaseType, Causality, SetError, VariableInfo};
+
+use Phase::*;
+
+/// Relative tolerance of time comparisons (communication points, stop time).
+const TIME_TOLERANCE: f64 = 1e-9;
+
+fn close(a: f64, b: f64) -> bool {
+    (a - b).abs() <= TIME_TOLERANCE * b.abs().max(1.0)
+}
+
+/// The outputs of a simulation that are not finite ("name = value", at most five), if any: a
+/// model outside its domain (parameters that pass validation but overflow, say) must not hand
+/// NaN or infinity to the importer with an OK status.
+fn non_finite_outputs(sim: &Simulation) -> Option<String> {
+    // The fast path of every step; the slow one below only names what is not finite.
+    if sim.outputs().all_finite() {
+        return None;
+    }
+    let bad: Vec<String> = variables::VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Output && v.base == BaseType::Real)
+        .filter_map(|v| {
+            let x = variables::get_real(
+                v.value_reference,
+                sim.parameters(),
+                sim.inputs(),
+                sim.outputs(),
+                sim.time(),
+            )?;
+            (!x.is_finite()).then(|| format!("{} = {x}", v.name))
+        })
+        .collect();
+    if bad.is_empty() {
+        None
+    } else {
+        let more = if bad.len() > 5 {
+            format!(" and {} more", bad.len() - 5)
+        } else {
+            String::new()
+        };
+        Some(format!("{}{more}", bad[..bad.len().min(5)].join(", ")))
+    }
+}
+
+/// The `fmuType` value of a co-simulation instance (`fmi2CoSimulation`; an FMI 3 shell, whose
+/// `fmi3InstantiateCoSimulation` has no type argument, passes it too).
+pub const CO_SIMULATION: u32 = 1;
+/// The `fmuType` value of a model-exchange instance (`fmi2ModelExchange`), refused.
+pub const MODEL_EXCHANGE: u32 = 0;
+/// The status kind `fmi2LastSuccessfulTime`, answered by [`Instance::get_real_status`].
+pub const LAST_SUCCESSFUL_TIME: u32 = 2;
+/// The status kind `fmi2Terminated`, answered by [`Instance::get_boolean_status`].
+pub const TERMINATED: u32 = 3;
+
+/// The arguments of `fmi2Instantiate`, as safe values.
+#[derive(Clone, Copy, Debug)]
+pub struct Instantiation<'a> {
+    /// None when the pointer was NULL.
+    pub instance_name: Option<&'a str>,
+    /// The standard's `fmuType` value: [`CO_SIMULATION`], [`MODEL_EXCHANGE`] or another.
+    pub fmu_type: u32,
+    pub guid: Option<&'a str>,
+    pub resource_location: Option<&'a str>,
+    pub logging_on: bool,
+}
+
+/// The value references of every Real variable (the tests read them all at once).
+#[cfg(test)]
+pub(crate) fn real_value_references() -> Vec<u32> {
+    variables::VARIABLES
+        .iter()
+        .filter(|v| v.base == BaseType::Real)
+        .map(|v| v.value_reference)
+        .collect()
+}
+
+#[cfg(test)]
+impl Instantiation<'static> {
+    /// A co-simulation instance of this build named `name`, without resources (the tests').
+    pub(crate) fn named(name: &'static str, logging_on: bool) -> Self {
+        Instantiation {
+            instance_name: Some(name),
+            fmu_type: CO_SIMULATION,
+            guid: Some(variables::GUID),
+            resource_location: None,
+            logging_on,
+        }
+    }
+}
+
+/// An instance of the FMU.
+pub struct Instance {
+    name: String,
+    resource_location: Option<std::path::PathBuf>,
+    logger: Logger,
+    /// Everything the FMU state (fmi2GetFMUstate) saves.
+    state: InstanceState,
+    /// Built on demand in Initialization Mode to answer output getters; dropped on any set.
+    provisional: Option<Simulation>,
+    /// The most crank-angle substeps one fmi2DoStep marches ([`MAX_SUBSTEPS_PER_STEP`]).
+    max_substeps: f64,
+    /// Substeps marched by the steps so far, by the model's count (the tests of the bound).
+    marched: f64,
+}
+
+/// An FMI Boolean as the C headers write it.
+fn fmi_bool(b: bool) -> &'static str {
+    if b {
+        "fmi2True"
+    } else {
+        "fmi2False"
+    }
+}
+
+/// An optional number as a C/FMI user reads it: the number, or `(none)`.
+fn or_none(x: Option<f64>) -> String {
+    x.map_or_else(|| "(none)".to_string(), |v| v.to_string())
+}
+
+/// An optional string as a C user reads it: quoted, or `NULL`.
+fn quoted(s: Option<&str>) -> String {
+    s.map_or_else(|| "NULL".to_string(), |s| format!("\"{s}\""))
+}
+
+/// A list of values as C writes an array initializer: `{1, 2.5}`.
+fn list<T: std::fmt::Display>(values: &[T]) -> String {
+    let items: Vec<String> = values.iter().map(T::to_string).collect();
+    format!("{{{}}}", items.join(", "))
+}
+
+/// What a refused call returns after logging.
+type Refused = Status;
+
+impl Instance {
+    /// `fmi2Instantiate`: None (after logging why) for a missing name, a Model Exchange request
+    /// or a GUID of another build. Any resource location is accepted: the FMU reads no resources
+    /// (the presets in `resources/` are for the user; they are compiled in).
+    pub fn instantiate(args: Instantiation<'_>, sink: Sink) -> Option<Instance> {
+        const F: &str = "fmi2Instantiate";
+        let mut logger = Logger::new(sink, args.logging_on);
+        if logger.enabled(Category::FmiCalls) {
+            logger.log(
+                Status::Ok,
+                &format!(
+                    "{F}(instanceName = {}, fmuType = {}, fmuGUID = {}, fmuResourceLocation = {}, loggingOn = {})",
+                    quoted(args.instance_name), args.fmu_type, quoted(args.guid), quoted(args.resource_location), fmi_bool(args.logging_on)
+                ),
+            );
+        }
+        let name = match args.instance_name {
+            Some(n) if !n.is_empty() => n,
+            _ => {
+                logger.log(
+                    Status::Error,
+                    &format!("{F}: instanceName is NULL or empty"),
+                );
+                return None;
+            }
+        };
+        if args.fmu_type != CO_SIMULATION {
+            let kind = if args.fmu_type == MODEL_EXCHANGE {
+                "fmi2ModelExchange".to_string()
+            } else {
+                format!("the unknown fmuType {}", args.fmu_type)
+            };
+            logger.log(
+                Status::Error,
+                &format!("{F}: {kind} requested, but this FMU supports Co-Simulation only"),
+            );
+            return None;
+        }
+        if args.guid != Some(variables::GUID) {
+            logger.log(
+                Status::Error,
+                &format!(
+                    "{F}: fmuGUID {} is not this binary's {}: the modelDescription.xml and the shared library come from different builds",
+                    quoted(args.guid),
+                    variables::GUID
+                ),
+            );
+            return None;
+        }
+        Some(Instance {
+            name: name.to_string(),
+            resource_location: super::resource_uri::for_instance(
+                args.resource_location,
+                &mut logger,
+            ),
+            logger,
+            state: InstanceState::start(),
+            provisional: None,
+            max_substeps: MAX_SUBSTEPS_PER_STEP,
+            marched: 0.0,
+        })
+    }
+
+    /// The instance name given at instantiation.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// The resources directory given at instantiation (None if absent or unusable).
+    pub fn resource_location(&self) -> Option<&std::path::Path> {
+        self.resource_location.as_deref()
+    }
+
+    /// Logs `fmi2FreeInstance` (the ABI then drops the instance).
+    pub fn freed(&mut self) {
+        self.trace(|| "fmi2FreeInstance()".to_string());
+    }
+
+    /// The current phase.
+    pub fn phase(&self) -> Phase {
+        self.state.phase
+    }
+
+    /// Logs a message of `status` and returns the status.
+    fn refuse(&mut self, status: Status, message: String) -> Refused {
+        self.logger.log(status, &message);
+        status
+    }
+
+    /// Logs a call under logFmiCalls (formatting only when that category is on).
+    fn trace(&mut self, message: impl FnOnce() -> String) {
+        if self.logger.enabled(Category::FmiCalls) {
+            let m = message();
+            self.logger.log(Status::Ok, &m);
+        }
+    }
+
+    /// Ok when `function` may be called in the current phase (the table of
+    /// [`super::phase::allowed_in`]); otherwise logs and refuses.
+    fn allowed(&mut self, function: &str) -> Result<(), Refused> {
+        let phase = self.state.phase;
+        let phases = super::phase::allowed_in(function);
+        if phases.contains(&phase) {
+            return Ok(());
+        }
+        let message = if phase == Fatal {
+            format!("{function}: illegal call: the instance is in the Fatal state after an internal error; only fmi2FreeInstance is allowed")
+        } else {
+            let allowed: Vec<_> = phases.iter().map(|p| p.describe()).collect();
+            format!(
+                "{function}: illegal call sequence: not allowed in {} (allowed in: {})",
+                phase.describe(),
+                allowed.join(", ")
+            )
+        };
+        Err(self.refuse(Status::Error, message))
+    }
+
+    /// The start of a call without arguments: allowed in this phase, and traced.
+    fn begin(&mut self, function: &str) -> Result<(), Refused> {
+        self.allowed(function)?;
+        self.trace(|| format!("{function}()"));
+        Ok(())
+    }
+
+    /// A NULL pointer argument (the ABI found it).
+    pub fn null_argument(&mut self, function: &str, argument: &str) -> Status {
+        self.refuse(Status::Error, format!("{function}: {argument} is NULL"))
+    }
+
+    /// A function the FMU exports but does not support.
+    pub fn unsupported(&mut self, function: &str, why: &str) -> Status {
+        self.refuse(Status::Error, format!("{function}: not supported: {why}"))
+    }
+
+    /// A pointer that is not what it should be (the ABI found it).
+    pub fn invalid_argument(&mut self, function: &str, what: &str) -> Status {
+        self.refuse(Status::Error, format!("{function}: {what}"))
+    }
+
+    /// After a panic in `function`: the instance becomes unusable.
+    pub fn panicked(&mut self, function: &str, message: &str) {
+        self.state.phase = Fatal;
+        self.provisional = None;
+        self.logger.log(
+            Status::Fatal,
+            &format!("{function}: internal error (panic: {message}); the instance is unusable, free it with fmi2FreeInstance"),
+        );
+    }
+
+    // --- logging, experiment, initialization, termination, reset -------------------------
+
+    /// `fmi2SetDebugLogging`.
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Status {
+        const F: &str = "fmi2SetDebugLogging";
+        if let Err(s) = self.allowed(F) {
+            return s;
+        }
+        self.trace(|| {
+            let names: Vec<String> = categories.iter().map(|c| format!("\"{c}\"")).collect();
+            format!(
+                "{F}(loggingOn = {}, categories = {})",
+                fmi_bool(on),
+                list(&names)
+            )
+        });
+        match self.logger.set_debug_logging(on, categories) {
+            Ok(()) => Status::Ok,
+            Err(unknown) => self.refuse(
+                Status::Error,
+                format!(
+                    "{F}: unknown log category '{unknown}' (declared: {}); nothing changed",
+                    super::logger::DECLARED_CATEGORIES.join(", ")
+                ),
+            ),
+        }
+    }
+
+    /// `fmi2SetupExperiment`.
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> Status {
+        const F: &str = "fmi2SetupExperiment";
+        if let Err(s) = self.allowed(F) {
+            return s;
+        }
+        self.trace(|| {
+            format!(
+                "{F}(tolerance = {}, startTime = {start_time}, stopTime = {})",
+                or_none(tolerance),
+                or_none(stop_time)
+            )
+        });
+        // A tolerance is refused rather than ignored: it is part of the FMU state, which must
+        // serialize into bytes that fmi2DeSerializeFMUstate takes back.
+        if let Some(tol) = tolerance {
+            if !(tol.is_finite() && tol >= 0.0) {
+                return self.refuse(
+                    Status::Error,
+                    format!("{F}: tolerance = {tol} refused: it must be finite and >= 0 (the FMU does not use it); nothing changed"),
+                );
+            }
+        }
+        if !start_time.is_finite() {
+            return self.refuse(
+                Status::Error,
+                format!("{F}: startTime = {start_time} is not finite"),
+            );
+        }
+        if let Some(stop) = stop_time {
+            if !stop.is_finite() || stop < start_time {
+                return self.refuse(
+                    Status::Error,
+                    format!("{F}: stopTime = {stop} refused: it must be finite and >= startTime = {start_time}"),
+                );
+            }
+        }
+        self.state.experiment = Experiment {
+            set_up: true,
+            tolerance,
+            start_time,
+            stop_time,
+        };
+        self.provisional = None;
+        Status::Ok
+    }
+
+    /// `fmi2EnterInitializationMode`. Without a prior fmi2SetupExperiment the default experiment
+    /// (start 0, no stop time) is used and a warning says so.
+    pub fn enter_initialization_mode(&mut self) -> Status {
+        const F: &str = "fmi2EnterInitializationMode";
+        if let Err(s) = self.begin(F) {
+            return s;
+        }
+        self.state.phase = InitializationMode;
+        if self.state.experiment.set_up {
+            Status::Ok
+        } else {
+            self.refuse(
+                Status::Warning,
+                format!("{F}: fmi2SetupExperiment was not called: startTime = 0, no stopTime"),
+            )
+        }
+    }
+
+    /// `fmi2ExitInitializationMode`: builds the simulation, which validates every parameter and
+    /// the operating point; if one is invalid the call is refused and the instance stays in
+    /// Initialization Mode.
+    pub fn exit_initialization_mode(&mut self) -> Status {
+        const F: &str = "fmi2ExitInitializationMode";
+        if let Err(s) = self.begin(F) {
+            return s;
+        }
+        let simulation = match self.provisional.take() {
+            Some(s) => s,
+            None => match Simulation::new(
+                self.state.parameters,
+                self.state.inputs,
+                self.state.experiment.start_time,
+            ) {
+                Ok(s) => s,
+                Err(e) => {
+                    return self.refuse(
+                        Status::Error,
+                        format!("{F}: {e}; the instance stays in Initialization Mode: set a valid value and call {F} again"),
+                    )
+                }
+            },
+        };
+        if let Some(bad) = non_finite_outputs(&simulation) {
+            return self.refuse(
+                Status::Error,
+                format!("{F}: the model is outside its domain with these parameters and inputs: {bad}; the instance stays in Initialization Mode"),
+            );
+        }
+        let mut simulation = simulation;
+        let raised = simulation.take_notices();
+        self.state.simulation = Some(simulation);
+        self.state.phase = StepComplete;
+        self.log_notices(F, raised)
+    }
+
+    /// `fmi2Terminate`.
+    pub fn terminate(&mut self) -> Status {
+        const F: &str = "fmi2Terminate";
+        if let Err(s) = self.begin(F) {
+            return s;
+        }
+        self.state.phase = Terminated;
+        Status::Ok
+    }
+
+    /// `fmi2Reset`: every start value, time, phase and flag as after fmi2Instantiate (the logging
+    /// settings are kept).
+    pub fn reset(&mut self) -> Status {
+        const F: &str = "fmi2Reset";
+        if let Err(s) = self.begin(F) {
+            return s;
+        }
+        self.state = InstanceState::start();
+        self.provisional = None;
+        Status::Ok
+    }
+
+    // --- stepping and status ---------------------------------------------------------------
+
+    /// Refuses a status kind this FMU does not answer.
+    fn no_such_status(&mut self, function: &str, kind: u32) -> Status {
+        self.refuse(
+            Status::Discard,
+            format!("{function}: status kind {kind} is not answered by this function (only fmi2GetRealStatus(fmi2LastSuccessfulTime = 2) and fmi2GetBooleanStatus(fmi2Terminated = 3); fmi2DoStep is never asynchronous)"),
+        )
+    }
+
+    /// `fmi2GetStatus`, `fmi2GetIntegerStatus`, `fmi2GetStringStatus`: no kind is answered.
+    pub fn get_other_status(&mut self, function: &str, kind: u32) -> Status {
+        if let Err(s) = self.allowed(function) {
+            return s;
+        }
+        self.trace(|| format!("{function}(kind = {kind})"));
+        self.no_such_status(function, kind)
+    }
+
+    /// `fmi2GetRealStatus`: fmi2LastSuccessfulTime is the time the last step reached.
+    pub fn get_real_status(&mut self, kind: u32) -> Result<f64, Status> {
+        const F: &str = "fmi2GetRealStatus";
+        self.allowed(F)?;
+        self.trace(|| format!("{F}(kind = {kind})"));
+        if kind == LAST_SUCCESSFUL_TIME {
+            Ok(self.time())
+        } else {
+            Err(self.no_such_status(F, kind))
+        }
+    }
+
+    /// `fmi2GetBooleanStatus`: fmi2Terminated is true once fmi2Terminate was called (the FMU
+    /// itself never asks to stop).
+    pub fn get_boolean_status(&mut self, kind: u32) -> Result<bool, Status> {
+        const F: &str = "fmi2GetBooleanStatus";
+        self.allowed(F)?;
+        self.trace(|| format!("{F}(kind = {kind})"));
+        if kind == TERMINATED {
+            Ok(self.state.phase == Terminated)
+        } else {
+            Err(self.no_such_status(F, kind))
+        }
+    }
+
+    // --- FMU state -------------------------------------------------------------------------
+
+    /// `fmi2GetFMUstate`: a copy of everything.
+    pub fn get_state(&mut self) -> Result<InstanceState, Status> {
+        const F: &str = "fmi2GetFMUstate";
+        self.begin(F)?;
+        Ok(self.state.clone())
+    }
+
+    /// `fmi2SetFMUstate`.
+    pub fn set_state(&mut self, state: &InstanceState) -> Status {
+        const F: &str = "fmi2SetFMUstate";
+        if let Err(s) = self.allowed(F) {
+            return s;
+        }
+        self.trace(|| format!("{F}(phase = {})", state.phase.describe()));
+        self.state = state.clone();
+        self.provisional = None;
+        Status::Ok
+    }
+
+    /// Checks that the state functions (free, size, serialize) may be called.
+    pub fn state_function(&mut self, function: &str) -> Result<(), Status> {
+        self.begin(function)
+    }
+
+    /// `fmi2SerializeFMUstate` / `fmi2SerializedFMUstateSize`: the bytes of a state.
+    pub fn serialize(&mut self, function: &str, state: &InstanceState) -> Result<Vec<u8>, Status> {
+        self.state_function(function)?;
+        Ok(state::serialize(state))
+    }
+
+    /// `fmi2DeSerializeFMUstate`.
+    pub fn deserialize(&mut self, bytes: &[u8]) -> Result<InstanceState, Status> {
+        const F: &str = "fmi2DeSerializeFMUstate";
+        self.state_function(F)?;
+        state::deserialize(bytes).map_err(|why| {
+            self.refuse(
+                Status::Error,
+                format!("{F}: the {} bytes are refused: {why}", bytes.len()),
+            )
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,318 @@
+//! The getters and setters of an instance (`fmi2GetXxx`, `fmi2SetXxx`): a set is checked whole
+//! (value reference, causality, phase, finiteness, declared range, enumeration item) before
+//! anything is committed; a get never returns a non-finite Real with fmi2OK.
+
+use super::*;
+
+impl Instance {
+    // --- getters ---------------------------------------------------------------------------
+
+    /// The current time: the simulation's once initialized, the start time before.
+    pub fn time(&self) -> f64 {
+        match &self.state.simulation {
+            Some(s) => s.time(),
+            None => self.state.experiment.start_time,
+        }
+    }
+
+    /// Makes outputs available before initialization (a provisional simulation).
+    pub(super) fn ensure_outputs(&mut self, function: &str) -> Result<(), Refused> {
+        if self.state.simulation.is_some() || self.provisional.is_some() {
+            return Ok(());
+        }
+        match Simulation::new(
+            self.state.parameters,
+            self.state.inputs,
+            self.state.experiment.start_time,
+        ) {
+            Ok(s) => match non_finite_outputs(&s) {
+                None => {
+                    self.provisional = Some(s);
+                    Ok(())
+                }
+                Some(bad) => Err(self.refuse(
+                    Status::Error,
+                    format!("{function}: the model is outside its domain with the values set so far: {bad}"),
+                )),
+            },
+            Err(e) => Err(self.refuse(
+                Status::Error,
+                format!(
+                    "{function}: the outputs cannot be computed from the values set so far: {e}"
+                ),
+            )),
+        }
+    }
+
+    pub(super) fn unknown(&mut self, function: &str, base: &str, vr: u32) -> Refused {
+        self.refuse(
+            Status::Error,
+            format!("{function}: unknown {base} value reference {vr}"),
+        )
+    }
+
+    /// `fmi2GetReal`.
+    pub fn get_real(&mut self, vr: &[u32], value: &mut [f64]) -> Status {
+        const F: &str = "fmi2GetReal";
+        if let Err(s) = self.allowed(F) {
+            return s;
+        }
+        let wants_outputs = vr.iter().any(|&r| {
+            variables::lookup(BaseType::Real, r).is_some_and(|v| v.causality == Causality::Output)
+        });
+        if wants_outputs {
+            if let Err(s) = self.ensure_outputs(F) {
+                return s;
+            }
+        }
+        let time = self.time();
+        let none = Outputs::default();
+        let outputs = match (&self.state.simulation, &self.provisional) {
+            (Some(s), _) | (None, Some(s)) => s.outputs(),
+            (None, None) => &none,
+        };
+        let mut unknown = None;
+        for (k, &r) in vr.iter().enumerate() {
+            match variables::get_real(r, &self.state.parameters, &self.state.inputs, outputs, time)
+            {
+                Some(x) => value[k] = x,
+                None => {
+                    unknown = Some(r);
+                    break;
+                }
+            }
+        }
+        if let Some(r) = unknown {
+            return self.unknown(F, "Real", r);
+        }
+        if let Some(k) = value.iter().position(|x| !x.is_finite()) {
+            let name = variables::lookup(BaseType::Real, vr[k]).map_or("?", |v| v.name);
+            return self.refuse(
+                Status::Error,
+                format!("{F}: '{name}' (vr {}) = {} is not finite (the model is outside its domain); the values are for debugging only", vr[k], value[k]),
+            );
+        }
+        self.trace(|| format!("{F}(vr = {}) -> {}", list(vr), list(value)));
+        Status::Ok
+    }
+
+    /// `fmi2GetInteger` (Integer and Enumeration variables).
+    pub fn get_integer(&mut self, vr: &[u32], value: &mut [i32]) -> Status {
+        self.get_each(
+            "fmi2GetInteger",
+            "Integer",
+            vr,
+            value,
+            variables::get_integer,
+        )
+    }
+
+    /// `fmi2GetBoolean`: writes exactly 0 or 1.
+    pub fn get_boolean(&mut self, vr: &[u32], value: &mut [i32]) -> Status {
+        self.get_each("fmi2GetBoolean", "Boolean", vr, value, |r, p| {
+            variables::get_boolean(r, p).map(i32::from)
+        })
+    }
+
+    /// A getter of parameter values: each of `vr` by `get`, or the first unknown refused.
+    fn get_each<T: Copy + std::fmt::Display>(
+        &mut self,
+        function: &str,
+        base: &str,
+        vr: &[u32],
+        value: &mut [T],
+        get: impl Fn(u32, &crate::model::params::Parameters) -> Option<T>,
+    ) -> Status {
+        if let Err(s) = self.allowed(function) {
+            return s;
+        }
+        for (k, &r) in vr.iter().enumerate() {
+            match get(r, &self.state.parameters) {
+                Some(x) => value[k] = x,
+                None => return self.unknown(function, base, r),
+            }
+        }
+        self.trace(|| format!("{function}(vr = {}) -> {}", list(vr), list(value)));
+        Status::Ok
+    }
+
+    /// `fmi2GetString`: the FMU has no String variables (the values are not touched).
+    pub fn get_string<T>(&mut self, vr: &[u32], _value: &mut [T]) -> Status {
+        self.string_access("fmi2GetString", vr)
+    }
+
+    /// `fmi2SetString`: the FMU has no String variables.
+    pub fn set_string<T>(&mut self, vr: &[u32], _value: &[T]) -> Status {
+        self.string_access("fmi2SetString", vr)
+    }
+
+    /// A String getter or setter: only an empty list is accepted.
+    pub(super) fn string_access(&mut self, function: &str, vr: &[u32]) -> Status {
+        if let Err(s) = self.allowed(function) {
+            return s;
+        }
+        self.trace(|| format!("{function}(vr = {})", list(vr)));
+        match vr.first() {
+            None => Status::Ok,
+            Some(&r) => self.refuse(
+                Status::Error,
+                format!("{function}: unknown String value reference {r}: the FMU has no String variables"),
+            ),
+        }
+    }
+
+    // --- setters ---------------------------------------------------------------------------
+
+    /// Whether `v` may be set now; a refusal names the variable and the rule.
+    pub(super) fn settable(&mut self, function: &str, v: &VariableInfo) -> Result<(), Refused> {
+        let why = match v.causality {
+            Causality::Output => Some("an output".to_string()),
+            Causality::Independent => Some("the independent variable".to_string()),
+            Causality::Parameter if self.state.phase == StepComplete => Some(format!(
+                "a {} parameter: it can only be set before fmi2ExitInitializationMode",
+                format!("{:?}", v.variability).to_lowercase()
+            )),
+            Causality::Parameter | Causality::Input => None,
+        };
+        match why {
+            None => Ok(()),
+            Some(why) => Err(self.refuse_set(Status::Error, function, v, format!("is {why}"))),
+        }
+    }
+
+    /// Refuses setting `v` (`what` is wrong with it); nothing is set.
+    fn refuse_set(
+        &mut self,
+        status: Status,
+        function: &str,
+        v: &VariableInfo,
+        what: String,
+    ) -> Refused {
+        let (name, r) = (v.name, v.value_reference);
+        self.refuse(
+            status,
+            format!("{function}: '{name}' (vr {r}) {what}; nothing was set"),
+        )
+    }
+
+    /// A value outside the variable's declared min/max is refused with Discard.
+    pub(super) fn in_range(
+        &mut self,
+        function: &str,
+        v: &VariableInfo,
+        x: f64,
+    ) -> Result<(), Refused> {
+        let problem = match (v.min, v.max) {
+            (Some(min), _) if x < min => Some(format!("below its minimum {min}")),
+            (_, Some(max)) if x > max => Some(format!("above its maximum {max}")),
+            _ => None,
+        };
+        match problem {
+            None => Ok(()),
+            Some(p) => {
+                Err(self.refuse_set(Status::Discard, function, v, format!("= {x} refused: {p}")))
+            }
+        }
+    }
+
+    /// Commits a fully checked batch of values.
+    pub(super) fn commit(
+        &mut self,
+        parameters: crate::model::params::Parameters,
+        inputs: crate::model::params::Inputs,
+    ) {
+        if parameters != self.state.parameters || inputs != self.state.inputs {
+            self.provisional = None;
+        }
+        self.state.parameters = parameters;
+        self.state.inputs = inputs;
+    }
+
+    /// `fmi2SetReal`.
+    pub fn set_real(&mut self, vr: &[u32], value: &[f64]) -> Status {
+        self.set_each("fmi2SetReal", BaseType::Real, vr, value, |inst, v, x, p, i| {
+            if !x.is_finite() {
+                return Err(inst.refuse(
+                    Status::Error,
+                    format!(
+                        "fmi2SetReal: '{}' (vr {}) = {x} refused: not a finite number; nothing was set",
+                        v.name, v.value_reference
+                    ),
+                ));
+            }
+            inst.in_range("fmi2SetReal", v, x)?;
+            variables::set_real(v.value_reference, p, i, x)
+                .ok_or_else(|| inst.unknown("fmi2SetReal", "Real", v.value_reference))
+        })
+    }
+
+    /// `fmi2SetInteger` (Integer and Enumeration variables).
+    pub fn set_integer(&mut self, vr: &[u32], value: &[i32]) -> Status {
+        const F: &str = "fmi2SetInteger";
+        self.set_each(F, BaseType::Integer, vr, value, |inst, v, x, p, _| {
+            inst.in_range(F, v, f64::from(x))?;
+            let r = v.value_reference;
+            match variables::set_integer(r, p, x) {
+                Ok(()) => Ok(()),
+                Err(SetError::NoSuchItem { type_name, allowed }) => {
+                    let allowed: Vec<String> = allowed.iter().map(i32::to_string).collect();
+                    Err(inst.refuse(
+                        Status::Discard,
+                        format!(
+                            "{F}: '{}' (vr {r}) = {x} refused: not an item of {type_name} (allowed: {}); nothing was set",
+                            v.name,
+                            allowed.join(", ")
+                        ),
+                    ))
+                }
+                Err(SetError::Unknown) => Err(inst.unknown(F, "Integer", r)),
+            }
+        })
+    }
+
+    /// `fmi2SetBoolean`: any non-zero value is true.
+    pub fn set_boolean(&mut self, vr: &[u32], value: &[i32]) -> Status {
+        const F: &str = "fmi2SetBoolean";
+        self.set_each(F, BaseType::Boolean, vr, value, |inst, v, x, p, _| {
+            let r = v.value_reference;
+            variables::set_boolean(r, p, x != 0).ok_or_else(|| inst.unknown(F, "Boolean", r))
+        })
+    }
+
+    /// A setter: allowed in this phase and traced; each value checked by `set` on copies of the
+    /// parameters and inputs, which are committed only when every value passed (all or nothing).
+    fn set_each<T: Copy + std::fmt::Display>(
+        &mut self,
+        function: &str,
+        base: BaseType,
+        vr: &[u32],
+        value: &[T],
+        mut set: impl FnMut(
+            &mut Self,
+            &'static VariableInfo,
+            T,
+            &mut crate::model::params::Parameters,
+            &mut crate::model::params::Inputs,
+        ) -> Result<(), Refused>,
+    ) -> Status {
+        if let Err(s) = self.allowed(function) {
+            return s;
+        }
+        self.trace(|| format!("{function}(vr = {}, value = {})", list(vr), list(value)));
+        let (mut p, mut i) = (self.state.parameters, self.state.inputs);
+        let name = format!("{base:?}");
+        for (&r, &x) in vr.iter().zip(value) {
+            let Some(v) = variables::lookup(base, r) else {
+                return self.unknown(function, &name, r);
+            };
+            if let Err(s) = self.settable(function, v) {
+                return s;
+            }
+            if let Err(s) = set(self, v, x, &mut p, &mut i) {
+                return s;
+            }
+        }
+        self.commit(p, i);
+        Status::Ok
+    }
+}
