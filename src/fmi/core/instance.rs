@@ -8,7 +8,7 @@
 //!   Mode → fmi2ExitInitializationMode → Step Complete → fmi2Terminate → Terminated;
 //!   fmi2Reset from any phase but Fatal → Instantiated with every start value.
 //!   `fmi2DoStep` never returns Pending (stepInProgress never occurs); it returns Discard when
-//!   the bound of work per call stopped it short ([`step`]), and the instance then stays in Step
+//!   the bound of work per call stopped it short (`step`), and the instance then stays in Step
 //!   Complete (not stepFailed) so that the importer can go on from the time reached.
 //! - Notices (a range left, an ignored or jumping crank_angle, T_cold ≥ T_hot, reversed
 //!   rotation) are logged once each in their own category and return the status the

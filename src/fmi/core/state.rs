@@ -40,9 +40,9 @@ pub struct Experiment {
     pub set_up: bool,
     /// `tolerance` when defined (the FMU's integration does not use it).
     pub tolerance: Option<f64>,
-    /// Start time [s].
+    /// Start time \[s\].
     pub start_time: f64,
-    /// Stop time [s] when defined: `fmi2DoStep` past it is refused.
+    /// Stop time \[s\] when defined: `fmi2DoStep` past it is refused.
     pub stop_time: Option<f64>,
 }
 

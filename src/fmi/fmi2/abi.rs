@@ -1,9 +1,9 @@
 //! The exported C ABI: every FMI 2.0 function, common, co-simulation and (refusing with
 //! fmi2Error, since the description declares no `<ModelExchange>`) model exchange.
 //!
-//! This is the only `unsafe` code of the crate, with [`super::handles`]. Each function checks
+//! This is the only `unsafe` code of the crate, with `crate::fmi::handles`. Each function checks
 //! its pointers (NULL, and a magic number for instance and state handles), turns them into
-//! slices and strings, and calls the safe [`Instance`] inside `catch_unwind`: no panic crosses
+//! slices and strings, and calls the safe [`Instance`](crate::fmi::core::instance::Instance) inside `catch_unwind`: no panic crosses
 //! the C boundary. A panic returns fmi2Fatal with a logged message and leaves the instance in the
 //! Fatal state (`fmi2Instantiate` returns NULL). A NULL or foreign instance handle returns
 //! fmi2Error without a log (there is no logger to use).

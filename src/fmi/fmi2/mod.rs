@@ -1,6 +1,6 @@
 //! The FMI 2.0 shell: the C types of the standard (`types`), the exported functions (`abi`,
 //! written once each by a macro) and the importer's logger callback
-//! (`logger`); the handles are [`crate::fmi::handles`]. Everything else is the core's.
+//! (`logger`); the handles are `crate::fmi::handles`. Everything else is the core's.
 
 pub mod abi;
 pub mod logger;
