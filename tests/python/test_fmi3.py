@@ -6,6 +6,8 @@
 - Through fmpy's FMU3Slave every call returns fmi3OK, and the FMI 3 shell keeps the core's
   conformance: refusals (out of range: Discard, nothing changed; a call out of phase: Error), the
   state functions and serialization, the bound of work per call, the envelope.
+- The pV-loop arrays (FMI 3 only) read through fmpy: their loop area is the cycle's indicated
+  work, they are finite at rest and reversed, they cannot be set; a PNG of the loop.
 - The aarch64-linux binary, run under qemu-user by a cross-built C importer
   (tests/platform/importer3.c), gives the x86_64-linux numbers to 1e-9.
 """
@@ -30,6 +32,7 @@ MD3 = read_model_description(str(FMU3))
 VARS3 = {v.name: v for v in MD3.modelVariables}
 OUTPUTS = [n for n, v in VARS.items() if v.causality == "output"]
 OK, WARNING, DISCARD, ERROR = range(4)
+PV = ["pv.crank_angle", "pv.pressure", "pv.compression_volume", "pv.expansion_volume"]
 
 
 def test_validate_fmu_reports_nothing_for_either_fmu():
@@ -40,7 +43,7 @@ def test_validate_fmu_reports_nothing_for_either_fmu():
 def test_the_descriptions_agree_variable_by_variable():
     """Generated from the FMI 2 one: same names, units, ranges and starts; FMI 3 types."""
     kinds = {"Real": "Float64", "Integer": "Int32", "Boolean": "Boolean", "Enumeration": "Enumeration"}
-    assert set(VARS) == set(VARS3)
+    assert set(VARS) == set(VARS3) - set(PV)
     for name, v2 in VARS.items():
         v3 = VARS3[name]
         assert v3.type == kinds[v2.type], name
@@ -174,14 +177,16 @@ def test_fmi3_refusals_states_bound_and_envelope():
 
 
 def importer3_arguments(name):
-    """A preset as importer3 arguments (f:/i:/e:/b:VR=VALUE) and every Float64 output (o:VR)."""
+    """A preset as importer3 arguments (f:/i:/e:/b:VR=VALUE) and every scalar Float64 output
+    (o:VR; the pV-loop arrays are compared through fmpy)."""
     prefix = {"Float64": "f", "Int32": "i", "Enumeration": "e", "Boolean": "b"}
     args = []
     for k, x in preset(name).items():
         v = VARS3[k]
         value = int(x) if v.type != "Float64" else repr(float(x))
         args.append(f"{prefix[v.type]}:{v.valueReference}={value}")
-    outputs = [v.valueReference for v in MD3.modelVariables if v.causality == "output" and v.type == "Float64"]
+    outputs = [v.valueReference for v in MD3.modelVariables if v.causality == "output" and v.type == "Float64"
+               and not v.dimensions]
     return args + [f"o:{r}" for r in outputs]
 
 
@@ -218,3 +223,102 @@ def test_aarch64_under_qemu_gives_the_x86_64_numbers(name, tmp_path):
     worst = float(np.max(np.abs(x - y) / scale))
     print(f"{name}: aarch64 vs x86_64 worst relative difference {worst:.3e}")
     assert worst <= 1e-9, worst
+
+
+def pv_loop(s):
+    """The four pV-loop arrays of a Slave3, in one fmi3GetFloat64 call (nValues = 4 N)."""
+    (n,) = {int(VARS3[name].dimensions[0].start) for name in PV}
+    values = s.fmu.getFloat64([VARS3[name].valueReference for name in PV], nValues=len(PV) * n)
+    return {name: np.array(values[k * n:(k + 1) * n]) for k, name in enumerate(PV)}
+
+
+def loop_area(pv):
+    """The trapezoid ∮p dV_c + ∮p dV_e, closing the loop [J]."""
+    p = pv["pv.pressure"]
+    v = pv["pv.compression_volume"] + pv["pv.expansion_volume"]
+    return float(np.sum(0.5 * (p + np.roll(p, -1)) * (np.roll(v, -1) - v)))
+
+
+def running(name, speed=None):
+    s = Slave3()
+    s.fmu.enterInitializationMode(startTime=0.0)
+    for k, x in preset(name).items():
+        s.set(k, x)
+    if speed is not None:
+        s.set("speed", speed)
+    s.fmu.exitInitializationMode()
+    return s
+
+
+@pytest.mark.parametrize("name", ["omega", "ppg102"])
+def test_the_pv_arrays_enclose_the_indicated_work(name):
+    """The area of the arrays' loop is minus the indicated work a revolution (the model's
+    indicated power is the power taken in, -p dV/dt): cycle.indicated_power / frequency.
+    The arrays sample 360 angles, the cycle sums the `substeps` grid (spectrally exact for the
+    periodic integrand); the trapezoid's error is (2 pi/360)^2/12 = 2.5e-5 times the ratio of
+    the swing terms to the net work (a few), so 1e-3 relative (measured ~5e-5)."""
+    s = running(name)
+    t = 0.0
+    for _ in range(10):
+        s.fmu.doStep(t, 0.01)
+        t += 0.01
+    pv = pv_loop(s)
+    assert len(pv["pv.pressure"]) == 360
+    assert np.allclose(pv["pv.crank_angle"], np.arange(360) * 2 * np.pi / 360, rtol=0, atol=1e-15)
+    frequency = abs(s.get("speed")) / (2 * np.pi)
+    work = s.get("cycle.indicated_power") / frequency
+    area = loop_area(pv)
+    print(f"{name}: loop area {area:.6g} J, indicated work {work:.6g} J, relative {abs(area + work) / abs(work):.2g}")
+    assert abs(area + work) <= 1e-3 * abs(work), (area, work)
+    # A mixed call: a scalar between arrays, nValues = 2 N + 1.
+    n = 360
+    mixed = s.fmu.getFloat64([VARS3["pv.pressure"].valueReference, VARS3["speed"].valueReference,
+                              VARS3["pv.expansion_volume"].valueReference], nValues=2 * n + 1)
+    assert np.array_equal(mixed[:n], pv["pv.pressure"]) and mixed[n] == s.get("speed")
+    assert np.array_equal(mixed[n + 1:], pv["pv.expansion_volume"])
+    if name == "omega":
+        plot_pv_loop(pv, name)
+    s.fmu.terminate()
+    s.fmu.freeInstance()
+    assert all(status == OK for status, _, _ in s.log), [m for m in s.log if m[0] != OK]
+
+
+def plot_pv_loop(pv, name):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    p = np.append(pv["pv.pressure"], pv["pv.pressure"][0]) / 1e5
+    for key, label in (("pv.compression_volume", "compression space V_c"),
+                       ("pv.expansion_volume", "expansion space V_e")):
+        ax.plot(np.append(pv[key], pv[key][0]) * 1e6, p, label=label)
+    ax.set_xlabel("volume (cm³)")
+    ax.set_ylabel("pressure (bar)")
+    ax.set_title(f"{name}: pV loop read from the FMI 3 FMU's arrays (360 angles)")
+    ax.legend()
+    ax.grid(alpha=0.3)
+    out = FMU3.parent / "pv-loop.png"
+    fig.savefig(out, dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    assert out.stat().st_size > 0
+
+
+@pytest.mark.parametrize("speed", [0.0, -314.0])
+def test_the_pv_arrays_are_finite_at_rest_and_reversed(speed):
+    s = running("omega", speed)
+    s.fmu.doStep(0.0, 0.01)
+    pv = pv_loop(s)
+    assert all(np.isfinite(a).all() for a in pv.values())
+    assert (pv["pv.pressure"] > 0).all()
+
+
+def test_the_pv_arrays_are_outputs_and_sized():
+    s = running("omega")
+    vr = VARS3["pv.pressure"].valueReference
+    assert s.status(s.fmu.setFloat64, [vr], [1e5]) == ERROR
+    assert "output array" in s.log[-1][2], s.log[-1]
+    # nValues that does not match the elements the references name is refused, not overrun.
+    assert s.status(s.fmu.getFloat64, [vr], 10) == ERROR
+    assert "nValues" in s.log[-1][2], s.log[-1]
+    pv_loop(s)  # the instance goes on
+    s.fmu.freeInstance()

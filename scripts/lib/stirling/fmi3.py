@@ -11,6 +11,10 @@ becomes the instantiationToken; the CoSimulation capabilities are renamed to FMI
 intermediate update, no event mode); ModelStructure lists Output and InitialUnknown by value
 reference instead of index.
 
+FMI 3 adds array variables, and the FMU uses them for the pV loop (the FMI 2 FMU has none):
+PV_LOOP, Float64 outputs of PV_LOOP_POINTS elements each, value references from PV_LOOP_VR
+(above every moved FMI 2 space; the Rust shell, src/fmi/fmi3/abi.rs, serves the same numbers).
+
     python -m stirling.fmi3 FMI2_XML > FMI3_XML
 """
 
@@ -33,6 +37,34 @@ CAPABILITIES = {
     "needsExecutionTool": "needsExecutionTool",
     "maxOutputDerivativeOrder": "maxOutputDerivativeOrder",
 }
+
+# The pV-loop arrays: name, unit, display unit, description. Value references PV_LOOP_VR + index.
+PV_LOOP_VR = 300_000
+PV_LOOP_POINTS = 360
+PV_REFRESH = (" of the steady revolution at the inputs in force over the last step (speed, T_cold, T_hot;"
+              " before the first step: the start inputs), at the crank angles pv.crank_angle;"
+              " refreshed at every step, restored with the FMU state")
+PV_LOOP = (
+    ("pv.crank_angle", "rad", "deg",
+     f"Crank angles of the pV-loop arrays: theta_k = k 2 pi/{PV_LOOP_POINTS}, k = 0..{PV_LOOP_POINTS - 1},"
+     " one revolution (independent of substeps)"),
+    ("pv.pressure", "Pa", "bar", "Uniform working-gas pressure p(theta_k)" + PV_REFRESH),
+    ("pv.compression_volume", "m3", "mm3", "Compression-space volume V_c(theta_k)" + PV_REFRESH),
+    ("pv.expansion_volume", "m3", "mm3", "Expansion-space volume V_e(theta_k)" + PV_REFRESH),
+)
+
+
+def add_pv_loop(variables: ET.Element) -> list[str]:
+    """Appends the pV-loop arrays to ModelVariables; their value references."""
+    refs = []
+    for k, (name, unit, display, description) in enumerate(PV_LOOP):
+        vr = str(PV_LOOP_VR + k)
+        v = ET.SubElement(variables, "Float64", {
+            "name": name, "description": description, "causality": "output", "variability": "continuous",
+            "valueReference": vr, "unit": unit, "displayUnit": display})
+        ET.SubElement(v, "Dimension", {"start": str(PV_LOOP_POINTS)})
+        refs.append(vr)
+    return refs
 
 
 def convert(fmi2_xml: str | bytes) -> str:
@@ -89,11 +121,14 @@ def convert(fmi2_xml: str | bytes) -> str:
         if typed.tag == "Real" and sv.get("causality") == "independent":
             v.attrib.pop("start", None)
         by_index[index] = v.get("valueReference")
+    arrays = add_pv_loop(variables)
     structure = ET.SubElement(root, "ModelStructure")
     s2 = src.find("ModelStructure")
     for group, tag in (("Outputs", "Output"), ("InitialUnknowns", "InitialUnknown")):
         for unknown in s2.findall(f"{group}/Unknown") if s2 is not None else []:
             ET.SubElement(structure, tag, {"valueReference": by_index[int(unknown.get("index"))]})
+        for vr in arrays:
+            ET.SubElement(structure, tag, {"valueReference": vr})
     ET.indent(root, space="  ")
     body = ET.tostring(root, encoding="unicode")
     return ('<?xml version="1.0" encoding="UTF-8"?>\n'

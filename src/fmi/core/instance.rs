@@ -44,10 +44,12 @@
 //!   once terminated) answer; every other kind returns fmi2Discard.
 
 mod access;
+mod arrays;
 #[cfg(test)]
 mod envelope_tests;
 mod step;
 
+pub use arrays::PV_LOOP_POINTS;
 pub use step::MAX_SUBSTEPS_PER_STEP;
 
 pub use super::phase::Phase;

@@ -15,7 +15,7 @@
 #![allow(clippy::missing_safety_doc, non_snake_case)]
 
 use super::types::*;
-use crate::fmi::core::instance::{Instance, Instantiation, CO_SIMULATION};
+use crate::fmi::core::instance::{Instance, Instantiation, CO_SIMULATION, PV_LOOP_POINTS};
 use crate::fmi::core::logger::{Sink, Status};
 use crate::fmi::handles::{
     arg, debug_logging, exported, free_component, new_component, slice, slice_mut, state_functions,
@@ -29,6 +29,86 @@ use std::ptr;
 pub const INTEGER_OFFSET: u32 = 100_000;
 /// The offset of Boolean value references in the FMI 3 description.
 pub const BOOLEAN_OFFSET: u32 = 200_000;
+
+/// The value reference of the first array output, `pv.crank_angle`; `pv.pressure`,
+/// `pv.compression_volume` and `pv.expansion_volume` follow (FMI 3 only, above every offset
+/// space; `stirling.fmi3` declares them with the same numbers).
+pub const PV_LOOP_VR: u32 = 300_000;
+/// The pV-loop arrays' names, in value-reference order from [`PV_LOOP_VR`].
+pub const PV_LOOP_NAMES: [&str; 4] = [
+    "pv.crank_angle",
+    "pv.pressure",
+    "pv.compression_volume",
+    "pv.expansion_volume",
+];
+
+/// Which pV-loop array `vr` is (its index from [`PV_LOOP_VR`]), if any.
+fn pv_array(vr: u32) -> Option<usize> {
+    vr.checked_sub(PV_LOOP_VR)
+        .map(|i| i as usize)
+        .filter(|&i| i < PV_LOOP_NAMES.len())
+}
+
+/// `fmi3GetFloat64`: scalars through the core's Real getter; when the references name arrays,
+/// `values` holds `n_values` elements, each array's [`PV_LOOP_POINTS`] in place of its
+/// reference (FMI 3.0 §2.2.6.2: row-major, nValues counts elements).
+unsafe fn get_float64(
+    inst: &mut Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *mut fmi3Float64,
+    n_values: usize,
+) -> Status {
+    const F: &str = "fmi3GetFloat64";
+    // SAFETY (all three slices): the FMI contract's sizes, nValueReferences and nValues.
+    let vr = arg!(inst, F, unsafe { slice(vr, nvr) }, "valueReferences");
+    if !vr.iter().any(|&r| pv_array(r).is_some()) {
+        let out = arg!(inst, F, unsafe { slice_mut(values, nvr) }, "values");
+        return inst.get_real(vr, out);
+    }
+    let wanted: usize = vr
+        .iter()
+        .map(|&r| pv_array(r).map_or(1, |_| PV_LOOP_POINTS))
+        .sum();
+    if n_values != wanted {
+        let what = format!("nValues = {n_values}, but the value references name {wanted} elements");
+        return inst.invalid_argument(F, &what);
+    }
+    let out = arg!(inst, F, unsafe { slice_mut(values, n_values) }, "values");
+    let pv = match inst.pv_loop(F) {
+        Ok(pv) => pv,
+        Err(status) => return status,
+    };
+    let arrays = [
+        &pv.crank_angle,
+        &pv.pressure,
+        &pv.compression_volume,
+        &pv.expansion_volume,
+    ];
+    let mut at = 0;
+    for &r in vr {
+        let end = at + pv_array(r).map_or(1, |_| PV_LOOP_POINTS);
+        let status = match pv_array(r) {
+            Some(i) if arrays[i].iter().all(|x| x.is_finite()) => {
+                out[at..end].copy_from_slice(arrays[i]);
+                Status::Ok
+            }
+            Some(i) => inst.invalid_argument(
+                F,
+                &format!(
+                    "'{}' is not finite (the model is outside its domain)",
+                    PV_LOOP_NAMES[i]
+                ),
+            ),
+            None => inst.get_real(&[r], &mut out[at..end]),
+        };
+        if status > Status::Warning {
+            return status;
+        }
+        at = end;
+    }
+    Status::Ok
+}
 
 /// The FMI 2 value reference of an FMI 3 one of the type whose offset is `offset` (an
 /// impossible one, refused by the core as unknown, for a reference of another type).
@@ -206,13 +286,15 @@ exported! {
     fn fmi3Terminate() |inst, _F| inst.terminate();
     fn fmi3Reset() |inst, _F| inst.reset();
 
-    fn fmi3GetFloat64(vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Float64, _n: usize) |inst, F| {
-        let vr = arg!(inst, F, unsafe { slice(vr, nvr) }, "valueReferences");
-        let out = arg!(inst, F, unsafe { slice_mut(values, nvr) }, "values");
-        inst.get_real(vr, out)
+    fn fmi3GetFloat64(vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Float64, n: usize) |inst, _F| {
+        unsafe { get_float64(inst, vr, nvr, values, n) }
     };
     fn fmi3SetFloat64(vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Float64, _n: usize) |inst, F| {
         let vr = arg!(inst, F, unsafe { slice(vr, nvr) }, "valueReferences");
+        if let Some(&r) = vr.iter().find(|&&r| pv_array(r).is_some()) {
+            let name = PV_LOOP_NAMES[pv_array(r).unwrap_or_default()];
+            return inst.invalid_argument(F, &format!("'{name}' (vr {r}) is an output array and cannot be set"));
+        }
         let values = arg!(inst, F, unsafe { slice(values, nvr) }, "values");
         inst.set_real(vr, values)
     };

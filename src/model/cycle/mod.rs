@@ -13,6 +13,9 @@ use super::params::*;
 use std::f64::consts::PI;
 
 mod constants;
+mod pv_loop;
+
+pub use pv_loop::PvLoop;
 
 /// A validated machine: parameters, gas, mechanism and derived geometry.
 #[derive(Clone, Debug)]

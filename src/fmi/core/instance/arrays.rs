@@ -1,0 +1,28 @@
+//! The array outputs (FMI 3 only; FMI 2 has no arrays): the pV loop of the steady revolution at
+//! the operating point in force, [`PV_LOOP_POINTS`] crank angles over one revolution.
+//!
+//! Refresh rule: the loop is that of the cycle constants the simulation steps with, i.e. the
+//! inputs in force over the last step (before the first step: the start inputs). It is derived
+//! from the simulation state, so fmi3SetFMUState and deserialization restore it with the rest.
+
+use super::{Instance, Refused};
+use crate::model::cycle::PvLoop;
+
+/// Crank angles of the pV-loop arrays: θ_k = k·2π/360, k = 0..360 (independent of `substeps`).
+pub const PV_LOOP_POINTS: usize = 360;
+
+impl Instance {
+    /// The pV loop of the steady revolution at the operating point in force (for `function`,
+    /// allowed where the Real getters are).
+    pub fn pv_loop(&mut self, function: &str) -> Result<PvLoop, Refused> {
+        self.allowed("fmi2GetReal")?;
+        self.ensure_outputs(function)?;
+        let sim = match (&self.state.simulation, &self.provisional) {
+            (Some(s), _) | (None, Some(s)) => s,
+            (None, None) => unreachable!("ensure_outputs made a provisional simulation"),
+        };
+        let pv = sim.model().pv_loop(sim.constants(), PV_LOOP_POINTS);
+        self.trace(|| format!("{function}: the pV loop at the operating point in force"));
+        Ok(pv)
+    }
+}
