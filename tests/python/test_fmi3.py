@@ -8,10 +8,13 @@
   state functions and serialization, the bound of work per call, the envelope.
 - The pV-loop arrays (FMI 3 only) read through fmpy: their loop area is the cycle's indicated
   work, they are finite at rest and reversed, they cannot be set; a PNG of the loop.
+- rust-fmi's FMI 3 importer (examples/rust_fmi3_run.rs) runs both presets with every status OK
+  and gives fmpy's FMI 3 numbers bit for bit.
 - The aarch64-linux binary, run under qemu-user by a cross-built C importer
   (tests/platform/importer3.c), gives the x86_64-linux numbers to 1e-9.
 """
 
+import json
 import shutil
 import subprocess
 import sys
@@ -25,7 +28,7 @@ from fmpy import read_model_description, simulate_fmu
 from fmpy.fmi3 import FMU3Slave, fmi3LogMessageCallback
 from fmpy.validation import validate_fmu
 
-from support import FMU, VARS, preset
+from support import FMU, ROOT, VARS, preset
 
 FMU3 = FMU.parent / "fmi3" / FMU.name
 MD3 = read_model_description(str(FMU3))
@@ -322,3 +325,40 @@ def test_the_pv_arrays_are_outputs_and_sized():
     assert "nValues" in s.log[-1][2], s.log[-1]
     pv_loop(s)  # the instance goes on
     s.fmu.freeInstance()
+
+
+# --- rust-fmi's FMI 3 importer ----------------------------------------------------------------
+
+RUST_COMPARED = [
+    "pressure", "shaft_torque", "heat_flow_expansion", "cycle.input_power", "cycle.net_cooling_power",
+    "cycle.COP", "cycle.loss.regenerator_flow", "energy.input", "energy.net_cooling", "revolutions", "gas_mass",
+]
+
+
+@pytest.mark.parametrize("name", ["omega", "ppg102"])
+def test_rust_fmi3_gives_fmpys_fmi3_outputs_bit_for_bit(name):
+    """rust-fmi (the `fmi` crate's fmi3 feature, examples/rust_fmi3_run.rs) runs the FMI 3 FMU
+    0.5 s (50 steps of 0.01 s) with every status fmi3OK and no step flag; its outputs after
+    every step and its pV-loop arrays at the end equal fmpy's FMI 3 run bit for bit (the same
+    binary, the same calls: no tolerance)."""
+    steps, h = 50, 0.01
+    run = subprocess.run(
+        ["cargo", "run", "--release", "--quiet", "--example", "rust_fmi3_run", "--", str(FMU3), name, str(steps),
+         str(h), *RUST_COMPARED],
+        cwd=ROOT, capture_output=True, text=True, check=True,
+    )
+    result = json.loads(run.stdout)
+    assert result["statuses"] == [], "every call returned fmi3OK"
+    s = running(name)
+    rows = []
+    for k in range(steps):
+        event, terminate, early, _ = s.fmu.doStep(k * h, h)
+        assert not (event or terminate or early)
+        rows.append([s.get(n) for n in RUST_COMPARED])
+    pv = pv_loop(s)
+    s.fmu.terminate()
+    s.fmu.freeInstance()
+    assert all(status == OK for status, _, _ in s.log), [m for m in s.log if m[0] != OK]
+    assert np.array_equal(np.array(result["rows"]), np.array(rows))
+    for key in PV:
+        assert np.array_equal(np.array(result["pv"][key]), pv[key]), key
