@@ -362,3 +362,23 @@ def test_rust_fmi3_gives_fmpys_fmi3_outputs_bit_for_bit(name):
     assert np.array_equal(np.array(result["rows"]), np.array(rows))
     for key in PV:
         assert np.array_equal(np.array(result["pv"][key]), pv[key]), key
+
+
+def test_the_pv_arrays_follow_the_inputs_and_the_fmu_state():
+    """The refresh rule: the steady revolution at the inputs in force over the last step (so a
+    new T_cold shows after the next step, not at the set), restored with the FMU state."""
+    s = running("omega")
+    s.fmu.doStep(0.0, 0.01)
+    before = pv_loop(s)
+    state = s.fmu.getFMUState()
+    s.set("T_cold", s.get("T_cold") + 20.0)
+    assert np.array_equal(pv_loop(s)["pv.pressure"], before["pv.pressure"]), "not before the next step"
+    s.fmu.doStep(0.01, 0.01)
+    after = pv_loop(s)
+    assert not np.array_equal(after["pv.pressure"], before["pv.pressure"])
+    assert np.array_equal(after["pv.crank_angle"], before["pv.crank_angle"])
+    s.fmu.setFMUState(state)
+    assert all(np.array_equal(pv_loop(s)[k], before[k]) for k in PV)
+    s.fmu.freeFMUState(state)
+    s.fmu.freeInstance()
+    assert all(status == OK for status, _, _ in s.log), [m for m in s.log if m[0] != OK]
