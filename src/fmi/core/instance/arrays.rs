@@ -17,11 +17,11 @@ impl Instance {
     pub fn pv_loop(&mut self, function: &str) -> Result<PvLoop, Refused> {
         self.allowed("fmi2GetReal")?;
         self.ensure_outputs(function)?;
-        let sim = match (&self.state.simulation, &self.provisional) {
-            (Some(s), _) | (None, Some(s)) => s,
-            (None, None) => unreachable!("ensure_outputs made a provisional simulation"),
+        let sim = self.state.simulation.as_ref().or(self.provisional.as_ref());
+        let Some(pv) = sim.map(|s| s.model().pv_loop(s.constants(), PV_LOOP_POINTS)) else {
+            let why = format!("{function}: no simulation to compute the pV loop from");
+            return Err(self.refuse(super::Status::Error, why));
         };
-        let pv = sim.model().pv_loop(sim.constants(), PV_LOOP_POINTS);
         self.trace(|| format!("{function}: the pV loop at the operating point in force"));
         Ok(pv)
     }
