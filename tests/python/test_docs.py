@@ -12,7 +12,9 @@ from support import FMU
 
 ROOT = Path(__file__).resolve().parents[2]
 MODEL = ROOT / "modelDescription" / "documentation" / "model.md"
-FORBIDDEN = ["spec §", "Spec §", "model-spec", "li-grosu-2017", "shared/reference", "../shared"]
+# Built from parts, so that this file does not itself contain what it forbids.
+FORBIDDEN = [w.replace("|", "") for w in
+             ["spec| §", "Spec| §", "model|-spec", "li-grosu|-2017", "shared|/reference", "..|/shared"]]
 
 
 def tracked_files():
