@@ -25,9 +25,9 @@ use fmi::fmi3::{CoSimulation, Common, Fmi3Error, Fmi3Model, Fmi3Res, GetSet};
 use fmi::traits::FmiImport;
 use stirling_fmu::fmi::core::instance::PV_LOOP_POINTS;
 use stirling_fmu::fmi::fmi3::abi::{BOOLEAN_OFFSET, INTEGER_OFFSET, PV_LOOP_NAMES, PV_LOOP_VR};
-use stirling_fmu::model::outputs::Outputs;
-use stirling_fmu::presets;
-use stirling_fmu::variables::{self, BaseType, Causality};
+
+mod common;
+use common::{start_values, Run, Start};
 
 /// Notes a call that did not return fmi3OK.
 fn note(statuses: &mut Vec<String>, call: &str, r: Result<Fmi3Res, Fmi3Error>) {
@@ -99,20 +99,10 @@ fn unpack(path: &str) -> Fmi3Import {
 }
 
 fn main() {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    if args.len() < 5 {
-        eprintln!("usage: rust_fmi3_run FMU3 PRESET STEPS STEP_SIZE OUTPUT...");
-        std::process::exit(2);
-    }
-    let preset = presets::built_in(&args[1]).expect("a built-in preset");
-    let steps: usize = args[2].parse().expect("STEPS");
-    let h: f64 = args[3].parse().expect("STEP_SIZE");
-    // Real value references are the same in FMI 2 and FMI 3.
-    let outputs: Vec<u32> = args[4..]
-        .iter()
-        .map(|n| variables::by_name(n).expect("an output").value_reference)
-        .collect();
-    let import = unpack(&args[0]);
+    let run = Run::from_args("rust_fmi3_run");
+    // Float64 value references are the same in FMI 2 and FMI 3.
+    let (steps, h, outputs) = (run.steps, run.step_size, &run.outputs);
+    let import = unpack(&run.fmu);
     let mut inst = import
         .instantiate_cs("rust-fmi3", false, false, false, false, &[])
         .expect("instantiate");
@@ -122,31 +112,14 @@ fn main() {
         "enter",
         inst.enter_initialization_mode(None, 0.0, None),
     );
-    let (p, i) = (&preset.parameters, &preset.inputs);
-    for v in variables::VARIABLES
-        .iter()
-        .filter(|v| matches!(v.causality, Causality::Parameter | Causality::Input))
-    {
-        let r = v.value_reference;
-        let status = match v.base {
-            BaseType::Real => {
-                let x = variables::get_real(r, p, i, &Outputs::default(), 0.0).unwrap();
-                inst.set_float64(&[r], &[x])
-            }
-            BaseType::Integer => inst.set_int32(
-                &[r + INTEGER_OFFSET],
-                &[variables::get_integer(r, p).unwrap()],
-            ),
-            BaseType::Enumeration => {
-                let x = i64::from(variables::get_integer(r, p).unwrap());
-                inst.set_int64(&[r + INTEGER_OFFSET], &[x])
-            }
-            BaseType::Boolean => {
-                let x = variables::get_boolean(r, p).unwrap();
-                inst.set_boolean(&[r + BOOLEAN_OFFSET], &[x])
-            }
+    for (name, r, value) in start_values(&run.preset) {
+        let status = match value {
+            Start::Real(x) => inst.set_float64(&[r], &[x]),
+            Start::Integer(x) => inst.set_int32(&[r + INTEGER_OFFSET], &[x]),
+            Start::Enumeration(x) => inst.set_int64(&[r + INTEGER_OFFSET], &[i64::from(x)]),
+            Start::Boolean(x) => inst.set_boolean(&[r + BOOLEAN_OFFSET], &[x]),
         };
-        note(&mut statuses, v.name, status);
+        note(&mut statuses, name, status);
     }
     note(&mut statuses, "exit", inst.exit_initialization_mode());
     let mut rows = Vec::with_capacity(steps);
@@ -170,7 +143,7 @@ fn main() {
         note(
             &mut statuses,
             "get_float64",
-            inst.get_float64(&outputs, &mut values),
+            inst.get_float64(outputs, &mut values),
         );
         rows.push(values);
     }

@@ -14,9 +14,9 @@
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::fmi2::{Fmi2Error, Fmi2Res};
-use stirling_fmu::model::outputs::Outputs;
-use stirling_fmu::presets;
-use stirling_fmu::variables::{self, BaseType, Causality};
+
+mod common;
+use common::{start_values, Run, Start};
 
 /// Notes a call that did not return fmi2OK.
 fn note(statuses: &mut Vec<String>, call: &str, r: Result<Fmi2Res, Fmi2Error>) {
@@ -26,19 +26,9 @@ fn note(statuses: &mut Vec<String>, call: &str, r: Result<Fmi2Res, Fmi2Error>) {
 }
 
 fn main() {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    if args.len() < 5 {
-        eprintln!("usage: rust_fmi_run FMU PRESET STEPS STEP_SIZE OUTPUT...");
-        std::process::exit(2);
-    }
-    let preset = presets::built_in(&args[1]).expect("a built-in preset");
-    let steps: usize = args[2].parse().expect("STEPS");
-    let h: f64 = args[3].parse().expect("STEP_SIZE");
-    let outputs: Vec<u32> = args[4..]
-        .iter()
-        .map(|n| variables::by_name(n).expect("an output").value_reference)
-        .collect();
-    let import: Fmi2Import = fmi::import::from_path(&args[0]).expect("the FMU imports");
+    let run = Run::from_args("rust_fmi_run");
+    let (steps, h, outputs) = (run.steps, run.step_size, &run.outputs);
+    let import: Fmi2Import = fmi::import::from_path(&run.fmu).expect("the FMU imports");
     let mut inst = import
         .instantiate_cs("rust-fmi", false, false)
         .expect("instantiate");
@@ -49,26 +39,13 @@ fn main() {
         inst.setup_experiment(None, 0.0, None),
     );
     note(&mut statuses, "enter", inst.enter_initialization_mode());
-    let (p, i) = (&preset.parameters, &preset.inputs);
-    for v in variables::VARIABLES
-        .iter()
-        .filter(|v| matches!(v.causality, Causality::Parameter | Causality::Input))
-    {
-        let r = v.value_reference;
-        let status = match v.base {
-            BaseType::Real => {
-                let x = variables::get_real(r, p, i, &Outputs::default(), 0.0).unwrap();
-                inst.set_real(&[r], &[x])
-            }
-            BaseType::Integer | BaseType::Enumeration => {
-                inst.set_integer(&[r], &[variables::get_integer(r, p).unwrap()])
-            }
-            BaseType::Boolean => {
-                let x = variables::get_boolean(r, p).unwrap();
-                inst.set_boolean(&[r], &[i32::from(x)])
-            }
+    for (name, r, value) in start_values(&run.preset) {
+        let status = match value {
+            Start::Real(x) => inst.set_real(&[r], &[x]),
+            Start::Integer(x) | Start::Enumeration(x) => inst.set_integer(&[r], &[x]),
+            Start::Boolean(x) => inst.set_boolean(&[r], &[i32::from(x)]),
         };
-        note(&mut statuses, v.name, status);
+        note(&mut statuses, name, status);
     }
     note(&mut statuses, "exit", inst.exit_initialization_mode());
     let mut rows = Vec::with_capacity(steps);
@@ -82,7 +59,7 @@ fn main() {
         note(
             &mut statuses,
             "get_real",
-            inst.get_real(&outputs, &mut values),
+            inst.get_real(outputs, &mut values),
         );
         rows.push(values);
     }
