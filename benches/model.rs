@@ -5,6 +5,7 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use std::f64::consts::PI;
 use std::hint::black_box;
 use stirling_fmu::model::cycle::Model;
+use stirling_fmu::model::params::Inputs;
 use stirling_fmu::model::simulation::Simulation;
 use stirling_fmu::presets;
 
@@ -44,11 +45,11 @@ fn revolution(c: &mut Criterion) {
     });
 }
 
-/// The cycle constants at a new operating point (every step when the inputs change).
-fn cycle_constants(c: &mut Criterion) {
-    let (model, inputs) = omega();
+/// The cycle constants at a new operating point (every step when the inputs change): T_cold
+/// walks 77–80 K so that every iteration is a new point.
+fn bench_cycle_constants(c: &mut Criterion, name: &str, model: &Model, inputs: Inputs) {
     let mut op = inputs;
-    c.bench_function("cycle_constants", |b| {
+    c.bench_function(name, |b| {
         b.iter(|| {
             op.T_cold = if op.T_cold > 80.0 {
                 77.0
@@ -60,22 +61,23 @@ fn cycle_constants(c: &mut Criterion) {
     });
 }
 
+/// The cycle constants of OMEGA.
+fn cycle_constants(c: &mut Criterion) {
+    let (model, inputs) = omega();
+    bench_cycle_constants(c, "cycle_constants", &model, inputs);
+}
+
 /// The cycle constants of the PPG-102, whose friction is an efficiency (eq. 25'): the cycle
 /// average of every other input term needs the instants of the whole grid.
 fn cycle_constants_efficiency_friction(c: &mut Criterion) {
     let preset = presets::parse(presets::PPG102_SSV).expect("ppg102");
     let model = Model::new(preset.parameters).expect("valid");
-    let mut op = preset.inputs;
-    c.bench_function("cycle_constants_efficiency_friction", |b| {
-        b.iter(|| {
-            op.T_cold = if op.T_cold > 80.0 {
-                77.0
-            } else {
-                op.T_cold + 0.01
-            };
-            black_box(model.cycle_constants(black_box(op)).unwrap())
-        })
-    });
+    bench_cycle_constants(
+        c,
+        "cycle_constants_efficiency_friction",
+        &model,
+        preset.inputs,
+    );
 }
 
 criterion_group!(
