@@ -306,6 +306,26 @@ def plot_pv_loop(pv, name):
     assert out.stat().st_size > 0
 
 
+def plot_revolutions(revolutions):
+    """The expansion-space loops of successive revolutions read from the arrays."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    for (label, pv), style in zip(revolutions.items(), ("-", "--", ":")):
+        closed = {k: np.append(v, v[0]) for k, v in pv.items()}
+        ax.plot(closed["pv.expansion_volume"] * 1e6, closed["pv.pressure"] / 1e5, style, label=label)
+    ax.set_xlabel("expansion-space volume V_e (cm³)")
+    ax.set_ylabel("pressure (bar)")
+    ax.set_title("omega: the last completed revolution, read from the FMI 3 arrays")
+    ax.legend()
+    ax.grid(alpha=0.3)
+    out = FMU3.parent / "pv-loop-revolutions.png"
+    fig.savefig(out, dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    assert out.stat().st_size > 0
+
+
 @pytest.mark.parametrize("speed", [0.0, -314.0])
 def test_the_pv_arrays_are_finite_at_rest_and_reversed(speed):
     s = running("omega", speed)
@@ -364,21 +384,42 @@ def test_rust_fmi3_gives_fmpys_fmi3_outputs_bit_for_bit(name):
         assert np.array_equal(np.array(result["pv"][key]), pv[key]), key
 
 
-def test_the_pv_arrays_follow_the_inputs_and_the_fmu_state():
-    """The refresh rule: the steady revolution at the inputs in force over the last step (so a
-    new T_cold shows after the next step, not at the set), restored with the FMU state."""
+def test_the_pv_arrays_are_the_last_completed_revolution():
+    """The refresh rule: the arrays show the last completed revolution, each p(theta_k) at the
+    inputs in force as the shaft passed theta_k. T_cold raised half way through the second
+    revolution shows once that revolution completes, in its second half only; the third
+    revolution, all at the new T_cold, differs everywhere; the FMU state restores the record.
+    The shaft turns from 0 in half-revolution steps, so theta_180 = pi is a step end (it
+    belongs to the step that leaves it)."""
     s = running("omega")
-    s.fmu.doStep(0.0, 0.01)
-    before = pv_loop(s)
-    state = s.fmu.getFMUState()
+    half = np.pi / s.get("speed")
+    t = 0.0
+    for _ in range(3):
+        s.fmu.doStep(t, half)
+        t += half
+    first = pv_loop(s)
     s.set("T_cold", s.get("T_cold") + 20.0)
-    assert np.array_equal(pv_loop(s)["pv.pressure"], before["pv.pressure"]), "not before the next step"
-    s.fmu.doStep(0.01, 0.01)
-    after = pv_loop(s)
-    assert not np.array_equal(after["pv.pressure"], before["pv.pressure"])
-    assert np.array_equal(after["pv.crank_angle"], before["pv.crank_angle"])
+    assert np.array_equal(pv_loop(s)["pv.pressure"], first["pv.pressure"]), "not at the set"
+    s.fmu.doStep(t, half)
+    t += half
+    second = pv_loop(s)
+    p1, p2 = first["pv.pressure"], second["pv.pressure"]
+    assert np.array_equal(p2[:180], p1[:180]), "the first half at the old T_cold"
+    assert np.all(p2[180:] != p1[180:]), "the second half at the new T_cold"
+    state = s.fmu.getFMUState()
+    s.fmu.doStep(t, half)
+    t += half
+    assert np.array_equal(pv_loop(s)["pv.pressure"], p2), "the third revolution is under way"
+    s.fmu.doStep(t, half)
+    third = pv_loop(s)
+    assert np.array_equal(third["pv.pressure"][180:], p2[180:])
+    assert np.all(third["pv.pressure"][:180] != p1[:180])
+    assert np.array_equal(third["pv.crank_angle"], first["pv.crank_angle"])
+    assert np.array_equal(third["pv.compression_volume"], first["pv.compression_volume"])
+    plot_revolutions({"first revolution (T_cold start)": first, "second (T_cold +20 K from pi)": second,
+                      "third (T_cold +20 K)": third})
     s.fmu.setFMUState(state)
-    assert all(np.array_equal(pv_loop(s)[k], before[k]) for k in PV)
+    assert all(np.array_equal(pv_loop(s)[k], second[k]) for k in PV)
     s.fmu.freeFMUState(state)
     s.fmu.freeInstance()
     assert all(status == OK for status, _, _ in s.log), [m for m in s.log if m[0] != OK]

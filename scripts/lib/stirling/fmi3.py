@@ -41,9 +41,10 @@ CAPABILITIES = {
 # The pV-loop arrays: name, unit, display unit, description. Value references PV_LOOP_VR + index.
 PV_LOOP_VR = 300_000
 PV_LOOP_POINTS = 360
-PV_REFRESH = (" of the steady revolution at the inputs in force over the last step (speed, T_cold, T_hot;"
-              " before the first step: the start inputs), at the crank angles pv.crank_angle;"
-              " refreshed at every step, restored with the FMU state")
+PV_REFRESH = (" of the last completed revolution at the crank angles pv.crank_angle, each at the inputs"
+              " in force as the shaft passed it (the revolution the cycle.* averages come from; before the"
+              " first one completes, the steady revolution at the start inputs; in cycle_average mode, the"
+              " steady revolution at the inputs in force); restored with the FMU state")
 PV_LOOP = (
     ("pv.crank_angle", "rad", "deg",
      f"Crank angles of the pV-loop arrays: theta_k = k 2 pi/{PV_LOOP_POINTS}, k = 0..{PV_LOOP_POINTS - 1},"

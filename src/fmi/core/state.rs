@@ -28,10 +28,11 @@ use serde::{Deserialize, Serialize};
 
 /// The leading bytes of a serialized state.
 pub const MAGIC: [u8; 8] = *b"STIRLFMU";
-/// Bumped whenever [`InstanceState`]'s serialized shape or anything inside it changes. Version 4
-/// holds the parameters once (registry) and the model's notices as data (envelope); versions 2
-/// and 3 each had one of the two, version 1 neither.
-pub const FORMAT_VERSION: u32 = 4;
+/// Bumped whenever [`InstanceState`]'s serialized shape or anything inside it changes. Version 5
+/// adds the recorded pV loop (which inputs were in force along the last completed revolution);
+/// version 4 holds the parameters once (registry) and the model's notices as data (envelope);
+/// versions 2 and 3 each had one of the two, version 1 neither.
+pub const FORMAT_VERSION: u32 = 5;
 
 /// `fmi2SetupExperiment`'s arguments.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]

@@ -15,7 +15,7 @@ use std::f64::consts::PI;
 mod constants;
 mod pv_loop;
 
-pub use pv_loop::PvLoop;
+pub use pv_loop::{PvLoop, PV_LOOP_POINTS};
 
 /// A validated machine: parameters, gas, mechanism and derived geometry.
 #[derive(Clone, Debug)]

@@ -9,6 +9,10 @@
 
 use super::{grid_angle, CycleConstants, Model};
 
+/// Crank angles of a revolution's pV loop: θ_k = k·2π/360, k = 0..360 (independent of the
+/// march's `substeps`).
+pub const PV_LOOP_POINTS: usize = 360;
+
 /// One revolution's pV loop on `n` crank angles θ_k = k (2π/n), k = 0..n.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct PvLoop {
@@ -26,6 +30,16 @@ impl Model {
     /// The pV loop of the steady revolution at the cycle constants `c` on `n` crank angles
     /// θ_k = k (2π/n), k = 0..n (independent of the march's `substeps`).
     pub fn pv_loop(&self, c: &CycleConstants, n: usize) -> PvLoop {
+        self.pv_loop_with(n, |_| c)
+    }
+
+    /// The pV loop on `n` crank angles θ_k = k (2π/n) with the cycle constants `constants_at(k)`
+    /// at θ_k: a revolution during which the operating point changed.
+    pub fn pv_loop_with<'c>(
+        &self,
+        n: usize,
+        constants_at: impl Fn(usize) -> &'c CycleConstants,
+    ) -> PvLoop {
         let mut pv = PvLoop {
             crank_angle: Vec::with_capacity(n),
             pressure: Vec::with_capacity(n),
@@ -34,7 +48,7 @@ impl Model {
         };
         for k in 0..n {
             let theta = grid_angle(k as i64, n);
-            let at = self.instant(c, theta);
+            let at = self.instant(constants_at(k), theta);
             pv.crank_angle.push(theta);
             pv.pressure.push(at.pressure);
             pv.compression_volume.push(at.volumes.compression);

@@ -6,18 +6,20 @@
 //! inputs the FMU's averages equal them to round-off.
 
 use super::balance::{self, Energies};
-use super::cycle::{CycleConstants, Instant, Model};
+use super::cycle::{CycleConstants, Instant, Model, PvLoop, PV_LOOP_POINTS};
 use super::envelope::{self, Category, Notice};
 use super::outputs::{CycleAverages, EnergyTotals, Outputs};
 use super::params::{
     CrankAngleSource, Inputs, ParameterError, Parameters, TimeResolution, CRANK_ANGLE_RANGE,
 };
 use march::{accumulate, instant_at, march, CompensatedSum, Grid, RevolutionIntegral};
+use pv_record::{sample_of, segment_of, PvRecord, Segment};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeSet;
 use std::f64::consts::PI;
 
 mod march;
+mod pv_record;
 mod revolution;
 
 pub use march::{steady_cycle, MAX_GRID_INDEX};
@@ -52,6 +54,9 @@ struct State {
     turned: f64,
     warned: BTreeSet<String>,
     pending_notices: Vec<Notice>,
+    /// Which inputs were in force along the revolution shown by the pV outputs and the one
+    /// under way.
+    pv: PvRecord,
 }
 
 impl State {
@@ -115,8 +120,17 @@ impl State {
         if self.revolution_complete_from_start {
             self.averages = balance::averages(&self.revolution, &self.parameters, &self.inputs).0;
         }
+        self.pv.close(self.inputs);
         self.revolution = Energies::default();
         self.revolution_complete_from_start = true;
+    }
+
+    /// The revolution under way is no revolution (a crank-angle jump, a reversal, a rest): the
+    /// next begins at the next boundary.
+    fn restart_revolution(&mut self) {
+        self.revolution = Energies::default();
+        self.revolution_complete_from_start = false;
+        self.pv.restart();
     }
 }
 
@@ -135,6 +149,8 @@ pub struct Simulation {
     revolution_cache: Option<RevolutionIntegral>,
     /// Whether whole revolutions come from the cache (off only to verify it against the march).
     use_revolution_cache: bool,
+    /// The pV loop of the revolution shown, with the segments it was evaluated for (derived).
+    pv_loop: Option<(Vec<Segment>, PvLoop)>,
 }
 
 impl From<Simulation> for State {
@@ -148,6 +164,7 @@ impl TryFrom<State> for Simulation {
     fn try_from(state: State) -> Result<Simulation, ModelError> {
         let model = Model::new(state.parameters)?;
         let constants = model.cycle_constants(state.inputs)?;
+        state.pv.check().map_err(ModelError::Step)?;
         Ok(Simulation::assemble(state, model, constants))
     }
 }
@@ -165,6 +182,7 @@ impl Simulation {
             outputs: Outputs::default(),
             revolution_cache: None,
             use_revolution_cache: true,
+            pv_loop: None,
         };
         s.refresh_outputs();
         s
@@ -194,22 +212,24 @@ impl Simulation {
         let constants = model.cycle_constants(inputs)?;
         let (_, averages, _) = steady_cycle(&model, &constants);
         let n = constants.substeps;
+        // Starting on a revolution boundary, the first revolution is a whole one.
+        let on_boundary = Grid::new(n)
+            .index_of(inputs.crank_angle)
+            .is_some_and(|k| k.rem_euclid(n as i64) == 0);
         let state = State {
             parameters,
             inputs,
             time: start_time,
             theta: inputs.crank_angle,
             revolution: Energies::default(),
-            // Starting on a revolution boundary, the first revolution is a whole one.
-            revolution_complete_from_start: Grid::new(n)
-                .index_of(inputs.crank_angle)
-                .is_some_and(|k| k.rem_euclid(n as i64) == 0),
+            revolution_complete_from_start: on_boundary,
             averages,
             totals: EnergyTotals::default(),
             totals_compensation: EnergyTotals::default(),
             turned: 0.0,
             warned: BTreeSet::new(),
             pending_notices: Vec::new(),
+            pv: PvRecord::new(inputs, on_boundary),
         };
         let mut s = Simulation::assemble(state, model, constants);
         s.check_envelope();
@@ -263,8 +283,7 @@ impl Simulation {
             if inputs.speed * self.state.inputs.speed < 0.0 {
                 // Reversed: the revolution under way is no revolution; the next starts at the
                 // next boundary (at rest, `rest` does the same).
-                self.state.revolution = Energies::default();
-                self.state.revolution_complete_from_start = false;
+                self.state.restart_revolution();
             }
             self.state.inputs = inputs;
             self.check_envelope();
@@ -328,8 +347,7 @@ impl Simulation {
         if offset.abs() <= tolerance {
             return reached + offset;
         }
-        self.state.revolution = Energies::default();
-        self.state.revolution_complete_from_start = false;
+        self.state.restart_revolution();
         self.state.notice(Category::Input, "crank_angle_jump", || format!(
             "the crank_angle input ({driven} rad) does not continue the shaft path ({reached} rad, modulo 2 pi): the revolution under way restarts; drive crank_angle as theta(t) or set crank_angle_source = integrated"
         ));
@@ -469,10 +487,44 @@ impl Simulation {
         let state = &mut self.state;
         state.add_totals(e.input(), e.net_cooling());
         state.averages = balance::averages(&e, &state.parameters, &state.inputs).0;
-        state.revolution = Energies::default();
-        state.revolution_complete_from_start = false;
+        state.restart_revolution();
         self.instant = *start;
         self.instant_theta = start_theta;
+    }
+
+    /// The pV loop of the last completed revolution on [`PV_LOOP_POINTS`] crank angles
+    /// θ_k = k·2π/360 (increasing whatever the rotation): each p(θ_k) at the inputs in force as
+    /// the shaft left θ_k, V_c and V_e from the mechanism. Before the first completed revolution,
+    /// the steady revolution at the start inputs; in `cycle_average` mode, the steady revolution
+    /// at the inputs in force; at rest, the last revolution turned. The revolution the cycle
+    /// averages come from. Evaluated when first read after it changes (a few µs per operating
+    /// point it ran at); refused only when a recorded operating point no longer has valid
+    /// cycle constants (a restored state).
+    pub fn pv_loop(&mut self) -> Result<&PvLoop, ModelError> {
+        let cached = match self.pv_loop.take() {
+            Some(c) if c.0 == self.state.pv.shown() => c,
+            _ => (self.state.pv.shown().to_vec(), self.evaluate_pv_loop()?),
+        };
+        Ok(&self.pv_loop.insert(cached).1)
+    }
+
+    /// The pV loop of the revolution shown: the cycle constants of each segment, once.
+    fn evaluate_pv_loop(&self) -> Result<PvLoop, ModelError> {
+        let shown = self.state.pv.shown();
+        let constants = shown
+            .iter()
+            .map(|s| {
+                if s.inputs.same_operating_point(&self.state.inputs) {
+                    Ok(self.constants)
+                } else {
+                    self.model.cycle_constants(s.inputs)
+                }
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        let forwards = !shown[0].inputs.speed.is_sign_negative();
+        Ok(self.model.pv_loop_with(PV_LOOP_POINTS, |k| {
+            &constants[segment_of(shown, sample_of(k, forwards))]
+        }))
     }
 
     /// Current time \[s\].

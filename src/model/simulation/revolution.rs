@@ -40,6 +40,24 @@ pub(super) fn whole_revolutions(grid: &Grid, theta0: f64, theta1: f64) -> Option
     (count >= 1).then_some(WholeRevolutions { first, last, count })
 }
 
+/// The fraction of the revolution under way turned at θ along the rotation (0 ≤ it < 1): from
+/// the boundary below θ turning `forwards`, from the one above it turning backwards.
+pub(super) fn revolution_position(grid: &Grid, theta: f64, forwards: bool) -> f64 {
+    let n = grid.n as i64;
+    if let Some(k) = grid.index_of(theta) {
+        let p = k.rem_euclid(n);
+        let p = if forwards { p } else { (n - p) % n };
+        return p as f64 / n as f64;
+    }
+    let turns = theta / (2.0 * std::f64::consts::PI);
+    let f = turns - turns.floor();
+    if forwards {
+        f
+    } else {
+        1.0 - f
+    }
+}
+
 impl WholeRevolutions {
     /// The segments marched at the two ends of the span (an upper bound).
     pub fn marched_segments(&self, grid: &Grid, theta0: f64, theta1: f64) -> f64 {
@@ -62,6 +80,8 @@ impl Simulation {
     /// marched, the whole ones in between come from the cache.
     pub(super) fn turn(&mut self, start: &Instant, theta0: f64, theta1: f64) {
         let grid = Grid::new(self.constants.substeps);
+        let position = revolution_position(&grid, theta0, theta1 >= theta0);
+        self.state.pv.enter(position, self.state.inputs);
         let whole = if self.use_revolution_cache {
             whole_revolutions(&grid, theta0, theta1)
         } else {
@@ -99,6 +119,7 @@ impl Simulation {
         state.revolution = r.energies;
         if count >= 2 {
             state.revolution_complete_from_start = true;
+            state.pv.begin_whole(state.inputs);
         }
         state.close_revolution();
     }
@@ -124,8 +145,8 @@ impl Simulation {
             0.5 * h * (before.net_cooling_power + averages.net_cooling_power),
         );
         self.state.averages = averages;
-        self.state.revolution = Energies::default();
-        self.state.revolution_complete_from_start = false;
+        self.state.restart_revolution();
+        self.state.pv.show_steady(op);
         self.reach(theta0, theta0 + omega * h, self.instant);
         self.instant = instant_at(&self.model, &self.constants, self.state.theta);
     }

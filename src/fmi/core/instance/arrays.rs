@@ -1,28 +1,39 @@
-//! The array outputs (FMI 3 only; FMI 2 has no arrays): the pV loop of the steady revolution at
-//! the operating point in force, [`PV_LOOP_POINTS`] crank angles over one revolution.
+//! The array outputs (FMI 3 only; FMI 2 has no arrays): the pV loop of the last completed
+//! revolution, [`PV_LOOP_POINTS`] crank angles over one revolution.
 //!
-//! Refresh rule: the loop is that of the cycle constants the simulation steps with, i.e. the
-//! inputs in force over the last step (before the first step: the start inputs). It is derived
-//! from the simulation state, so fmi3SetFMUState and deserialization restore it with the rest.
+//! Refresh rule ([`Simulation::pv_loop`]): the revolution the cycle averages come from. It
+//! changes when a revolution completes; before the first, it is the steady revolution at the
+//! start inputs. It is part of the simulation state, so fmi3SetFMUState and deserialization
+//! restore it with the rest.
+//!
+//! [`Simulation::pv_loop`]: crate::model::simulation::Simulation::pv_loop
 
 use super::{Instance, Refused};
 use crate::model::cycle::PvLoop;
-
-/// Crank angles of the pV-loop arrays: θ_k = k·2π/360, k = 0..360 (independent of `substeps`).
-pub const PV_LOOP_POINTS: usize = 360;
+pub use crate::model::cycle::PV_LOOP_POINTS;
 
 impl Instance {
-    /// The pV loop of the steady revolution at the operating point in force (for `function`,
-    /// allowed where the Real getters are).
+    /// The pV loop of the last completed revolution (for `function`, allowed where the Real
+    /// getters are).
     pub fn pv_loop(&mut self, function: &str) -> Result<PvLoop, Refused> {
         self.allowed("fmi2GetReal")?;
         self.ensure_outputs(function)?;
-        let sim = self.state.simulation.as_ref().or(self.provisional.as_ref());
-        let Some(pv) = sim.map(|s| s.model().pv_loop(s.constants(), PV_LOOP_POINTS)) else {
-            let why = format!("{function}: no simulation to compute the pV loop from");
-            return Err(self.refuse(super::Status::Error, why));
+        let sim = match self.state.simulation.as_mut() {
+            Some(s) => Some(s),
+            None => self.provisional.as_mut(),
         };
-        self.trace(|| format!("{function}: the pV loop at the operating point in force"));
+        let pv = match sim.map(|s| s.pv_loop().cloned()) {
+            Some(Ok(pv)) => pv,
+            Some(Err(e)) => {
+                let why = format!("{function}: the pV loop cannot be evaluated: {e}");
+                return Err(self.refuse(super::Status::Error, why));
+            }
+            None => {
+                let why = format!("{function}: no simulation to compute the pV loop from");
+                return Err(self.refuse(super::Status::Error, why));
+            }
+        };
+        self.trace(|| format!("{function}: the pV loop of the last completed revolution"));
         Ok(pv)
     }
 }
