@@ -211,3 +211,20 @@ def test_sweep_ranges_take_units(tmp_path):
 def test_debug_shows_the_traceback(tmp_path):
     r = verb("run", "--set", "T_cold=abc", "--debug", out=tmp_path)
     assert r.returncode != 0 and "Traceback" in r.stderr
+
+
+def test_a_notice_is_shown_and_the_point_simulated(tmp_path):
+    """The FMU logs a notice (fmi2OK, category logNoticeRange) when T_cold leaves the helium
+    fits' range: `run` prints it and finishes, `sweep` keeps the point and names the notice in
+    the CSV row and in its summary line."""
+    r = verb("run", "--set", "T_cold=30", "--stop-time", "0.05", out=tmp_path)
+    assert r.returncode == 0, r.stderr
+    notices = [line for line in r.stdout.splitlines() if line.startswith("FMU notice:")]
+    assert len(notices) == 1 and "T_cold = 30 K" in notices[0] and "40..350 K" in notices[0], r.stdout
+    r = verb("sweep", "--x", "T_cold=30,80", "--output", "cycle.net_cooling_power", "--serial", out=tmp_path)
+    assert r.returncode == 0, r.stderr
+    rows = list(csv.reader((tmp_path / "omega-T_cold.csv").open()))
+    assert rows[0][-1] == "FMU messages"
+    assert "40..350 K" in rows[1][-1] and rows[2][-1] == "", rows
+    assert math.isfinite(float(rows[1][1]))
+    assert "FMU notice at 1 of 2 points, e.g. at T_cold = 30" in r.stdout, r.stdout

@@ -61,19 +61,32 @@ def message_of(e: BaseException) -> str:
     return one_line(f"internal error ({name}: {e}); run again with --debug for the traceback")
 
 
+# The FMU logs its notices (a correlation's range left, an ignored input, ...) under the
+# description's logNotice* categories, with fmi2OK unless notice_status escalates them.
+NOTICE_CATEGORY_PREFIX = "logNotice"
+
+
+def is_notice(status: int, category) -> bool:
+    """Whether a log message is a notice for the user: a logNotice* category at any status below
+    fmi2Error, or an fmi2Warning."""
+    name = category.decode(errors="replace") if isinstance(category, bytes) else str(category or "")
+    return status == 1 or (status == 0 and name.startswith(NOTICE_CATEGORY_PREFIX))
+
+
 class FmuLog:
-    """An fmpy logger that keeps the FMU's warnings and errors (status >= fmi2Warning)."""
+    """An fmpy logger that keeps the FMU's notices (see `is_notice`) and errors (status >=
+    fmi2Error)."""
 
     def __init__(self):
-        self.warnings: list[str] = []
+        self.notices: list[str] = []
         self.errors: list[str] = []
 
     def __call__(self, component, instance_name, status, category, message):
         text = message.decode(errors="replace") if isinstance(message, bytes) else str(message)
-        if status == 1:
-            self.warnings.append(text)
-        elif status >= 2:
+        if status >= 2:
             self.errors.append(text)
+        elif is_notice(status, category):
+            self.notices.append(text)
 
     def refusal(self, e: BaseException) -> UserError:
         """The FMU's own reason for a refused call, as a UserError."""

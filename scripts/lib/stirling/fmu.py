@@ -38,7 +38,7 @@ def simulate(values: dict, stop_time: float, step: float, outputs: list[str] | N
              **kwargs) -> np.ndarray:
     """fmpy's structured result of a simulation at the start values `values` (fmpy form) with a
     communication step `step` (s), recorded every `interval` (default: every step). A refusal of
-    the FMU is a UserError with the FMU's reason; its warnings are kept in `log`."""
+    the FMU is a UserError with the FMU's reason; its notices are kept in `log`."""
     log = log if log is not None else FmuLog()
     try:
         return fmpy.simulate_fmu(

@@ -66,7 +66,7 @@ def main(argv=None) -> None:
             "date": datetime.datetime.now().isoformat(timespec="seconds"),
             "revolutions_per_point": runner.revolutions, "steps_per_revolution": runner.steps_per_revolution,
         },
-        "fmu_warnings": data["warnings"],
+        "fmu_notices": data["notices"],
         "optima_detail": opt,
     }
     (out / "summary.json").write_text(json.dumps(summary, indent=2, default=_json) + "\n")
@@ -93,10 +93,10 @@ def main(argv=None) -> None:
     print()
     print(budget.table3(data["ppg102"]))
     print()
-    for key, items in data["warnings"].items():
+    for key, items in data["notices"].items():
         for item in items:
             at = f"the '{key}' study, {item['points']} points" if key in data["sweeps"] else f"the {key} preset point"
-            print(f"FMU warning, {at}: {item['message']}")
+            print(f"FMU notice, {at}: {item['message']}")
     print(f"wrote {len(written)} files to {_rel(out)}/ ({', '.join(sorted(p.name for p in written))})")
     print(f"{data['points']} FMU simulations {where}")
     cluster = runner.timings.get("cluster_start_s")
@@ -617,10 +617,11 @@ def report_md(data: dict, opt: dict, so: dict, omega: dict, table: list[dict], r
         f"({_d(table, 'hysteresis loss'):+.1f} W, {next(r for r in table if r['term'] == 'hysteresis loss')['difference_percent']:+.0f} %) "
         "is the one further term outside 10 %; it is 0.1 % of the input power.\n")
 
-    if data["warnings"]:
-        w("## FMU warnings\n")
-        w("The FMU warns once per simulation when an operating point leaves a correlation's range:\n")
-        for key, items in data["warnings"].items():
+    if data["notices"]:
+        w("## FMU notices\n")
+        w("The FMU logs a notice once per simulation when an operating point leaves a correlation's range "
+          "(status fmi2OK; the point is simulated):\n")
+        for key, items in data["notices"].items():
             for item in items:
                 if key in s:
                     w(f"- `{key}` study, {item['points']} point{'s' if item['points'] > 1 else ''}, e.g. at "

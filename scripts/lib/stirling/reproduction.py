@@ -107,15 +107,15 @@ def run(runner: study.Runner, quick: bool = False, progress: bool | None = None)
     failed = [(k, r["error"]) for k, r in zip(owners + ["omega", "ppg102"], rows) if "error" in r]
     if failed:
         raise RuntimeError(f"the FMU refused {len(failed)} points, e.g. {failed[0]}")
-    warnings = {}
+    notices = {}
     for s in todo:
-        for _, count, first in study.warnings_summary(s.rows):
-            at = next(float(v) for v, r in zip(s.values, s.rows) if first in r.get("warnings", ()))
-            warnings.setdefault(s.key, []).append({"points": count, "example_at": at, "message": first})
+        for _, count, first in study.notices_summary(s.rows):
+            at = next(float(v) for v, r in zip(s.values, s.rows) if first in r.get("notices", ()))
+            notices.setdefault(s.key, []).append({"points": count, "example_at": at, "message": first})
     for key, row in (("omega", rows[-2]), ("ppg102", rows[-1])):
-        if row.get("warnings"):
-            warnings[key] = [{"points": 1, "message": m} for m in row["warnings"]]
-    return {"sweeps": by_key, "omega": rows[-2], "ppg102": rows[-1], "points": len(rows), "warnings": warnings}
+        if row.get("notices"):
+            notices[key] = [{"points": 1, "message": m} for m in row["notices"]]
+    return {"sweeps": by_key, "omega": rows[-2], "ppg102": rows[-1], "points": len(rows), "notices": notices}
 
 
 # --- optima ------------------------------------------------------------------------------------

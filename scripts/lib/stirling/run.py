@@ -87,8 +87,8 @@ def main(argv=None) -> None:
     state = "at rest (speed 0)" if at_rest else f"{last['revolutions']:.1f} revolutions at {rpm:.0f} rpm"
     print(f"StirlingCryocooler.fmu, preset '{stem}': {args.stop_time:g} s simulated ({state}, "
           f"T_cold {full['T_cold']:g} K, T_hot {full['T_hot']:g} K) in {wall:.2f} s wall time")
-    for message in dict.fromkeys(log.warnings):
-        print(f"FMU warning: {message}")
+    for message in dict.fromkeys(log.notices):
+        print(f"FMU notice: {message}")
     print()
     u = budget.power_unit(last)
     if at_rest:

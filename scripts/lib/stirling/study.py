@@ -34,6 +34,7 @@ from pathlib import Path
 import fmpy
 import numpy as np
 
+from . import cli
 from . import fmu as fmu_module
 
 DEFAULT_OUTPUTS = ["cycle.net_cooling_power", "cycle.input_power", "cycle.COP"]
@@ -92,8 +93,8 @@ _messages = threading.local()
 
 
 def _log_message(env, name, status, category, message):
-    """fmpy's logger proxy calls this on the thread of the FMI call."""
-    if status >= 1:  # fmi2Warning and worse
+    """fmpy's logger proxy calls this on the thread of the FMI call: notices and errors."""
+    if status >= 2 or cli.is_notice(status, category):
         text = message.decode(errors="replace") if isinstance(message, bytes) else str(message)
         getattr(_messages, "list", []).append(text)
 
@@ -110,7 +111,7 @@ def _get(package: Package) -> _Extracted:
 def evaluate_point(package: Package, values: dict, outputs: list[str], revolutions: int = 2,
                    steps_per_revolution: int = 1) -> dict:
     """One fmpy simulation of the FMU at the start values `values` (fmpy form, enumerations as
-    integers): the outputs at the end, as floats, and "warnings" (the FMU's warning messages) or
+    integers): the outputs at the end, as floats, and "notices" (the FMU's notices) or
     "error" (why the FMU refused the point; the outputs are then NaN)."""
     ex = _get(package)
     speed = float(values.get("speed", ex.speed_start))
@@ -136,7 +137,7 @@ def evaluate_point(package: Package, values: dict, outputs: list[str], revolutio
         row["error"] = "; ".join(messages) or f"{type(e).__name__}: {e}"
         ex.discard_instance()
     if _messages.list and "error" not in row:
-        row["warnings"] = tuple(dict.fromkeys(_messages.list))
+        row["notices"] = tuple(dict.fromkeys(_messages.list))
     _messages.list = []
     return row
 
@@ -348,12 +349,12 @@ class Runner:
         return rows
 
 
-def warnings_summary(rows: list[dict]) -> list[tuple[str, int, str]]:
-    """The FMU's warnings over the rows, grouped with their numbers masked: (pattern, count, first
+def notices_summary(rows: list[dict]) -> list[tuple[str, int, str]]:
+    """The FMU's notices over the rows, grouped with their numbers masked: (pattern, count, first
     message)."""
     groups: dict[str, list] = {}
     for r in rows:
-        for m in r.get("warnings", ()):
+        for m in r.get("notices", ()):
             key = re.sub(r"[-+]?\d+(\.\d+)?(e[-+]?\d+)?", "#", m)
             groups.setdefault(key, [0, m])[0] += 1
     return [(k, v[0], v[1]) for k, v in groups.items()]

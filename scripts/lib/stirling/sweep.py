@@ -176,7 +176,7 @@ def main(argv=None) -> None:
 
 def write_csv(path, xa, ya, outputs, combos, rows):
     header = [xa.label] + ([ya.label] if ya else []) + [units.axis_label(n, u) for n, u in outputs]
-    extra = any("error" in r or "warnings" in r for r in rows)
+    extra = any("error" in r or "notices" in r for r in rows)
     if extra:
         header.append("FMU messages")
     with path.open("w", newline="") as f:
@@ -185,7 +185,7 @@ def write_csv(path, xa, ya, outputs, combos, rows):
         for (xv, yv), r in zip(combos, rows):
             line = [_cell(xv)] + ([_cell(yv)] if ya else []) + [_cell(u.show(r[n])) for n, u in outputs]
             if extra:
-                line.append(r.get("error") or "; ".join(r.get("warnings", ())))
+                line.append(r.get("error") or "; ".join(r.get("notices", ())))
             w.writerow(line)
 
 
@@ -218,11 +218,11 @@ def plot(out, stem, xa, ya, outputs, combos, rows, title) -> list[Path]:
             ax.set_ylabel(units.axis_label(units.short(n), u))
             if np.nanmin(data[n]) < 0 < np.nanmax(data[n]):
                 ax.axhline(0, color="0.3", lw=0.8)
-            warned = np.array(["warnings" in r for r in rows])
+            warned = np.array(["notices" in r for r in rows])
             if warned.any():
                 xs = np.tile(x, ny)[warned]
                 ax.plot(xs, data[n][warned], "o", mfc="none", mec="tab:orange", ms=8, mew=1.3,
-                        label="FMU warning: outside a correlation's range" if i == 0 else None)
+                        label="FMU notice: outside a correlation's range" if i == 0 else None)
             if ya is None and xa.numeric and len(x) >= 5:
                 for kind in ("max", "min"):
                     e = study.extremum(x, data[n], kind)
@@ -233,7 +233,7 @@ def plot(out, stem, xa, ya, outputs, combos, rows, title) -> list[Path]:
         if ya is not None:
             axs[0, 0].legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, title=units.short(ya.name),
                              title_fontsize=8)
-        elif any("warnings" in r for r in rows):
+        elif any("notices" in r for r in rows):
             axs[0, 0].legend(loc="best", fontsize=8)
         axs[-1, 0].set_xlabel(xa.plot_label)
         if xticks:
@@ -305,9 +305,9 @@ def report(xa, ya, outputs, combos, rows):
     if errors:
         print(f"\nthe FMU refused {len(errors)} of {len(rows)} points (NaN in the CSV), e.g. at "
               f"{xa.name} = {_fmt(errors[0][0][0])}: {errors[0][1]}")
-    for _, count, first in study.warnings_summary(rows):
-        at = [c for c, r in zip(combos, rows) if first in r.get("warnings", ())][0]
-        print(f"FMU warning at {count} of {len(rows)} points, e.g. at {xa.name} = {_fmt(at[0])} {xa.unit.label}".rstrip()
+    for _, count, first in study.notices_summary(rows):
+        at = [c for c, r in zip(combos, rows) if first in r.get("notices", ())][0]
+        print(f"FMU notice at {count} of {len(rows)} points, e.g. at {xa.name} = {_fmt(at[0])} {xa.unit.label}".rstrip()
               + (f", {ya.name} = {_fmt(at[1])} {ya.unit.label}".rstrip() if ya else "") + f": {first}")
 
 
