@@ -1,10 +1,10 @@
 //! Costs of the model's hot paths (issue #7). `scripts/bench` reads the medians from
 //! `target/criterion/*/new/estimates.json` and prints them as `name: value` lines.
 
-use criterion::{criterion_group, criterion_main, Criterion};
+use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 use std::f64::consts::PI;
 use std::hint::black_box;
-use stirling_fmu::model::cycle::Model;
+use stirling_fmu::model::cycle::{Model, PV_LOOP_POINTS};
 use stirling_fmu::model::params::Inputs;
 use stirling_fmu::model::simulation::Simulation;
 use stirling_fmu::presets;
@@ -80,11 +80,39 @@ fn cycle_constants_efficiency_friction(c: &mut Criterion) {
     );
 }
 
+/// The pV arrays' first read after a revolution completes: the steady loop (one operating
+/// point), and the worst case, a revolution whose every sample ran at its own operating point
+/// (T_cold changed every half sample), which needs 360 cycle constants. Repeated reads are cached.
+fn pv_loop(c: &mut Criterion) {
+    let (model, inputs) = omega();
+    let constants = model.cycle_constants(inputs).unwrap();
+    c.bench_function("pv_loop_steady", |b| {
+        b.iter(|| black_box(model.pv_loop(&constants, PV_LOOP_POINTS)))
+    });
+    let mut sim = Simulation::new(model.parameters, inputs, 0.0).unwrap();
+    let h = 2.0 * PI / inputs.speed / (2 * PV_LOOP_POINTS) as f64;
+    for k in 0..4 * PV_LOOP_POINTS {
+        let warmer = Inputs {
+            T_cold: inputs.T_cold + 1e-3 * (k % PV_LOOP_POINTS) as f64,
+            ..inputs
+        };
+        sim.advance(warmer, h).unwrap();
+    }
+    c.bench_function("pv_loop_360_operating_points", |b| {
+        b.iter_batched(
+            || sim.clone(),
+            |mut s| black_box(s.pv_loop().unwrap().pressure[0]),
+            BatchSize::SmallInput,
+        )
+    });
+}
+
 criterion_group!(
     benches,
     substep,
     revolution,
     cycle_constants,
-    cycle_constants_efficiency_friction
+    cycle_constants_efficiency_friction,
+    pv_loop
 );
 criterion_main!(benches);

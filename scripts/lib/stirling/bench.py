@@ -86,6 +86,9 @@ def criterion(directory: Path, since: float | None) -> None:
     out("us_per_cycle_constants", f"{median_ns('cycle_constants') / 1e3:.2f}")
     out("us_per_cycle_constants_efficiency_friction",
         f"{median_ns('cycle_constants_efficiency_friction') / 1e3:.2f} (PPG-102, eq. 25')")
+    out("us_per_pv_loop_steady", f"{median_ns('pv_loop_steady') / 1e3:.2f} (the FMI 3 arrays' first read, one operating point)")
+    out("us_per_pv_loop_360_operating_points",
+        f"{median_ns('pv_loop_360_operating_points') / 1e3:.2f} (first read, every sample at its own operating point)")
 
 
 # --- fmpy ------------------------------------------------------------------------------------
