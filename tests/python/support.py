@@ -137,6 +137,10 @@ class Slave:
     def set_values(self, values):
         return self.set(**{k.replace(".", "__"): v for k, v in values.items()})
 
+    def outputs(self):
+        """Every output by name."""
+        return dict(zip(OUTPUTS, self.get(*OUTPUTS)))
+
     def reals(self):
         """Every Real variable, in one batched call."""
         return self.fmu.getReal([v.valueReference for v in REALS])

@@ -1,4 +1,5 @@
-"""Issue #11 through fmpy: inputs that sweep the declared ranges simulate with every output finite.
+"""Issue #11 through fmpy: inputs that sweep the declared ranges simulate with every output finite,
+through the FMI 2 FMU and the FMI 3 one (issue #15: its pV-loop arrays included).
 
 The sweeps: T_cold from its minimum past T_hot to its maximum and back, T_hot likewise, the
 speed from +3000 rpm through 0 to -1000 rpm and back, with the declared extremes of speed, and
@@ -11,8 +12,12 @@ logged (each once, in its logNotice* category) and by default do not change the 
 import math
 
 import numpy as np
+import pytest
 
 from support import ENUMS, OK, VARS, Slave
+from support3 import Slave3
+
+STANDARDS = pytest.mark.parametrize("standard", [Slave, Slave3], ids=["fmi2", "fmi3"])
 
 RPM = math.pi / 30.0
 H = 0.005
@@ -50,11 +55,10 @@ def sweeps():
     return rows
 
 
-def run(rows, source, angles=None):
-    s = Slave()
+def run(standard, rows, source, angles=None):
+    s = standard()
     assert s.start(values={"crank_angle_source": source}) == OK, s.log[-3:]
     t = 0.0
-    outputs = [n for n, v in VARS.items() if v.causality == "output"]
     for k, row in enumerate(rows):
         values = dict(row)
         if angles is not None:
@@ -64,25 +68,26 @@ def run(rows, source, angles=None):
         status = s.step(t, H)
         assert status == OK, (k, values, status, s.log[logged:])
         t += H
-        got = dict(zip(outputs, s.get(*outputs)))
-        bad = {n: x for n, x in got.items() if not math.isfinite(x)}
+        bad = {n: x for n, x in s.outputs().items() if not np.all(np.isfinite(x))}
         assert not bad, (k, values, bad)
-    assert s.get("time") == np.float64(t) or abs(s.get("time") - t) < 1e-9
+    assert abs(s.get("time") - t) < 1e-9
     categories = [c for _, c, _ in s.log]
     for notice in ("logNoticeRegime", "logNoticeReversedRotation"):
         assert categories.count(notice) == 1, (notice, [r for r in s.log if r[1] == notice])
     s.free()
 
 
-def test_temperatures_and_speed_sweep_their_declared_ranges():
+@STANDARDS
+def test_temperatures_and_speed_sweep_their_declared_ranges(standard):
     rows = sweeps()
     a_lo, a_hi = ranged("crank_angle")
     # Integrated angle: the crank_angle input is swept too, and ignored (a notice).
-    run(rows, source=ENUMS["CrankAngleSource"]["integrated"], angles=np.linspace(a_lo, a_hi, len(rows)))
+    run(standard, rows, source=ENUMS["CrankAngleSource"]["integrated"], angles=np.linspace(a_lo, a_hi, len(rows)))
 
 
-def test_driven_crank_angle_sweeps_its_declared_range():
+@STANDARDS
+def test_driven_crank_angle_sweeps_its_declared_range(standard):
     a_lo, a_hi = ranged("crank_angle")
     rows = sweeps()
     angles = np.concatenate([np.linspace(a_lo, a_hi, len(rows) // 2), np.linspace(a_hi, a_lo, len(rows) - len(rows) // 2)])
-    run(rows, source=ENUMS["CrankAngleSource"]["input"], angles=angles)
+    run(standard, rows, source=ENUMS["CrankAngleSource"]["input"], angles=angles)

@@ -18,24 +18,17 @@ import json
 import shutil
 import subprocess
 import sys
-import tempfile
-import zipfile
 from pathlib import Path
 
 import numpy as np
 import pytest
 from fmpy import read_model_description, simulate_fmu
-from fmpy.fmi3 import FMU3Slave, fmi3LogMessageCallback
 from fmpy.validation import validate_fmu
 
 from support import FMU, ROOT, VARS, preset
+from support3 import DISCARD, ERROR, FMU3, MD3, OK, PV, VARS3, Slave3, unzip_dir_of
 
-FMU3 = FMU.parent / "fmi3" / FMU.name
-MD3 = read_model_description(str(FMU3))
-VARS3 = {v.name: v for v in MD3.modelVariables}
 OUTPUTS = [n for n, v in VARS.items() if v.causality == "output"]
-OK, WARNING, DISCARD, ERROR = range(4)
-PV = ["pv.crank_angle", "pv.pressure", "pv.compression_volume", "pv.expansion_volume"]
 
 
 def test_validate_fmu_reports_nothing_for_either_fmu():
@@ -63,12 +56,6 @@ def test_the_descriptions_agree_variable_by_variable():
     assert binaries == ["aarch64-linux", "x86_64-linux", "x86_64-windows"]
 
 
-def unzip_dir_of(fmu):
-    d = tempfile.mkdtemp()
-    zipfile.ZipFile(fmu).extractall(d)
-    return Path(d)
-
-
 @pytest.mark.parametrize("name", ["omega", "ppg102"])
 def test_fmi2_and_fmi3_agree_bit_for_bit(name):
     runs = [simulate_fmu(str(f), start_values=preset(name), stop_time=0.4, output_interval=0.01,
@@ -77,38 +64,6 @@ def test_fmi2_and_fmi3_agree_bit_for_bit(name):
     differ = [n for n in OUTPUTS if not np.array_equal(runs[0][n], runs[1][n])]
     assert not differ, differ
     assert np.isfinite(runs[1]["cycle.input_power"]).all()
-
-
-class Slave3:
-    """fmpy's FMU3Slave with every logged message kept (status, category, message)."""
-
-    def __init__(self):
-        self.log = []
-
-        def record(env, status, category, message):
-            self.log.append((status, category.decode(), message.decode()))
-
-        self.callback = fmi3LogMessageCallback(record)
-        self.fmu = FMU3Slave(guid=MD3.instantiationToken, unzipDirectory=unzip_dir_of(FMU3),
-                             modelIdentifier=MD3.coSimulation.modelIdentifier, instanceName="fmi3")
-        self.fmu.instantiate(logMessage=self.callback)
-
-    def set(self, name, value):
-        v = VARS3[name]
-        setter = {"Float64": self.fmu.setFloat64, "Int32": self.fmu.setInt32, "Boolean": self.fmu.setBoolean,
-                  "Enumeration": self.fmu.setInt64}[v.type]
-        setter([v.valueReference], [value])
-
-    def get(self, name):
-        return self.fmu.getFloat64([VARS3[name].valueReference])[0]
-
-    def status(self, call, *args):
-        """The status of a call: fmpy raises for Discard and above."""
-        try:
-            call(*args)
-            return OK
-        except Exception as e:  # fmpy's FMICallException carries the status
-            return getattr(e, "status", ERROR)
 
 
 @pytest.mark.parametrize("name", ["omega", "ppg102"])
