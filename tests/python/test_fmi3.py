@@ -18,6 +18,7 @@ import json
 import shutil
 import subprocess
 import sys
+import zipfile
 from pathlib import Path
 
 import numpy as np
@@ -378,3 +379,48 @@ def test_the_pv_arrays_are_the_last_completed_revolution():
     s.fmu.freeFMUState(state)
     s.fmu.freeInstance()
     assert all(status == OK for status, _, _ in s.log), [m for m in s.log if m[0] != OK]
+
+
+def documentation_rows(fmu):
+    """The variable table of an FMU's documentation/index.html: name -> (vr, type)."""
+    import re
+    with zipfile.ZipFile(fmu) as z:
+        page = z.read("documentation/index.html").decode()
+    rows = re.findall(r"<tr><td><code>([^<]+)</code></td><td>(\d+)</td><td>[^<]*</td><td>[^<]*</td><td>([^<]+)</td>", page)
+    return page, {name: (int(vr), kind.split()[0]) for name, vr, kind in rows}
+
+
+def test_each_fmus_documentation_names_its_own_references_and_types(tmp_path):
+    """The FMI 3 FMU's page is its own: FMI 3.0 in the title, every variable with the FMI 3 value
+    reference and type of its description (the pV arrays included), fmi3SetDebugLogging; the
+    FMI 2 page keeps FMI 2's. The page's snippet that reads the arrays runs as printed."""
+    import html
+    import re
+    page3, rows3 = documentation_rows(FMU3)
+    page2, rows2 = documentation_rows(FMU)
+    assert "FMI 3.0 co-simulation FMU" in page3 and "fmi3SetDebugLogging" in page3 and "fmi2" not in page3
+    assert "FMI 2.0 co-simulation FMU" in page2
+    with zipfile.ZipFile(FMU3) as z:
+        assert "fmi2" not in z.read("modelDescription.xml").decode(), "FMI 3 names in the FMI 3 description"
+    assert rows3 == {v.name: (v.valueReference, v.type + (f"[{v.dimensions[0].start}]" if v.dimensions else ""))
+                     for v in MD3.modelVariables}
+    assert rows2 == {v.name: (v.valueReference, v.type) for v in VARS.values()}
+    (snippet,) = [html.unescape(c) for c in re.findall(r"<pre><code>(.*?)</code></pre>", page3, re.S) if "FMU3Slave" in c]
+    shutil.copy(FMU3, tmp_path / "StirlingCryocooler.fmu")
+    run = subprocess.run([sys.executable, "-c", snippet + "\nprint(len(p), len(v_c), len(v_e), min(p) > 0)"],
+                         cwd=tmp_path, capture_output=True, text=True, timeout=60)
+    assert run.returncode == 0, run.stderr
+    assert run.stdout.split() == ["360", "360", "360", "True"]
+
+
+def test_an_fmi2_name_with_no_fmi3_wording_stops_the_conversion():
+    """stirling.fmi3 renames the statuses (fmi2OK -> fmi3OK) and refuses any other FMI 2 name left
+    in a description, so the FMI 3 FMU never tells its user of a function it does not have."""
+    from stirling import fmi3
+    with zipfile.ZipFile(FMU) as z:
+        xml = z.read("modelDescription.xml").decode()
+    assert "fmi3OK" in fmi3.convert(xml)
+    bad = xml.replace('description="Errors: refused calls', 'description="Errors: fmi2SetReal refused calls', 1)
+    assert bad != xml
+    with pytest.raises(ValueError, match="fmi2SetReal"):
+        fmi3.convert(bad)

@@ -1,6 +1,8 @@
 """The FMU's documentation/index.html: the model reference (modelDescription/documentation/model.md,
 rendered from Markdown, its SVG figures inlined so that the page needs nothing else), then the
-variables, presets and log categories from the model description and the .ssv files.
+variables, presets and log categories from the model description and the .ssv files. The FMI 3
+FMU's page (`fmi_version="3.0"`) names its types, value references and functions, and lists its
+pV-loop arrays, from the same description through stirling.fmi3's mapping.
 
 Used by scripts/build-fmu; `python -m stirling.docs OUT.html` writes the page from the repository's
 description (for a look in a browser without building the FMU).
@@ -13,6 +15,7 @@ import re
 from pathlib import Path
 
 from . import description as desc
+from . import fmi3
 from . import ssv
 from .paths import DOCUMENTATION, PRESETS
 
@@ -63,8 +66,13 @@ def _value(variable: desc.Variable | None, value) -> str:
     return "" if value is None else str(value)
 
 
-def index_html(d: desc.Description, model_reference: Path = MODEL_REFERENCE, presets: Path = PRESETS) -> str:
-    """The documentation page of the FMU described by `d`."""
+def index_html(d: desc.Description, model_reference: Path = MODEL_REFERENCE, presets: Path = PRESETS,
+               fmi_version: str = "2.0") -> str:
+    """The documentation page of the FMU described by `d` (FMI 2.0), or of the FMI 3.0 FMU
+    generated from it."""
+    if fmi_version not in ("2.0", "3.0"):
+        raise ValueError(f"fmi_version {fmi_version!r}: 2.0 or 3.0")
+    v3 = fmi_version == "3.0"
     parts = [
         "<!DOCTYPE html>",
         '<html lang="en"><head><meta charset="utf-8">',
@@ -72,11 +80,11 @@ def index_html(d: desc.Description, model_reference: Path = MODEL_REFERENCE, pre
         f"<title>{text(d.model_name)}</title>",
         f"<style>{STYLE}</style>",
         "</head><body>",
-        f"<h1>{text(d.model_name)} &mdash; FMI 2.0 co-simulation FMU</h1>",
+        f"<h1>{text(d.model_name)} &mdash; FMI {fmi_version} co-simulation FMU</h1>",
         f"<p>{text(d.attributes.get('description'))}</p>",
         "<table>",
         f"<tr><th>modelIdentifier</th><td><code>{text(d.identifier)}</code></td></tr>",
-        f"<tr><th>GUID</th><td><code>{text(d.guid)}</code></td></tr>",
+        f"<tr><th>{'instantiationToken' if v3 else 'GUID'}</th><td><code>{text(d.guid)}</code></td></tr>",
         f"<tr><th>version</th><td>{text(d.attributes.get('version'))}</td></tr>",
         f"<tr><th>license</th><td>{text(d.attributes.get('license'))}</td></tr>",
     ]
@@ -94,33 +102,60 @@ def index_html(d: desc.Description, model_reference: Path = MODEL_REFERENCE, pre
         "<p>Without the package, give SI values and enumerations as their integer values (the tables below); "
         "the presets in <code>resources/</code> are SSP parameter sets.</p>"
     )
+    if v3:
+        parts.append(
+            "<p>The pV loop of the last completed revolution is four Float64 arrays of "
+            f"{fmi3.PV_LOOP_POINTS} elements (value references {fmi3.PV_LOOP_VR} to "
+            f"{fmi3.PV_LOOP_VR + len(fmi3.PV_LOOP) - 1}, the end of the variable table); one "
+            "<code>fmi3GetFloat64</code> call reads them all, row-major, with nValues = "
+            f"{len(fmi3.PV_LOOP)} &times; {fmi3.PV_LOOP_POINTS}:</p><pre><code>"
+            "from fmpy import extract, read_model_description\nfrom fmpy.fmi3 import FMU3Slave\n\n"
+            "md = read_model_description('StirlingCryocooler.fmu')\n"
+            "fmu = FMU3Slave(guid=md.guid, unzipDirectory=extract('StirlingCryocooler.fmu'),\n"
+            "                modelIdentifier=md.coSimulation.modelIdentifier)\n"
+            "fmu.instantiate(); fmu.enterInitializationMode(); fmu.exitInitializationMode()\n"
+            "fmu.doStep(0.0, 0.1)\n"
+            f"p, v_c, v_e = (fmu.getFloat64([{fmi3.PV_LOOP_VR} + k], nValues={fmi3.PV_LOOP_POINTS}) "
+            "for k in (1, 2, 3))</code></pre>")
     parts.append(render_markdown(model_reference.read_text(), model_reference.parent))
-    parts += variables_section(d)
+    parts += variables_section(d, v3)
     parts += presets_section(d, presets)
     parts.append("<h2 id=\"log-categories\">Log categories</h2><table><tr><th>name</th><th>description</th></tr>")
     for name, description in d.categories:
+        if v3:
+            description = fmi3.fmi3_text(fmi3.CATEGORY_DESCRIPTIONS.get(name, description))
         parts.append(f"<tr><td><code>{text(name)}</code></td><td>{text(description)}</td></tr>")
     parts.append("</table><p>Status messages (warnings, errors, fatal) are on by default; <code>logFmiCalls</code> "
-                 "follows <code>loggingOn</code>; <code>fmi2SetDebugLogging</code> switches any of them.</p>")
+                 f"follows <code>loggingOn</code>; <code>fmi{fmi_version[0]}SetDebugLogging</code> switches any of "
+                 "them.</p>")
     parts.append("</body></html>")
     return "\n".join(parts) + "\n"
 
 
-def variables_section(d: desc.Description) -> list[str]:
+def variables_section(d: desc.Description, v3: bool = False) -> list[str]:
+    """The variable table; for the FMI 3 FMU with its types, value references and arrays."""
     parts = ['<h2 id="variables">Variables</h2><table><tr><th>name</th><th>vr</th><th>causality</th>'
              "<th>variability</th><th>type</th><th>unit (display)</th><th>start</th><th>min</th><th>max</th>"
              "<th>description</th></tr>"]
     for v in d.variables:
         unit = v.unit + (f" ({v.display_unit})" if v.display_unit else "")
-        kind = v.type + (f" {v.declared_type}" if v.declared_type else "")
-        description = text(v.description)
+        kind = (fmi3.TYPES.get(v.type, v.type) if v3 else v.type) + (f" {v.declared_type}" if v.declared_type else "")
+        vr = v.value_reference + (fmi3.VR_OFFSET[v.type] if v3 else 0)
+        words = fmi3.fmi3_text if v3 else str
+        description = text(words(v.description))
         if v.items:
-            description += "<br>" + "; ".join(f"{text(i.name)} = {i.value}: {text(i.description)}" for i in v.items)
+            description += "<br>" + "; ".join(f"{text(i.name)} = {i.value}: {text(words(i.description))}"
+                                              for i in v.items)
         parts.append(
-            f"<tr><td><code>{text(v.name)}</code></td><td>{v.value_reference}</td><td>{text(v.causality)}</td>"
+            f"<tr><td><code>{text(v.name)}</code></td><td>{vr}</td><td>{text(v.causality)}</td>"
             f"<td>{text(v.variability)}</td><td>{text(kind)}</td><td>{text(unit)}</td>"
             f"<td>{text(_value(v, v.start) if v.start is not None else '')}</td><td>{text(v.min_text)}</td>"
             f"<td>{text(v.max_text)}</td><td>{description}</td></tr>")
+    for k, (name, unit, display, description) in enumerate(fmi3.PV_LOOP if v3 else ()):
+        parts.append(
+            f"<tr><td><code>{text(name)}</code></td><td>{fmi3.PV_LOOP_VR + k}</td><td>output</td><td>continuous</td>"
+            f"<td>Float64[{fmi3.PV_LOOP_POINTS}]</td><td>{text(unit)} ({text(display)})</td><td></td><td></td><td></td>"
+            f"<td>{text(description)}</td></tr>")
     parts.append("</table>")
     return parts
 

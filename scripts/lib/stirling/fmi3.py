@@ -20,6 +20,7 @@ PV_LOOP, Float64 outputs of PV_LOOP_POINTS elements each, value references from 
 
 from __future__ import annotations
 
+import re
 import sys
 import xml.etree.ElementTree as ET
 
@@ -37,6 +38,18 @@ CAPABILITIES = {
     "needsExecutionTool": "needsExecutionTool",
     "maxOutputDerivativeOrder": "maxOutputDerivativeOrder",
 }
+
+# Descriptions that name FMI 2 functions: the status names map one to one; the FMI 2 warning for
+# initialization without fmi2SetupExperiment has no FMI 3 counterpart (its arguments are
+# fmi3EnterInitializationMode's). convert() refuses any other "fmi2" left in the FMI 3 text.
+STATUS_NAME = re.compile(r"\bfmi2(OK|Warning|Discard|Error|Fatal)\b")
+CATEGORY_DESCRIPTIONS = {"logStatusWarning": "Warnings: notices when notice_status = warning"}
+
+
+def fmi3_text(text: str) -> str:
+    """A description of the FMI 2 one in FMI 3's names."""
+    return STATUS_NAME.sub(r"fmi3\1", text)
+
 
 # The pV-loop arrays: name, unit, display unit, description. Value references PV_LOOP_VR + index.
 PV_LOOP_VR = 300_000
@@ -104,6 +117,8 @@ def convert(fmi2_xml: str | bytes) -> str:
     for tag in ("LogCategories", "DefaultExperiment"):
         if src.find(tag) is not None:
             root.append(src.find(tag))
+    for category in root.iterfind("LogCategories/Category"):
+        category.set("description", CATEGORY_DESCRIPTIONS.get(category.get("name"), category.get("description", "")))
     variables = ET.SubElement(root, "ModelVariables")
     by_index = {}
     for index, sv in enumerate(src.find("ModelVariables").findall("ScalarVariable"), start=1):
@@ -130,8 +145,14 @@ def convert(fmi2_xml: str | bytes) -> str:
             ET.SubElement(structure, tag, {"valueReference": by_index[int(unknown.get("index"))]})
         for vr in arrays:
             ET.SubElement(structure, tag, {"valueReference": vr})
+    for element in root.iter():
+        if element.get("description") is not None:
+            element.set("description", fmi3_text(element.get("description")))
     ET.indent(root, space="  ")
     body = ET.tostring(root, encoding="unicode")
+    left = sorted(set(re.findall(r"fmi2\w*", body)))
+    if left:
+        raise ValueError(f"FMI 2 names in the FMI 3 description with no FMI 3 wording: {', '.join(left)}")
     return ('<?xml version="1.0" encoding="UTF-8"?>\n'
             "<!-- Generated from the FMI 2.0 modelDescription.xml by stirling.fmi3: do not edit. -->\n"
             + body + "\n")
