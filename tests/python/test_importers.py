@@ -1,6 +1,6 @@
 """The FMU through independent importers from the registries: fmpy (the reference), libcosim
 (libcosimpy), Ecos (ecospy), rust-fmi (the `fmi` crate, through examples/rust_fmi_run.rs) and
-the fmu-manipulation-toolbox checker (fmutool).
+the fmu-manipulation-toolbox checker (fmutool, on the FMI 2 and the FMI 3 FMU).
 
 Each runs the OMEGA and the PPG-102 preset to the end on the same grid (0.01 s steps from t = 0)
 with every status fmi2OK, and gives fmpy's outputs bit for bit: they set the same values and step
@@ -166,11 +166,16 @@ def test_ecos_runs_the_presets_to_the_end(name):
 
 # --- fmu-manipulation-toolbox ---------------------------------------------------------------
 
-def test_the_fmutool_checker_finds_the_fmu_compliant():
+@pytest.mark.parametrize("version", ["2.0", "3.0"])
+def test_the_fmutool_checker_finds_the_fmu_compliant(version):
+    """fmutool's checks (the standard's XSD, then its semantic rules) on the FMI 2 FMU and on
+    the FMI 3 one."""
+    from support3 import FMU3
     fmutool = os.path.join(os.path.dirname(sys.executable), "fmutool")
-    run = subprocess.run([fmutool, "-input", str(FMU), "-check"], capture_output=True, text=True)
+    fmu = FMU if version == "2.0" else FMU3
+    run = subprocess.run([fmutool, "-input", str(fmu), "-check"], capture_output=True, text=True)
     out = run.stdout + run.stderr
     assert run.returncode == 0, out
-    assert "compliant with FMI-2.0" in out, out
-    assert "No semantic error" in out, out
+    assert f"compliant with FMI-{version}" in out, out
+    assert f"No semantic error against the FMI-{version[0]} standard" in out, out
     assert "ERROR" not in out and "WARNING" not in out, out
