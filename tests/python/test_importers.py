@@ -1,6 +1,6 @@
 """The FMU through independent importers from the registries: fmpy (the reference), libcosim
 (libcosimpy), Ecos (ecospy), rust-fmi (the `fmi` crate, through examples/rust_fmi_run.rs) and
-the fmu-manipulation-toolbox checker (fmutool, on the FMI 2 and the FMI 3 FMU).
+the fmu-manipulation-toolbox checker (fmutool). Ecos and fmutool also take the FMI 3 FMU.
 
 Each runs the OMEGA and the PPG-102 preset to the end on the same grid (0.01 s steps from t = 0)
 with every status fmi2OK, and gives fmpy's outputs bit for bit: they set the same values and step
@@ -143,15 +143,19 @@ def test_libcosim_runs_the_presets_with_every_status_ok(name, capfd):
 
 # --- Ecos -----------------------------------------------------------------------------------
 
+@pytest.mark.parametrize("version", ["2.0", "3.0"])
 @pytest.mark.parametrize("name", PRESETS)
-def test_ecos_runs_the_presets_to_the_end(name):
+def test_ecos_runs_the_presets_to_the_end(name, version):
+    """Ecos imports FMI 2 and FMI 3 (it skips the Enumeration variables and, in FMI 3, the
+    arrays): both FMUs give fmpy's FMI 2 numbers bit for bit."""
     from ecospy.EcosSimulation import EcosSimulation
     from ecospy.EcosSimulationStructure import EcosSimulationStructure
+    from support3 import FMU3
 
     values = without_enumerations(preset(name))
     rows = []
     with EcosSimulationStructure() as structure:
-        structure.add_model("ecos", str(FMU))
+        structure.add_model("ecos", str(FMU if version == "2.0" else FMU3))
         structure.add_parameter_set("preset", {f"ecos::{n}": x for n, x in values.items()})
         with EcosSimulation(structure=structure, step_size=H) as sim:
             assert sim.init(parameter_set="preset")
