@@ -261,3 +261,30 @@ fn the_record_is_saved_and_checked() {
     let e = serde_json::from_str::<Simulation>(&crafted).unwrap_err();
     assert!(e.to_string().contains("pV loop"), "{e}");
 }
+
+/// A reversal through a speed of 0 that was set but never stepped at is still a reversal: the
+/// revolution under way (half forwards, half backwards) is neither averaged nor shown.
+#[test]
+fn a_reversal_through_an_unstepped_zero_restarts() {
+    let (p, forwards) = omega_at(80.0);
+    let mut sim = Simulation::new(p, forwards, 0.0).unwrap();
+    turn(&mut sim, forwards, 1.5, 3);
+    let (averages, shown) = (sim.outputs().cycle, pressures(&mut sim));
+    let back = Inputs {
+        speed: -forwards.speed,
+        T_cold: 100.0,
+        ..forwards
+    };
+    sim.set_inputs(Inputs {
+        speed: 0.0,
+        ..forwards
+    })
+    .unwrap();
+    sim.set_inputs(back).unwrap();
+    sim.step(0.5 * period(&back)).unwrap(); // back to the boundary at 2π
+    assert!((sim.crank_angle() - 2.0 * PI).abs() < 1e-9);
+    assert_eq!(sim.outputs().cycle, averages);
+    assert_eq!(pressures(&mut sim), shown);
+    turn(&mut sim, back, 1.0, 2);
+    assert_eq!(pressures(&mut sim), steady(&p, back).pressure);
+}

@@ -13,7 +13,7 @@ use super::params::{
     CrankAngleSource, Inputs, ParameterError, Parameters, TimeResolution, CRANK_ANGLE_RANGE,
 };
 use march::{accumulate, instant_at, march, CompensatedSum, Grid, RevolutionIntegral};
-use pv_record::{sample_of, segment_of, PvRecord, Segment};
+use pv_record::{backwards, sample_of, segment_of, PvRecord, Segment};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeSet;
 use std::f64::consts::PI;
@@ -43,9 +43,8 @@ struct State {
     time: f64,
     /// Crank angle reached [rad].
     theta: f64,
-    /// Energies of the revolution under way, and whether it began at a revolution boundary.
+    /// Energies of the revolution under way.
     revolution: Energies,
-    revolution_complete_from_start: bool,
     averages: CycleAverages,
     /// Running totals and their compensations (the round-off a compensated sum carries).
     totals: EnergyTotals,
@@ -54,8 +53,8 @@ struct State {
     turned: f64,
     warned: BTreeSet<String>,
     pending_notices: Vec<Notice>,
-    /// Which inputs were in force along the revolution shown by the pV outputs and the one
-    /// under way.
+    /// Which inputs were in force along the revolution shown by the pV outputs and along the
+    /// one under way, if that began at a boundary (then it is a whole one when it closes).
     pv: PvRecord,
 }
 
@@ -117,19 +116,17 @@ impl State {
     #[cold]
     #[inline(never)]
     fn close_revolution(&mut self) {
-        if self.revolution_complete_from_start {
+        if self.pv.under_way_from_boundary() {
             self.averages = balance::averages(&self.revolution, &self.parameters, &self.inputs).0;
         }
         self.pv.close(self.inputs);
         self.revolution = Energies::default();
-        self.revolution_complete_from_start = true;
     }
 
     /// The revolution under way is no revolution (a crank-angle jump, a reversal, a rest): the
     /// next begins at the next boundary.
     fn restart_revolution(&mut self) {
         self.revolution = Energies::default();
-        self.revolution_complete_from_start = false;
         self.pv.restart();
     }
 }
@@ -222,7 +219,6 @@ impl Simulation {
             time: start_time,
             theta: inputs.crank_angle,
             revolution: Energies::default(),
-            revolution_complete_from_start: on_boundary,
             averages,
             totals: EnergyTotals::default(),
             totals_compensation: EnergyTotals::default(),
@@ -521,7 +517,7 @@ impl Simulation {
                 }
             })
             .collect::<Result<Vec<_>, _>>()?;
-        let forwards = !shown[0].inputs.speed.is_sign_negative();
+        let forwards = !backwards(shown);
         Ok(self.model.pv_loop_with(PV_LOOP_POINTS, |k| {
             &constants[segment_of(shown, sample_of(k, forwards))]
         }))

@@ -58,6 +58,11 @@ impl PvRecord {
         &self.shown
     }
 
+    /// Whether the revolution under way began at a boundary (it is whole when it closes).
+    pub fn under_way_from_boundary(&self) -> bool {
+        !self.under_way.is_empty()
+    }
+
     /// A step at `inputs` leaves the shaft at `position`, the fraction of the revolution under
     /// way already turned (0 ≤ position < 1, along the rotation): from the first sample at or
     /// after it, `inputs` are in force.
@@ -65,8 +70,10 @@ impl PvRecord {
         let Some(last) = self.under_way.last_mut() else {
             return;
         };
-        if last.inputs.speed.signum() != inputs.speed.signum() {
-            return self.restart(); // a reversal is no revolution
+        if last.inputs.speed * inputs.speed < 0.0 {
+            // A reversal is no revolution (Simulation::set_inputs restarts too; this also
+            // catches a reversal through a speed of 0 set but never stepped at).
+            return self.restart();
         }
         if last.inputs.same_operating_point(&inputs) {
             return;
@@ -121,14 +128,12 @@ impl PvRecord {
             if segments.is_empty() {
                 return empty_allowed;
             }
-            let direction = segments[0].inputs.speed.signum();
             segments[0].from == 0
                 && segments.windows(2).all(|w| w[0].from < w[1].from)
-                && segments.iter().all(|s| {
-                    usize::from(s.from) < PV_LOOP_POINTS
-                        && s.inputs.validate().is_ok()
-                        && s.inputs.speed.signum() == direction
-                })
+                && !(backwards(segments) && segments.iter().any(|s| s.inputs.speed > 0.0))
+                && segments
+                    .iter()
+                    .all(|s| usize::from(s.from) < PV_LOOP_POINTS && s.inputs.validate().is_ok())
         };
         if !valid(&self.shown, false) {
             return Err("the recorded pV loop shown is not a revolution".into());
@@ -138,6 +143,11 @@ impl PvRecord {
         }
         Ok(())
     }
+}
+
+/// Whether a revolution's segments turn backwards (one way only; a speed of 0 is either).
+pub(super) fn backwards(segments: &[Segment]) -> bool {
+    segments.iter().any(|s| s.inputs.speed < 0.0)
 }
 
 /// The sample at crank angle θ_k (k = 0..[`PV_LOOP_POINTS`]) in the order of a revolution turning

@@ -118,7 +118,6 @@ impl Simulation {
         state.set_totals(input, net_cooling);
         state.revolution = r.energies;
         if count >= 2 {
-            state.revolution_complete_from_start = true;
             state.pv.begin_whole(state.inputs);
         }
         state.close_revolution();
