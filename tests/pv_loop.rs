@@ -31,6 +31,19 @@ fn omega_at(t_cold: f64) -> (Parameters, Inputs) {
     (p, i)
 }
 
+/// OMEGA at 80 K, and the same at 100 K.
+fn cold_and_warm() -> (Parameters, Inputs, Inputs) {
+    let (p, cold) = omega_at(80.0);
+    (
+        p,
+        cold,
+        Inputs {
+            T_cold: 100.0,
+            ..cold
+        },
+    )
+}
+
 fn period(i: &Inputs) -> f64 {
     2.0 * PI / i.speed.abs()
 }
@@ -106,11 +119,7 @@ fn before_the_first_revolution_the_start_inputs() {
 /// completes; then its first 180 samples are the old inputs' and the rest the new ones'.
 #[test]
 fn a_change_mid_revolution_shows_where_it_happened() {
-    let (p, cold) = omega_at(80.0);
-    let warm = Inputs {
-        T_cold: 100.0,
-        ..cold
-    };
+    let (p, cold, warm) = cold_and_warm();
     let mut sim = Simulation::new(p, cold, 0.0).unwrap();
     turn(&mut sim, cold, 1.5, 3);
     turn(&mut sim, warm, 0.25, 1);
@@ -158,11 +167,7 @@ fn backwards_the_revolution_runs_down() {
 /// (measured 2.9e-4 for a 20 K step of T_cold).
 #[test]
 fn the_loop_encloses_the_revolution_the_averages_come_from() {
-    let (p, cold) = omega_at(80.0);
-    let warm = Inputs {
-        T_cold: 100.0,
-        ..cold
-    };
+    let (p, cold, warm) = cold_and_warm();
     let mut sim = Simulation::new(p, cold, 0.0).unwrap();
     turn(&mut sim, cold, 1.5, 3);
     turn(&mut sim, warm, 0.5, 1);
@@ -217,12 +222,8 @@ fn a_jump_restarts_and_a_rest_keeps() {
 /// In cycle_average mode the loop is the steady revolution at the inputs in force.
 #[test]
 fn cycle_average_shows_the_inputs_in_force() {
-    let (mut p, cold) = omega_at(80.0);
+    let (mut p, cold, warm) = cold_and_warm();
     p.time_resolution = TimeResolution::CycleAverage;
-    let warm = Inputs {
-        T_cold: 100.0,
-        ..cold
-    };
     let mut sim = Simulation::new(p, cold, 0.0).unwrap();
     sim.advance(warm, 0.01).unwrap();
     assert_eq!(pressures(&mut sim), steady(&p, warm).pressure);
@@ -232,11 +233,7 @@ fn cycle_average_shows_the_inputs_in_force() {
 /// same loop; a record that is no revolution is refused.
 #[test]
 fn the_record_is_saved_and_checked() {
-    let (p, cold) = omega_at(80.0);
-    let warm = Inputs {
-        T_cold: 100.0,
-        ..cold
-    };
+    let (p, cold, warm) = cold_and_warm();
     let mut a = Simulation::new(p, cold, 0.0).unwrap();
     turn(&mut a, cold, 1.25, 5);
     turn(&mut a, warm, 0.5, 2);

@@ -251,12 +251,18 @@ def plot_pv_loop(pv, name):
     for key, label in (("pv.compression_volume", "compression space V_c"),
                        ("pv.expansion_volume", "expansion space V_e")):
         ax.plot(np.append(pv[key], pv[key][0]) * 1e6, p, label=label)
-    ax.set_xlabel("volume (cm³)")
+    save(fig, ax, "volume (cm³)", f"{name}: pV loop read from the FMI 3 FMU's arrays (360 angles)", "pv-loop.png")
+
+
+def save(fig, ax, xlabel, title, file_name):
+    """Labels a pV figure and writes it beside the FMI 3 FMU."""
+    import matplotlib.pyplot as plt
+    ax.set_xlabel(xlabel)
     ax.set_ylabel("pressure (bar)")
-    ax.set_title(f"{name}: pV loop read from the FMI 3 FMU's arrays (360 angles)")
+    ax.set_title(title)
     ax.legend()
     ax.grid(alpha=0.3)
-    out = FMU3.parent / "pv-loop.png"
+    out = FMU3.parent / file_name
     fig.savefig(out, dpi=110, bbox_inches="tight")
     plt.close(fig)
     assert out.stat().st_size > 0
@@ -271,15 +277,8 @@ def plot_revolutions(revolutions):
     for (label, pv), style in zip(revolutions.items(), ("-", "--", ":")):
         closed = {k: np.append(v, v[0]) for k, v in pv.items()}
         ax.plot(closed["pv.expansion_volume"] * 1e6, closed["pv.pressure"] / 1e5, style, label=label)
-    ax.set_xlabel("expansion-space volume V_e (cm³)")
-    ax.set_ylabel("pressure (bar)")
-    ax.set_title("omega: the last completed revolution, read from the FMI 3 arrays")
-    ax.legend()
-    ax.grid(alpha=0.3)
-    out = FMU3.parent / "pv-loop-revolutions.png"
-    fig.savefig(out, dpi=110, bbox_inches="tight")
-    plt.close(fig)
-    assert out.stat().st_size > 0
+    save(fig, ax, "expansion-space volume V_e (cm³)", "omega: the last completed revolution, read from the FMI 3 arrays",
+         "pv-loop-revolutions.png")
 
 
 @pytest.mark.parametrize("speed", [0.0, -314.0])
