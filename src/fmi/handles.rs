@@ -381,9 +381,10 @@ pub(crate) unsafe fn debug_logging(
 
 /// Exported functions that take an instance handle first and return a status: each is
 /// `fn NAME(arguments) |instance, NAME_STRING| body`, run by [`with_instance`]. The first line
-/// names the shell's handle and status types.
+/// names the standard's module in `fmi-sys` (`fmi2`, `fmi3`) and the shell's handle and status
+/// types; every function is checked against its header signature by [`header_checked`].
 macro_rules! exported {
-    ($handle:ty, $status:ty; $(fn $name:ident($($arg:ident: $ty:ty),* $(,)?) |$inst:ident, $f:ident| $body:expr;)*) => {
+    ($headers:ident: $handle:ty, $status:ty; $(fn $name:ident($($arg:ident: $ty:ty),* $(,)?) |$inst:ident, $f:ident| $body:expr;)*) => {
         $(
             #[no_mangle]
             pub unsafe extern "C" fn $name(c: $handle, $($arg: $ty),*) -> $status {
@@ -394,19 +395,69 @@ macro_rules! exported {
                     |$inst: &mut $crate::fmi::core::instance::Instance| $body,
                 )
             }
+            $crate::fmi::handles::header_checked!($headers: $name);
         )*
     };
 }
 pub(crate) use exported;
 
+/// A compile-time check, in test builds (`fmi-sys` is a dev-dependency), that each exported
+/// function has exactly the signature of the official headers: bindgen's `fmiXxxTYPE` in
+/// `fmi_sys::fmi2` or `fmi_sys::fmi3`. A mismatch in any argument, its order or the result
+/// type fails `cargo test` to compile.
+macro_rules! header_checked {
+    ($headers:ident: $($name:ident),+ $(,)?) => {
+        $(
+            #[cfg(test)]
+            paste::paste! {
+                const _: ::fmi_sys::$headers::[<$name TYPE>] = Some($name);
+            }
+        )+
+    };
+}
+pub(crate) use header_checked;
+
+/// The model-exchange functions that FMI 2.0 and 3.0 share in shape, exported (each standard
+/// wants every symbol) and refused with `why`, since the FMU is co-simulation only. The first
+/// line names the standard's module in `fmi-sys` and the shell's handle, status, real and
+/// boolean types; then each function's name in that standard.
+macro_rules! model_exchange_refusals {
+    ($headers:ident: $handle:ty, $status:ty, $real:ty, $boolean:ty, $why:expr;
+     enter_continuous_time_mode: $enter_continuous_time_mode:ident,
+     completed_integrator_step: $completed_integrator_step:ident,
+     set_time: $set_time:ident,
+     set_continuous_states: $set_continuous_states:ident,
+     get_derivatives: $get_derivatives:ident,
+     get_event_indicators: $get_event_indicators:ident,
+     get_continuous_states: $get_continuous_states:ident,
+     get_nominals_of_continuous_states: $get_nominals:ident $(,)?) => {
+        $crate::fmi::handles::exported! {
+            $headers: $handle, $status;
+            fn $enter_continuous_time_mode() |inst, F| inst.unsupported(F, $why);
+            fn $completed_integrator_step(
+                _no_set_fmu_state_prior_to_current_point: $boolean,
+                _enter_event_mode: *mut $boolean,
+                _terminate_simulation: *mut $boolean,
+            ) |inst, F| inst.unsupported(F, $why);
+            fn $set_time(_time: $real) |inst, F| inst.unsupported(F, $why);
+            fn $set_continuous_states(_x: *const $real, _nx: usize) |inst, F| inst.unsupported(F, $why);
+            fn $get_derivatives(_derivatives: *mut $real, _nx: usize) |inst, F| inst.unsupported(F, $why);
+            fn $get_event_indicators(_indicators: *mut $real, _ni: usize) |inst, F| inst.unsupported(F, $why);
+            fn $get_continuous_states(_x: *mut $real, _nx: usize) |inst, F| inst.unsupported(F, $why);
+            fn $get_nominals(_x_nominal: *mut $real, _nx: usize) |inst, F| inst.unsupported(F, $why);
+        }
+    };
+}
+pub(crate) use model_exchange_refusals;
+
 /// The six state functions of a shell, from their names in its standard (FMI 2 writes
-/// `FMUstate` and `DeSerialize`, FMI 3 `FMUState` and `Deserialize`) and its handle, status,
-/// state and byte types.
+/// `FMUstate` and `DeSerialize`, FMI 3 `FMUState` and `Deserialize`), its module in `fmi-sys`
+/// and its handle, status, state and byte types.
 macro_rules! state_functions {
-    ($handle:ty, $status:ty, $state:ty, $byte:ty;
+    ($headers:ident: $handle:ty, $status:ty, $state:ty, $byte:ty;
      $get:ident, $set:ident, $free:ident, $size:ident, $serialize:ident, $deserialize:ident) => {
         $crate::fmi::handles::exported! {
-            $handle, $status;
+            $headers: $handle, $status;
             fn $get(fmu_state: *mut $state) |inst, F| unsafe {
                 $crate::fmi::handles::store_state(inst, F, fmu_state, |i| i.get_state())
             };

@@ -9,8 +9,9 @@
 //! fmi2Error without a log (there is no logger to use).
 //!
 //! The functions that take an instance are written once each by `exported!`: the
-//! signature of the standard and a body on the safe instance; `tests` checks every signature
-//! against `fmi-sys`' bindgen output of the official headers.
+//! signature of the standard and a body on the safe instance. Each export's signature is
+//! checked at compile time (test builds) against `fmi-sys`' bindgen output of the official
+//! headers: by `exported!` itself, or beside the function for the few written out.
 //!
 //! # Safety
 //!
@@ -26,8 +27,8 @@ use super::types::*;
 use crate::fmi::core::instance::Instantiation;
 use crate::fmi::core::logger::Status;
 use crate::fmi::handles::{
-    arg, debug_logging, exported, free_component, new_component, slice, slice_mut, state_functions,
-    string, with_instance,
+    arg, debug_logging, exported, free_component, header_checked, model_exchange_refusals,
+    new_component, slice, slice_mut, state_functions, string, with_instance,
 };
 use std::ffi::CStr;
 use std::panic;
@@ -37,22 +38,14 @@ use std::ptr;
 /// instance's method of the same name.
 macro_rules! accessors {
     ($($name:ident($value:ty, $slice:ident) => $method:ident;)*) => {
-        $(
-            #[no_mangle]
-            pub unsafe extern "C" fn $name(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                nvr: usize,
-                value: $value,
-            ) -> fmi2Status {
-                const F: &str = stringify!($name);
-                with_instance(c, F, |inst| {
-                    let vr = arg!(inst, F, unsafe { slice(vr, nvr) }, "vr");
-                    let value = arg!(inst, F, unsafe { $slice(value, nvr) }, "value");
-                    inst.$method(vr, value)
-                })
-            }
-        )*
+        exported! {
+            fmi2: fmi2Component, fmi2Status;
+            $(fn $name(vr: *const fmi2ValueReference, nvr: usize, value: $value) |inst, F| {
+                let vr = arg!(inst, F, unsafe { slice(vr, nvr) }, "vr");
+                let value = arg!(inst, F, unsafe { $slice(value, nvr) }, "value");
+                inst.$method(vr, value)
+            };)*
+        }
     };
 }
 
@@ -68,7 +61,7 @@ accessors! {
 }
 
 state_functions! {
-    fmi2Component, fmi2Status, fmi2FMUstate, fmi2Byte;
+    fmi2: fmi2Component, fmi2Status, fmi2FMUstate, fmi2Byte;
     fmi2GetFMUstate, fmi2SetFMUstate, fmi2FreeFMUstate, fmi2SerializedFMUstateSize, fmi2SerializeFMUstate, fmi2DeSerializeFMUstate
 }
 
@@ -84,6 +77,8 @@ pub unsafe extern "C" fn fmi2GetTypesPlatform() -> *const libc::c_char {
 pub unsafe extern "C" fn fmi2GetVersion() -> *const libc::c_char {
     c"2.0".as_ptr()
 }
+
+header_checked!(fmi2: fmi2GetTypesPlatform, fmi2GetVersion);
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Instantiate(
@@ -137,6 +132,7 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
     // SAFETY: NULL or a live handle by the FMI contract.
     unsafe { free_component(c) }
 }
+header_checked!(fmi2: fmi2FreeInstance);
 
 /// Writes the one value of a status getter.
 fn put<T>(out: &mut [T], x: T) -> Status {
@@ -145,7 +141,7 @@ fn put<T>(out: &mut [T], x: T) -> Status {
 }
 
 exported! {
-    fmi2Component, fmi2Status;
+    fmi2: fmi2Component, fmi2Status;
     // --- logging, experiment, initialization, termination ------------------------------------
     fn fmi2SetDebugLogging(logging_on: fmi2Boolean, n_categories: usize, categories: *const fmi2String)
         |inst, F| unsafe { debug_logging(inst, F, logging_on != 0, n_categories, categories) };
@@ -224,17 +220,50 @@ exported! {
 
     // --- model exchange: exported (FMI 2.0.5 §2.3 wants every symbol) but not supported ------
     fn fmi2EnterEventMode() |inst, F| inst.unsupported(F, NO_ME);
-    fn fmi2NewDiscreteStates(_event_info: *mut fmi2EventInfo) |inst, F| inst.unsupported(F, NO_ME);
-    fn fmi2EnterContinuousTimeMode() |inst, F| inst.unsupported(F, NO_ME);
-    fn fmi2CompletedIntegratorStep(
-        _no_set_fmu_state_prior_to_current_point: fmi2Boolean,
-        _enter_event_mode: *mut fmi2Boolean,
-        _terminate_simulation: *mut fmi2Boolean,
-    ) |inst, F| inst.unsupported(F, NO_ME);
-    fn fmi2SetTime(_time: fmi2Real) |inst, F| inst.unsupported(F, NO_ME);
-    fn fmi2SetContinuousStates(_x: *const fmi2Real, _nx: usize) |inst, F| inst.unsupported(F, NO_ME);
-    fn fmi2GetDerivatives(_derivatives: *mut fmi2Real, _nx: usize) |inst, F| inst.unsupported(F, NO_ME);
-    fn fmi2GetEventIndicators(_event_indicators: *mut fmi2Real, _ni: usize) |inst, F| inst.unsupported(F, NO_ME);
-    fn fmi2GetContinuousStates(_x: *mut fmi2Real, _nx: usize) |inst, F| inst.unsupported(F, NO_ME);
-    fn fmi2GetNominalsOfContinuousStates(_x_nominal: *mut fmi2Real, _nx: usize) |inst, F| inst.unsupported(F, NO_ME);
 }
+
+// The rest of model exchange, in the shape FMI 3.0 shares (fmi2NewDiscreteStates below).
+model_exchange_refusals! {
+    fmi2: fmi2Component, fmi2Status, fmi2Real, fmi2Boolean, NO_ME;
+    enter_continuous_time_mode: fmi2EnterContinuousTimeMode,
+    completed_integrator_step: fmi2CompletedIntegratorStep,
+    set_time: fmi2SetTime,
+    set_continuous_states: fmi2SetContinuousStates,
+    get_derivatives: fmi2GetDerivatives,
+    get_event_indicators: fmi2GetEventIndicators,
+    get_continuous_states: fmi2GetContinuousStates,
+    get_nominals_of_continuous_states: fmi2GetNominalsOfContinuousStates,
+}
+
+/// Outside `exported!`: its `fmi2EventInfo` is the shell's own struct (its layout is checked
+/// against bindgen's in `types`), so the header check is the one below.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2NewDiscreteStates(
+    c: fmi2Component,
+    _event_info: *mut fmi2EventInfo,
+) -> fmi2Status {
+    const F: &str = "fmi2NewDiscreteStates";
+    with_instance(c, F, |inst| inst.unsupported(F, NO_ME))
+}
+
+/// fmi2Instantiate and fmi2NewDiscreteStates have the headers' signatures but for the nominal
+/// type of one struct (ours, of bindgen's layout): each header type is the signature with
+/// bindgen's struct, and each function the same signature with ours.
+#[cfg(test)]
+const _: () = {
+    use fmi_sys::fmi2 as h;
+    type Instantiate<S> = unsafe extern "C" fn(
+        fmi2String,
+        fmi2Type,
+        fmi2String,
+        fmi2String,
+        *const S,
+        fmi2Boolean,
+        fmi2Boolean,
+    ) -> fmi2Component;
+    let _: h::fmi2InstantiateTYPE = None::<Instantiate<h::fmi2CallbackFunctions>>;
+    let _: Instantiate<fmi2CallbackFunctions> = fmi2Instantiate;
+    type NewDiscreteStates<S> = unsafe extern "C" fn(fmi2Component, *mut S) -> fmi2Status;
+    let _: h::fmi2NewDiscreteStatesTYPE = None::<NewDiscreteStates<h::fmi2EventInfo>>;
+    let _: NewDiscreteStates<fmi2EventInfo> = fmi2NewDiscreteStates;
+};

@@ -1,71 +1,10 @@
-//! Unit tests of the C ABI: the signatures of the headers, NULL and foreign handles, panics, and
-//! random call sequences.
+//! Unit tests of the C ABI: NULL and foreign handles, panics, and random call sequences. (The
+//! exports' signatures are checked against the headers at compile time, by `exported!`.)
 
 use super::abi::*;
 use super::types::*;
 use crate::fmi::handles::*;
-use fmi_sys::fmi2 as h;
 use std::ptr;
-
-/// Every exported function has exactly the signature of the official headers (bindgen's
-/// `fmi2XxxTYPE`); fmi2Instantiate differs only in the nominal type of the callback struct,
-/// whose layout `types::tests` checks.
-#[test]
-fn exported_signatures_are_the_headers() {
-    let _: h::fmi2GetTypesPlatformTYPE = Some(fmi2GetTypesPlatform);
-    let _: h::fmi2GetVersionTYPE = Some(fmi2GetVersion);
-    let _: h::fmi2SetDebugLoggingTYPE = Some(fmi2SetDebugLogging);
-    let _: h::fmi2FreeInstanceTYPE = Some(fmi2FreeInstance);
-    let _: h::fmi2SetupExperimentTYPE = Some(fmi2SetupExperiment);
-    let _: h::fmi2EnterInitializationModeTYPE = Some(fmi2EnterInitializationMode);
-    let _: h::fmi2ExitInitializationModeTYPE = Some(fmi2ExitInitializationMode);
-    let _: h::fmi2TerminateTYPE = Some(fmi2Terminate);
-    let _: h::fmi2ResetTYPE = Some(fmi2Reset);
-    let _: h::fmi2GetRealTYPE = Some(fmi2GetReal);
-    let _: h::fmi2GetIntegerTYPE = Some(fmi2GetInteger);
-    let _: h::fmi2GetBooleanTYPE = Some(fmi2GetBoolean);
-    let _: h::fmi2GetStringTYPE = Some(fmi2GetString);
-    let _: h::fmi2SetRealTYPE = Some(fmi2SetReal);
-    let _: h::fmi2SetIntegerTYPE = Some(fmi2SetInteger);
-    let _: h::fmi2SetBooleanTYPE = Some(fmi2SetBoolean);
-    let _: h::fmi2SetStringTYPE = Some(fmi2SetString);
-    let _: h::fmi2GetFMUstateTYPE = Some(fmi2GetFMUstate);
-    let _: h::fmi2SetFMUstateTYPE = Some(fmi2SetFMUstate);
-    let _: h::fmi2FreeFMUstateTYPE = Some(fmi2FreeFMUstate);
-    let _: h::fmi2SerializedFMUstateSizeTYPE = Some(fmi2SerializedFMUstateSize);
-    let _: h::fmi2SerializeFMUstateTYPE = Some(fmi2SerializeFMUstate);
-    let _: h::fmi2DeSerializeFMUstateTYPE = Some(fmi2DeSerializeFMUstate);
-    let _: h::fmi2GetDirectionalDerivativeTYPE = Some(fmi2GetDirectionalDerivative);
-    let _: h::fmi2SetRealInputDerivativesTYPE = Some(fmi2SetRealInputDerivatives);
-    let _: h::fmi2GetRealOutputDerivativesTYPE = Some(fmi2GetRealOutputDerivatives);
-    let _: h::fmi2DoStepTYPE = Some(fmi2DoStep);
-    let _: h::fmi2CancelStepTYPE = Some(fmi2CancelStep);
-    let _: h::fmi2GetStatusTYPE = Some(fmi2GetStatus);
-    let _: h::fmi2GetRealStatusTYPE = Some(fmi2GetRealStatus);
-    let _: h::fmi2GetIntegerStatusTYPE = Some(fmi2GetIntegerStatus);
-    let _: h::fmi2GetBooleanStatusTYPE = Some(fmi2GetBooleanStatus);
-    let _: h::fmi2GetStringStatusTYPE = Some(fmi2GetStringStatus);
-    let _: h::fmi2EnterEventModeTYPE = Some(fmi2EnterEventMode);
-    let _: h::fmi2EnterContinuousTimeModeTYPE = Some(fmi2EnterContinuousTimeMode);
-    let _: h::fmi2CompletedIntegratorStepTYPE = Some(fmi2CompletedIntegratorStep);
-    let _: h::fmi2SetTimeTYPE = Some(fmi2SetTime);
-    let _: h::fmi2SetContinuousStatesTYPE = Some(fmi2SetContinuousStates);
-    let _: h::fmi2GetDerivativesTYPE = Some(fmi2GetDerivatives);
-    let _: h::fmi2GetEventIndicatorsTYPE = Some(fmi2GetEventIndicators);
-    let _: h::fmi2GetContinuousStatesTYPE = Some(fmi2GetContinuousStates);
-    let _: h::fmi2GetNominalsOfContinuousStatesTYPE = Some(fmi2GetNominalsOfContinuousStates);
-    let _: unsafe extern "C" fn(
-        fmi2String,
-        fmi2Type,
-        fmi2String,
-        fmi2String,
-        *const fmi2CallbackFunctions,
-        fmi2Boolean,
-        fmi2Boolean,
-    ) -> fmi2Component = fmi2Instantiate;
-    let _: unsafe extern "C" fn(fmi2Component, *mut fmi2EventInfo) -> fmi2Status =
-        fmi2NewDiscreteStates;
-}
 
 /// What the recording logger received: (status, category, message).
 type Log = Vec<(fmi2Status, String, String)>;

@@ -4,9 +4,9 @@
 //! Why not `fmi-sys` as a dependency of the library: it needs libclang and bindgen at build time,
 //! and it links a C logger shim and a `#[no_mangle] callback_log` function that a `cdylib` would
 //! export into every importer's process (a duplicate symbol next to a Rust importer built on
-//! `fmi-sys` itself). Instead the unit tests below check every definition here, and the signature
-//! of every exported function, against `fmi-sys`' bindgen output of the official headers (a
-//! dev-dependency only).
+//! `fmi-sys` itself). Instead the unit tests below check every definition here against `fmi-sys`'
+//! bindgen output of the official headers (a dev-dependency only), and test builds check the
+//! signature of every exported function against it (`header_checked!` in `crate::fmi::handles`).
 //!
 //! Enumerations are `c_uint`, as bindgen (following GCC/Clang) gives a C `enum` whose enumerators
 //! are all non-negative: the same size, alignment and register as `int` on every supported ABI.

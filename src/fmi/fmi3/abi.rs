@@ -18,8 +18,8 @@ use super::types::*;
 use crate::fmi::core::instance::{Instance, Instantiation, CO_SIMULATION, PV_LOOP_POINTS};
 use crate::fmi::core::logger::{Sink, Status};
 use crate::fmi::handles::{
-    arg, debug_logging, exported, free_component, new_component, slice, slice_mut, state_functions,
-    string,
+    arg, debug_logging, exported, free_component, header_checked, model_exchange_refusals,
+    new_component, slice, slice_mut, state_functions, string,
 };
 use std::ffi::CString;
 use std::panic;
@@ -157,6 +157,7 @@ fn c_sink(log: fmi3LogMessageCallback, environment: fmi3InstanceEnvironment) -> 
 pub unsafe extern "C" fn fmi3GetVersion() -> *const libc::c_char {
     c"3.0".as_ptr()
 }
+header_checked!(fmi3: fmi3GetVersion);
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
@@ -191,6 +192,7 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
     });
     made.unwrap_or(ptr::null_mut())
 }
+header_checked!(fmi3: fmi3InstantiateCoSimulation);
 
 /// Model exchange and scheduled execution: not provided (the description declares neither).
 #[no_mangle]
@@ -204,12 +206,14 @@ pub unsafe extern "C" fn fmi3InstantiateModelExchange(_name: fmi3String, _token:
 pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(_name: fmi3String, _token: fmi3String, _resources: fmi3String, _visible: fmi3Boolean, _logging_on: fmi3Boolean, _environment: fmi3InstanceEnvironment, _log: fmi3LogMessageCallback, _clock_update: fmi3ClockUpdateCallback, _lock: fmi3LockPreemptionCallback, _unlock: fmi3UnlockPreemptionCallback) -> fmi3Instance {
     ptr::null_mut()
 }
+header_checked!(fmi3: fmi3InstantiateModelExchange, fmi3InstantiateScheduledExecution);
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3FreeInstance(c: fmi3Instance) {
     // SAFETY: NULL or a live handle by the FMI contract.
     unsafe { free_component(c) }
 }
+header_checked!(fmi3: fmi3FreeInstance);
 
 /// Reads `nvr` values of an integer-like type through the core's i32 getter.
 fn get_widened<T>(
@@ -235,7 +239,7 @@ fn get_widened<T>(
 macro_rules! no_variables_of {
     ($($name:ident($values:ty)),* $(,)?) => {
         exported! {
-            fmi3Instance, fmi3Status;
+            fmi3: fmi3Instance, fmi3Status;
             $(fn $name(_vr: *const fmi3ValueReference, _nvr: usize, _values: $values, _n: usize)
                 |inst, F| inst.unsupported(F, NO_TYPE);)*
         }
@@ -253,7 +257,7 @@ no_variables_of! {
 }
 
 state_functions! {
-    fmi3Instance, fmi3Status, fmi3FMUState, fmi3Byte;
+    fmi3: fmi3Instance, fmi3Status, fmi3FMUState, fmi3Byte;
     fmi3GetFMUState, fmi3SetFMUState, fmi3FreeFMUState, fmi3SerializedFMUStateSize, fmi3SerializeFMUState, fmi3DeserializeFMUState
 }
 
@@ -262,7 +266,7 @@ const NO_CLOCKS: &str = "the FMU has no clocks, no event mode and no configurati
 const NO_TYPE: &str = "the FMU has no variable of this type";
 
 exported! {
-    fmi3Instance, fmi3Status;
+    fmi3: fmi3Instance, fmi3Status;
     fn fmi3SetDebugLogging(logging_on: fmi3Boolean, n_categories: usize, categories: *const fmi3String)
         |inst, F| unsafe { debug_logging(inst, F, logging_on, n_categories, categories) };
     fn fmi3EnterInitializationMode(
@@ -382,14 +386,18 @@ exported! {
     fn fmi3SetShiftFraction(_vr: *const fmi3ValueReference, _nvr: usize, _counters: *const fmi3UInt64, _r: *const fmi3UInt64) |inst, F| inst.unsupported(F, NO_CLOCKS);
     fn fmi3ActivateModelPartition(_clock: fmi3ValueReference, _t: fmi3Float64) |inst, F| inst.unsupported(F, NO_CLOCKS);
     fn fmi3GetOutputDerivatives(_vr: *const fmi3ValueReference, _nvr: usize, _o: *const fmi3Int32, _v: *mut fmi3Float64, _n: usize) |inst, F| inst.unsupported(F, "the FMU declares maxOutputDerivativeOrder = 0");
-    fn fmi3EnterContinuousTimeMode() |inst, F| inst.unsupported(F, NO_ME);
-    fn fmi3CompletedIntegratorStep(_n: fmi3Boolean, _e: *mut fmi3Boolean, _t: *mut fmi3Boolean) |inst, F| inst.unsupported(F, NO_ME);
-    fn fmi3SetTime(_t: fmi3Float64) |inst, F| inst.unsupported(F, NO_ME);
-    fn fmi3SetContinuousStates(_x: *const fmi3Float64, _n: usize) |inst, F| inst.unsupported(F, NO_ME);
-    fn fmi3GetContinuousStateDerivatives(_x: *mut fmi3Float64, _n: usize) |inst, F| inst.unsupported(F, NO_ME);
-    fn fmi3GetEventIndicators(_x: *mut fmi3Float64, _n: usize) |inst, F| inst.unsupported(F, NO_ME);
-    fn fmi3GetContinuousStates(_x: *mut fmi3Float64, _n: usize) |inst, F| inst.unsupported(F, NO_ME);
-    fn fmi3GetNominalsOfContinuousStates(_x: *mut fmi3Float64, _n: usize) |inst, F| inst.unsupported(F, NO_ME);
     fn fmi3GetNumberOfEventIndicators(_n: *mut usize) |inst, F| inst.unsupported(F, NO_ME);
     fn fmi3GetNumberOfContinuousStates(_n: *mut usize) |inst, F| inst.unsupported(F, NO_ME);
+}
+
+model_exchange_refusals! {
+    fmi3: fmi3Instance, fmi3Status, fmi3Float64, fmi3Boolean, NO_ME;
+    enter_continuous_time_mode: fmi3EnterContinuousTimeMode,
+    completed_integrator_step: fmi3CompletedIntegratorStep,
+    set_time: fmi3SetTime,
+    set_continuous_states: fmi3SetContinuousStates,
+    get_derivatives: fmi3GetContinuousStateDerivatives,
+    get_event_indicators: fmi3GetEventIndicators,
+    get_continuous_states: fmi3GetContinuousStates,
+    get_nominals_of_continuous_states: fmi3GetNominalsOfContinuousStates,
 }
