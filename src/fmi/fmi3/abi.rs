@@ -62,19 +62,17 @@ unsafe fn get_float64(
     const F: &str = "fmi3GetFloat64";
     // SAFETY (all three slices): the FMI contract's sizes, nValueReferences and nValues.
     let vr = arg!(inst, F, unsafe { slice(vr, nvr) }, "valueReferences");
-    if !vr.iter().any(|&r| pv_array(r).is_some()) {
-        let out = arg!(inst, F, unsafe { slice_mut(values, nvr) }, "values");
-        return inst.get_real(vr, out);
-    }
     let wanted: usize = vr
         .iter()
         .map(|&r| pv_array(r).map_or(1, |_| PV_LOOP_POINTS))
         .sum();
-    if n_values != wanted {
-        let what = format!("nValues = {n_values}, but the value references name {wanted} elements");
-        return inst.invalid_argument(F, &what);
+    if let Err(refused) = counted(inst, F, n_values, wanted) {
+        return refused;
     }
     let out = arg!(inst, F, unsafe { slice_mut(values, n_values) }, "values");
+    if !vr.iter().any(|&r| pv_array(r).is_some()) {
+        return inst.get_real(vr, out);
+    }
     let pv = match inst.pv_loop(F) {
         Ok(pv) => pv,
         Err(status) => return status,
@@ -108,6 +106,22 @@ unsafe fn get_float64(
         at = end;
     }
     Status::Ok
+}
+
+/// Refuses a call whose nValues is not the number of elements its value references name
+/// (`wanted`; nValueReferences for scalars): the values array holds nValues elements, so reading
+/// or writing another count would go past the importer's buffer.
+fn counted(
+    inst: &mut Instance,
+    function: &str,
+    n_values: usize,
+    wanted: usize,
+) -> Result<(), Status> {
+    if n_values == wanted {
+        return Ok(());
+    }
+    let what = format!("nValues = {n_values}, but the value references name {wanted} elements");
+    Err(inst.invalid_argument(function, &what))
 }
 
 /// The FMI 2 value reference of an FMI 3 one of the type whose offset is `offset` (an
@@ -293,7 +307,8 @@ exported! {
     fn fmi3GetFloat64(vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Float64, n: usize) |inst, _F| {
         unsafe { get_float64(inst, vr, nvr, values, n) }
     };
-    fn fmi3SetFloat64(vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Float64, _n: usize) |inst, F| {
+    fn fmi3SetFloat64(vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Float64, n: usize) |inst, F| {
+        if let Err(refused) = counted(inst, F, n, nvr) { return refused; }
         let vr = arg!(inst, F, unsafe { slice(vr, nvr) }, "valueReferences");
         if let Some(&r) = vr.iter().find(|&&r| pv_array(r).is_some()) {
             let name = PV_LOOP_NAMES[pv_array(r).unwrap_or_default()];
@@ -302,28 +317,33 @@ exported! {
         let values = arg!(inst, F, unsafe { slice(values, nvr) }, "values");
         inst.set_real(vr, values)
     };
-    fn fmi3GetInt32(vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Int32, _n: usize) |inst, F| {
+    fn fmi3GetInt32(vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Int32, n: usize) |inst, F| {
+        if let Err(refused) = counted(inst, F, n, nvr) { return refused; }
         let vr = arg!(inst, F, unsafe { slice(vr, nvr) }, "valueReferences");
         let out = arg!(inst, F, unsafe { slice_mut(values, nvr) }, "values");
         get_widened(inst, vr, out, INTEGER_OFFSET, Instance::get_integer, |x| x)
     };
-    fn fmi3GetInt64(vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Int64, _n: usize) |inst, F| {
+    fn fmi3GetInt64(vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Int64, n: usize) |inst, F| {
+        if let Err(refused) = counted(inst, F, n, nvr) { return refused; }
         let vr = arg!(inst, F, unsafe { slice(vr, nvr) }, "valueReferences");
         let out = arg!(inst, F, unsafe { slice_mut(values, nvr) }, "values");
         get_widened(inst, vr, out, INTEGER_OFFSET, Instance::get_integer, i64::from)
     };
-    fn fmi3GetBoolean(vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Boolean, _n: usize) |inst, F| {
+    fn fmi3GetBoolean(vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Boolean, n: usize) |inst, F| {
+        if let Err(refused) = counted(inst, F, n, nvr) { return refused; }
         let vr = arg!(inst, F, unsafe { slice(vr, nvr) }, "valueReferences");
         let out = arg!(inst, F, unsafe { slice_mut(values.cast::<u8>(), nvr) }, "values");
         get_widened(inst, vr, out, BOOLEAN_OFFSET, Instance::get_boolean, |x| u8::from(x != 0))
     };
-    fn fmi3SetInt32(vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Int32, _n: usize) |inst, F| {
+    fn fmi3SetInt32(vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Int32, n: usize) |inst, F| {
+        if let Err(refused) = counted(inst, F, n, nvr) { return refused; }
         let vr = arg!(inst, F, unsafe { slice(vr, nvr) }, "valueReferences");
         let values = arg!(inst, F, unsafe { slice(values, nvr) }, "values");
         let vr: Vec<u32> = vr.iter().map(|&r| to_fmi2(r, INTEGER_OFFSET)).collect();
         inst.set_integer(&vr, values)
     };
-    fn fmi3SetInt64(vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Int64, _n: usize) |inst, F| {
+    fn fmi3SetInt64(vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Int64, n: usize) |inst, F| {
+        if let Err(refused) = counted(inst, F, n, nvr) { return refused; }
         let vr = arg!(inst, F, unsafe { slice(vr, nvr) }, "valueReferences");
         let values = arg!(inst, F, unsafe { slice(values, nvr) }, "values");
         let vr: Vec<u32> = vr.iter().map(|&r| to_fmi2(r, INTEGER_OFFSET)).collect();
@@ -331,7 +351,8 @@ exported! {
         let narrow: Vec<i32> = values.iter().map(|&x| i32::try_from(x).unwrap_or(i32::MIN)).collect();
         inst.set_integer(&vr, &narrow)
     };
-    fn fmi3SetBoolean(vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Boolean, _n: usize) |inst, F| {
+    fn fmi3SetBoolean(vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Boolean, n: usize) |inst, F| {
+        if let Err(refused) = counted(inst, F, n, nvr) { return refused; }
         let vr = arg!(inst, F, unsafe { slice(vr, nvr) }, "valueReferences");
         let values = arg!(inst, F, unsafe { slice(values.cast::<u8>(), nvr) }, "values");
         let vr: Vec<u32> = vr.iter().map(|&r| to_fmi2(r, BOOLEAN_OFFSET)).collect();
@@ -349,14 +370,19 @@ exported! {
         early_return: *mut fmi3Boolean,
         last_successful_time: *mut fmi3Float64,
     ) |inst, F| {
-        let status = inst.do_step(current_communication_point, communication_step_size, no_set_fmu_state_prior_to_current_point);
-        for (flag, name) in [(event_handling_needed, "eventHandlingNeeded"), (terminate_simulation, "terminateSimulation"), (early_return, "earlyReturn")] {
-            match unsafe { slice_mut(flag.cast::<u8>(), 1) } {
-                Some(out) => out[0] = 0,
-                None => return inst.null_argument(F, name),
+        // The output arguments are checked before the step: a refused call changes nothing.
+        let flags = [event_handling_needed, terminate_simulation, early_return]
+            .map(|flag| unsafe { slice_mut(flag.cast::<u8>(), 1) });
+        for (flag, name) in flags.iter().zip(["eventHandlingNeeded", "terminateSimulation", "earlyReturn"]) {
+            if flag.is_none() {
+                return inst.null_argument(F, name);
             }
         }
         let time = arg!(inst, F, unsafe { slice_mut(last_successful_time, 1) }, "lastSuccessfulTime");
+        let status = inst.do_step(current_communication_point, communication_step_size, no_set_fmu_state_prior_to_current_point);
+        for out in flags.into_iter().flatten() {
+            out[0] = 0;
+        }
         time[0] = inst.time();
         status
     };
