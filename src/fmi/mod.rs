@@ -10,7 +10,12 @@
 //! - [`fmi3`]: the FMI 3.0 co-simulation shell, on the same core.
 //! - `handles`: the instance and state handles and C arrays, shared by the shells; with the
 //!   shells the only `unsafe` code of the crate.
+//! - `conformance` (tests): the call alphabet, invariants and generators of the random-sequence
+//!   and property tests, run through each shell by a small adapter (`fmi2::conformance`,
+//!   `fmi3::conformance`).
 
+#[cfg(test)]
+mod conformance;
 pub mod core;
 pub mod fmi2;
 pub mod fmi3;

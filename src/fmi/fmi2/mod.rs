@@ -3,9 +3,9 @@
 //! (`logger`); the handles are `crate::fmi::handles`. Everything else is the core's.
 
 pub mod abi;
-pub mod logger;
 #[cfg(test)]
-mod properties;
+mod conformance;
+pub mod logger;
 #[cfg(test)]
 mod tests;
 pub mod types;

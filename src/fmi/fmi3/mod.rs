@@ -4,5 +4,7 @@
 
 pub mod abi;
 #[cfg(test)]
+mod conformance;
+#[cfg(test)]
 mod tests;
 pub mod types;
