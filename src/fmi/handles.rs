@@ -3,7 +3,7 @@
 //! (checked by a magic number), C arrays and strings as slices and strings, and
 //! [`with_instance`], which runs a call on the safe [`Instance`] inside `catch_unwind`.
 
-use crate::fmi::core::instance::Instance;
+use crate::fmi::core::instance::{Instance, Operation};
 use crate::fmi::core::logger::Status;
 use crate::fmi::core::state::InstanceState;
 use libc::{c_char, c_uint, c_void};
@@ -187,6 +187,7 @@ pub(crate) fn with_instance(
         return Status::Error.to_c();
     };
     let instance = &mut component.instance;
+    instance.set_call(function);
     match panic::catch_unwind(AssertUnwindSafe(|| f(instance))) {
         Ok(status) => status.to_c(),
         Err(payload) => {
@@ -238,13 +239,14 @@ pub(crate) unsafe fn store_state(
 pub(crate) unsafe fn serialized(
     inst: &mut Instance,
     function: &'static str,
+    operation: Operation,
     fmu_state: *mut c_void,
 ) -> Result<Vec<u8>, Status> {
     // SAFETY: NULL or a state of this FMU (checked by its magic).
     let Some(b) = (unsafe { state_box(fmu_state) }) else {
         return Err(inst.invalid_argument(function, "FMUstate is NULL or not a state of this FMU"));
     };
-    inst.serialize(function, &b.state)
+    inst.serialize(operation, &b.state)
 }
 
 /// `SetFMUstate` / `SetFMUState`: the instance takes the state behind `fmu_state`.
@@ -273,7 +275,7 @@ pub(crate) unsafe fn free_state(
     if fmu_state.is_null() || !fmu_state.is_aligned() {
         return inst.null_argument(function, "FMUstate");
     }
-    if let Err(status) = inst.state_function(function) {
+    if let Err(status) = inst.state_function(Operation::FreeFMUState) {
         return status;
     }
     // SAFETY: a valid pointer by the FMI contract.
@@ -309,7 +311,7 @@ pub(crate) unsafe fn state_size(
     // SAFETY: NULL or valid for one usize, by the caller's contract.
     let out = arg!(inst, function, unsafe { slice_mut(size, 1) }, "size");
     // SAFETY: forwarded.
-    match unsafe { serialized(inst, function, fmu_state) } {
+    match unsafe { serialized(inst, function, Operation::SerializedFMUStateSize, fmu_state) } {
         Ok(bytes) => {
             out[0] = bytes.len();
             Status::Ok
@@ -329,7 +331,8 @@ pub(crate) unsafe fn serialize_into(
     size: usize,
 ) -> Status {
     // SAFETY: forwarded.
-    let bytes = match unsafe { serialized(inst, function, fmu_state) } {
+    let bytes = match unsafe { serialized(inst, function, Operation::SerializeFMUState, fmu_state) }
+    {
         Ok(bytes) => bytes,
         Err(status) => return status,
     };

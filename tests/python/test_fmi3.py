@@ -136,12 +136,15 @@ def test_fmi3_refusals_states_bound_and_envelope():
     # Out of phase: doStep before initialization is an Error, logged.
     assert s.status(s.fmu.doStep, 0.0, 0.01) == ERROR
     assert "illegal call sequence" in s.log[-1][2]
+    # A refusal names the FMI 3 function called (not the core's FMI 2 one).
+    assert s.log[-1][2].startswith("fmi3DoStep: "), s.log[-1]
     s.fmu.enterInitializationMode(startTime=0.0)
     s.fmu.exitInitializationMode()
     # Out of range: Discard, nothing changed.
     before = s.get("T_cold")
     assert s.status(s.set, "T_cold", 5000.0) == DISCARD
     assert s.get("T_cold") == before and "above its maximum" in s.log[-1][2]
+    assert s.log[-1][2].startswith("fmi3SetFloat64: 'T_cold'"), s.log[-1]
     s.fmu.doStep(0.0, 0.01)
     # State functions: get, serialize, step on, deserialize, restore: the same outputs again.
     state = s.fmu.getFMUState()
@@ -167,6 +170,7 @@ def test_fmi3_refusals_states_bound_and_envelope():
     event, terminate, early, last = s.fmu.doStep(0.04, 1e9)
     assert last == 0.04 + 1e9 and np.isfinite(s.get("cycle.net_cooling_power"))
     s.fmu.freeInstance()
+    assert not [m for _, _, m in s.log if "fmi2" in m], "FMI 2 names in an FMI 3 log"
     # The bound of work per call: at 10^6 substeps a revolution the same step stops with
     # Discard and the time reached.
     s = Slave3()
@@ -174,7 +178,8 @@ def test_fmi3_refusals_states_bound_and_envelope():
     s.set("substeps", 1000000)
     s.fmu.exitInitializationMode()
     assert s.status(s.fmu.doStep, 0.0, 1e9) == DISCARD
-    assert any("bound of work per call" in m for _, _, m in s.log)
+    bound = [m for _, _, m in s.log if "bound of work per call" in m]
+    assert bound and bound[0].startswith("fmi3DoStep: ") and "lastSuccessfulTime" in bound[0], bound
     s.fmu.freeInstance()
 
 

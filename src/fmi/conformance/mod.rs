@@ -99,8 +99,8 @@ pub(crate) trait Abi: Sized {
     fn get_real_status(&mut self, kind: u32) -> Option<u32>;
     /// The `k`-th (mod [`Abi::UNSUPPORTED`]) exported function that the FMU does not support.
     fn unsupported(&mut self, k: usize) -> u32;
-    /// Whether a logged message is as the standard's logger wants it: FMI 2 a printf format
-    /// with every `%` escaped, FMI 3 plain text.
+    /// Whether a logged message is as the standard's logger wants it (FMI 2 a printf format
+    /// with every `%` escaped, FMI 3 plain text) and names no other standard's function.
     fn well_formed_message(message: &str) -> bool;
 }
 

@@ -1,6 +1,7 @@
-//! One FMU instance and its FMI 2.0 co-simulation state machine, in safe Rust: the C ABI
-//! (a shell, such as [`crate::fmi::fmi2`]) only turns pointers into slices and strings and calls
-//! these methods.
+//! One FMU instance and its co-simulation state machine, in safe Rust: the C ABI (a shell, such
+//! as [`crate::fmi::fmi2`]) only turns pointers into slices and strings and calls these methods.
+//! The calls are version-neutral [`Operation`]s; messages name the shell's function being called
+//! and, for the others they mention, the shell's [`Vocabulary`]. Below, the FMI 2.0 names.
 //!
 //! State machine (FMI 2.0.5 §4.2.4) and the choices made where the standard leaves room:
 //!
@@ -52,7 +53,8 @@ mod step;
 pub use arrays::PV_LOOP_POINTS;
 pub use step::MAX_SUBSTEPS_PER_STEP;
 
-pub use super::phase::Phase;
+pub use super::phase::{Operation, Phase};
+pub use super::vocabulary::Vocabulary;
 
 use super::logger::{Category, Logger, Sink, Status};
 use super::state::{self, Experiment, InstanceState};
@@ -113,9 +115,11 @@ pub const LAST_SUCCESSFUL_TIME: u32 = 2;
 /// The status kind `fmi2Terminated`, answered by [`Instance::get_boolean_status`].
 pub const TERMINATED: u32 = 3;
 
-/// The arguments of `fmi2Instantiate`, as safe values.
+/// The arguments of `fmi2Instantiate` (and `fmi3InstantiateCoSimulation`), as safe values, and
+/// the shell's names for messages.
 #[derive(Clone, Copy, Debug)]
 pub struct Instantiation<'a> {
+    pub vocabulary: &'static Vocabulary,
     /// None when the pointer was NULL.
     pub instance_name: Option<&'a str>,
     /// The standard's `fmuType` value: [`CO_SIMULATION`], [`MODEL_EXCHANGE`] or another.
@@ -140,6 +144,7 @@ impl Instantiation<'static> {
     /// A co-simulation instance of this build named `name`, without resources (the tests').
     pub(crate) fn named(name: &'static str, logging_on: bool) -> Self {
         Instantiation {
+            vocabulary: &crate::fmi::fmi2::abi::VOCABULARY,
             instance_name: Some(name),
             fmu_type: CO_SIMULATION,
             guid: Some(variables::GUID),
@@ -162,15 +167,10 @@ pub struct Instance {
     max_substeps: f64,
     /// Substeps marched by the steps so far, by the model's count (the tests of the bound).
     marched: f64,
-}
-
-/// An FMI Boolean as the C headers write it.
-fn fmi_bool(b: bool) -> &'static str {
-    if b {
-        "fmi2True"
-    } else {
-        "fmi2False"
-    }
+    /// The shell's names of the calls.
+    vocabulary: &'static Vocabulary,
+    /// The exported function being called, as its shell names it (None outside a shell).
+    call: Option<&'static str>,
 }
 
 /// An optional number as a C/FMI user reads it: the number, or `(none)`.
@@ -197,14 +197,15 @@ impl Instance {
     /// or a GUID of another build. Any resource location is accepted: the FMU reads no resources
     /// (the presets in `resources/` are for the user; they are compiled in).
     pub fn instantiate(args: Instantiation<'_>, sink: Sink) -> Option<Instance> {
-        const F: &str = "fmi2Instantiate";
+        let words = args.vocabulary;
+        let f = words.instantiate;
         let mut logger = Logger::new(sink, args.logging_on);
         if logger.enabled(Category::FmiCalls) {
             logger.log(
                 Status::Ok,
                 &format!(
-                    "{F}(instanceName = {}, fmuType = {}, fmuGUID = {}, fmuResourceLocation = {}, loggingOn = {})",
-                    quoted(args.instance_name), args.fmu_type, quoted(args.guid), quoted(args.resource_location), fmi_bool(args.logging_on)
+                    "{f}(instanceName = {}, fmuType = {}, fmuGUID = {}, fmuResourceLocation = {}, loggingOn = {})",
+                    quoted(args.instance_name), args.fmu_type, quoted(args.guid), quoted(args.resource_location), words.booleans[usize::from(args.logging_on)]
                 ),
             );
         }
@@ -213,20 +214,20 @@ impl Instance {
             _ => {
                 logger.log(
                     Status::Error,
-                    &format!("{F}: instanceName is NULL or empty"),
+                    &format!("{f}: instanceName is NULL or empty"),
                 );
                 return None;
             }
         };
         if args.fmu_type != CO_SIMULATION {
             let kind = if args.fmu_type == MODEL_EXCHANGE {
-                "fmi2ModelExchange".to_string()
+                "Model Exchange".to_string()
             } else {
                 format!("the unknown fmuType {}", args.fmu_type)
             };
             logger.log(
                 Status::Error,
-                &format!("{F}: {kind} requested, but this FMU supports Co-Simulation only"),
+                &format!("{f}: {kind} requested, but this FMU supports Co-Simulation only"),
             );
             return None;
         }
@@ -234,7 +235,7 @@ impl Instance {
             logger.log(
                 Status::Error,
                 &format!(
-                    "{F}: fmuGUID {} is not this binary's {}: the modelDescription.xml and the shared library come from different builds",
+                    "{f}: fmuGUID {} is not this binary's {}: the modelDescription.xml and the shared library come from different builds",
                     quoted(args.guid),
                     variables::GUID
                 ),
@@ -244,6 +245,7 @@ impl Instance {
         Some(Instance {
             name: name.to_string(),
             resource_location: super::resource_uri::for_instance(
+                f,
                 args.resource_location,
                 &mut logger,
             ),
@@ -252,7 +254,30 @@ impl Instance {
             provisional: None,
             max_substeps: MAX_SUBSTEPS_PER_STEP,
             marched: 0.0,
+            vocabulary: words,
+            call: None,
         })
+    }
+
+    /// The shell's exported function that is being called: messages name it (set by the shell
+    /// before each call; the same core method serves, say, fmi3GetInt32 and fmi3GetInt64).
+    pub fn set_call(&mut self, function: &'static str) {
+        self.call = Some(function);
+    }
+
+    /// The name of the call being made, which makes `operation`: the shell's function.
+    fn called(&self, operation: Operation) -> &'static str {
+        self.call.unwrap_or_else(|| self.named(operation))
+    }
+
+    /// The standard's function of `operation`, for messages that refer to it.
+    fn named(&self, operation: Operation) -> &'static str {
+        self.vocabulary.function(operation)
+    }
+
+    /// A Boolean as the standard's headers write it.
+    fn boolean(&self, b: bool) -> &'static str {
+        self.vocabulary.booleans[usize::from(b)]
     }
 
     /// The instance name given at instantiation.
@@ -267,7 +292,8 @@ impl Instance {
 
     /// Logs `fmi2FreeInstance` (the ABI then drops the instance).
     pub fn freed(&mut self) {
-        self.trace(|| "fmi2FreeInstance()".to_string());
+        let f = self.vocabulary.free_instance;
+        self.trace(|| format!("{f}()"));
     }
 
     /// The current phase.
@@ -289,16 +315,18 @@ impl Instance {
         }
     }
 
-    /// Ok when `function` may be called in the current phase (the table of
+    /// Ok when `operation` may be called in the current phase (the table of
     /// [`super::phase::allowed_in`]); otherwise logs and refuses.
-    fn allowed(&mut self, function: &str) -> Result<(), Refused> {
+    fn allowed(&mut self, operation: Operation) -> Result<(), Refused> {
         let phase = self.state.phase;
-        let phases = super::phase::allowed_in(function);
+        let phases = super::phase::allowed_in(operation);
         if phases.contains(&phase) {
             return Ok(());
         }
+        let function = self.called(operation);
         let message = if phase == Fatal {
-            format!("{function}: illegal call: the instance is in the Fatal state after an internal error; only fmi2FreeInstance is allowed")
+            let free = self.vocabulary.free_instance;
+            format!("{function}: illegal call: the instance is in the Fatal state after an internal error; only {free} is allowed")
         } else {
             let allowed: Vec<_> = phases.iter().map(|p| p.describe()).collect();
             format!(
@@ -311,8 +339,9 @@ impl Instance {
     }
 
     /// The start of a call without arguments: allowed in this phase, and traced.
-    fn begin(&mut self, function: &str) -> Result<(), Refused> {
-        self.allowed(function)?;
+    fn begin(&mut self, operation: Operation) -> Result<(), Refused> {
+        self.allowed(operation)?;
+        let function = self.called(operation);
         self.trace(|| format!("{function}()"));
         Ok(())
     }
@@ -336,9 +365,10 @@ impl Instance {
     pub fn panicked(&mut self, function: &str, message: &str) {
         self.state.phase = Fatal;
         self.provisional = None;
+        let free = self.vocabulary.free_instance;
         self.logger.log(
             Status::Fatal,
-            &format!("{function}: internal error (panic: {message}); the instance is unusable, free it with fmi2FreeInstance"),
+            &format!("{function}: internal error (panic: {message}); the instance is unusable, free it with {free}"),
         );
     }
 
@@ -346,24 +376,21 @@ impl Instance {
 
     /// `fmi2SetDebugLogging`.
     pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Status {
-        const F: &str = "fmi2SetDebugLogging";
-        if let Err(s) = self.allowed(F) {
+        const OP: Operation = Operation::SetDebugLogging;
+        if let Err(s) = self.allowed(OP) {
             return s;
         }
+        let (f, on_word) = (self.called(OP), self.boolean(on));
         self.trace(|| {
             let names: Vec<String> = categories.iter().map(|c| format!("\"{c}\"")).collect();
-            format!(
-                "{F}(loggingOn = {}, categories = {})",
-                fmi_bool(on),
-                list(&names)
-            )
+            format!("{f}(loggingOn = {on_word}, categories = {})", list(&names))
         });
         match self.logger.set_debug_logging(on, categories) {
             Ok(()) => Status::Ok,
             Err(unknown) => self.refuse(
                 Status::Error,
                 format!(
-                    "{F}: unknown log category '{unknown}' (declared: {}); nothing changed",
+                    "{f}: unknown log category '{unknown}' (declared: {}); nothing changed",
                     super::logger::DECLARED_CATEGORIES.join(", ")
                 ),
             ),
@@ -377,13 +404,14 @@ impl Instance {
         start_time: f64,
         stop_time: Option<f64>,
     ) -> Status {
-        const F: &str = "fmi2SetupExperiment";
-        if let Err(s) = self.allowed(F) {
+        const OP: Operation = Operation::SetupExperiment;
+        if let Err(s) = self.allowed(OP) {
             return s;
         }
+        let f = self.called(OP);
         self.trace(|| {
             format!(
-                "{F}(tolerance = {}, startTime = {start_time}, stopTime = {})",
+                "{f}(tolerance = {}, startTime = {start_time}, stopTime = {})",
                 or_none(tolerance),
                 or_none(stop_time)
             )
@@ -394,21 +422,21 @@ impl Instance {
             if !(tol.is_finite() && tol >= 0.0) {
                 return self.refuse(
                     Status::Error,
-                    format!("{F}: tolerance = {tol} refused: it must be finite and >= 0 (the FMU does not use it); nothing changed"),
+                    format!("{f}: tolerance = {tol} refused: it must be finite and >= 0 (the FMU does not use it); nothing changed"),
                 );
             }
         }
         if !start_time.is_finite() {
             return self.refuse(
                 Status::Error,
-                format!("{F}: startTime = {start_time} is not finite"),
+                format!("{f}: startTime = {start_time} is not finite"),
             );
         }
         if let Some(stop) = stop_time {
             if !stop.is_finite() || stop < start_time {
                 return self.refuse(
                     Status::Error,
-                    format!("{F}: stopTime = {stop} refused: it must be finite and >= startTime = {start_time}"),
+                    format!("{f}: stopTime = {stop} refused: it must be finite and >= startTime = {start_time}"),
                 );
             }
         }
@@ -425,17 +453,18 @@ impl Instance {
     /// `fmi2EnterInitializationMode`. Without a prior fmi2SetupExperiment the default experiment
     /// (start 0, no stop time) is used and a warning says so.
     pub fn enter_initialization_mode(&mut self) -> Status {
-        const F: &str = "fmi2EnterInitializationMode";
-        if let Err(s) = self.begin(F) {
+        const OP: Operation = Operation::EnterInitializationMode;
+        if let Err(s) = self.begin(OP) {
             return s;
         }
         self.state.phase = InitializationMode;
         if self.state.experiment.set_up {
             Status::Ok
         } else {
+            let (f, setup) = (self.called(OP), self.named(Operation::SetupExperiment));
             self.refuse(
                 Status::Warning,
-                format!("{F}: fmi2SetupExperiment was not called: startTime = 0, no stopTime"),
+                format!("{f}: {setup} was not called: startTime = 0, no stopTime"),
             )
         }
     }
@@ -444,10 +473,11 @@ impl Instance {
     /// the operating point; if one is invalid the call is refused and the instance stays in
     /// Initialization Mode.
     pub fn exit_initialization_mode(&mut self) -> Status {
-        const F: &str = "fmi2ExitInitializationMode";
-        if let Err(s) = self.begin(F) {
+        const OP: Operation = Operation::ExitInitializationMode;
+        if let Err(s) = self.begin(OP) {
             return s;
         }
+        let f = self.called(OP);
         let simulation = match self.provisional.take() {
             Some(s) => s,
             None => match Simulation::new(
@@ -459,7 +489,7 @@ impl Instance {
                 Err(e) => {
                     return self.refuse(
                         Status::Error,
-                        format!("{F}: {e}; the instance stays in Initialization Mode: set a valid value and call {F} again"),
+                        format!("{f}: {e}; the instance stays in Initialization Mode: set a valid value and call {f} again"),
                     )
                 }
             },
@@ -467,20 +497,19 @@ impl Instance {
         if let Some(bad) = non_finite_outputs(&simulation) {
             return self.refuse(
                 Status::Error,
-                format!("{F}: the model is outside its domain with these parameters and inputs: {bad}; the instance stays in Initialization Mode"),
+                format!("{f}: the model is outside its domain with these parameters and inputs: {bad}; the instance stays in Initialization Mode"),
             );
         }
         let mut simulation = simulation;
         let raised = simulation.take_notices();
         self.state.simulation = Some(simulation);
         self.state.phase = StepComplete;
-        self.log_notices(F, raised)
+        self.log_notices(f, raised)
     }
 
     /// `fmi2Terminate`.
     pub fn terminate(&mut self) -> Status {
-        const F: &str = "fmi2Terminate";
-        if let Err(s) = self.begin(F) {
+        if let Err(s) = self.begin(Operation::Terminate) {
             return s;
         }
         self.state.phase = Terminated;
@@ -490,8 +519,7 @@ impl Instance {
     /// `fmi2Reset`: every start value, time, phase and flag as after fmi2Instantiate (the logging
     /// settings are kept).
     pub fn reset(&mut self) -> Status {
-        const F: &str = "fmi2Reset";
-        if let Err(s) = self.begin(F) {
+        if let Err(s) = self.begin(Operation::Reset) {
             return s;
         }
         self.state = InstanceState::start();
@@ -502,87 +530,104 @@ impl Instance {
     // --- stepping and status ---------------------------------------------------------------
 
     /// Refuses a status kind this FMU does not answer.
-    fn no_such_status(&mut self, function: &str, kind: u32) -> Status {
+    fn no_such_status(&mut self, operation: Operation, kind: u32) -> Status {
+        let function = self.called(operation);
+        let [real, boolean, step] = [
+            Operation::GetRealStatus,
+            Operation::GetBooleanStatus,
+            Operation::DoStep,
+        ]
+        .map(|op| self.named(op));
         self.refuse(
             Status::Discard,
-            format!("{function}: status kind {kind} is not answered by this function (only fmi2GetRealStatus(fmi2LastSuccessfulTime = 2) and fmi2GetBooleanStatus(fmi2Terminated = 3); fmi2DoStep is never asynchronous)"),
+            format!("{function}: status kind {kind} is not answered by this function (only {real}(LastSuccessfulTime = 2) and {boolean}(Terminated = 3); {step} is never asynchronous)"),
         )
     }
 
-    /// `fmi2GetStatus`, `fmi2GetIntegerStatus`, `fmi2GetStringStatus`: no kind is answered.
-    pub fn get_other_status(&mut self, function: &str, kind: u32) -> Status {
-        if let Err(s) = self.allowed(function) {
-            return s;
-        }
+    /// The start of a status getter: allowed in this phase, traced, and `kind` the one it
+    /// answers (None: it answers none).
+    fn status_kind(
+        &mut self,
+        operation: Operation,
+        kind: u32,
+        answered: Option<u32>,
+    ) -> Result<(), Status> {
+        self.allowed(operation)?;
+        let function = self.called(operation);
         self.trace(|| format!("{function}(kind = {kind})"));
-        self.no_such_status(function, kind)
+        match answered == Some(kind) {
+            true => Ok(()),
+            false => Err(self.no_such_status(operation, kind)),
+        }
+    }
+
+    /// `fmi2GetStatus`, `fmi2GetIntegerStatus`, `fmi2GetStringStatus` (the `operation`): no kind
+    /// is answered.
+    pub fn get_other_status(&mut self, operation: Operation, kind: u32) -> Status {
+        self.status_kind(operation, kind, None)
+            .err()
+            .unwrap_or(Status::Discard)
     }
 
     /// `fmi2GetRealStatus`: fmi2LastSuccessfulTime is the time the last step reached.
     pub fn get_real_status(&mut self, kind: u32) -> Result<f64, Status> {
-        const F: &str = "fmi2GetRealStatus";
-        self.allowed(F)?;
-        self.trace(|| format!("{F}(kind = {kind})"));
-        if kind == LAST_SUCCESSFUL_TIME {
-            Ok(self.time())
-        } else {
-            Err(self.no_such_status(F, kind))
-        }
+        self.status_kind(Operation::GetRealStatus, kind, Some(LAST_SUCCESSFUL_TIME))?;
+        Ok(self.time())
     }
 
     /// `fmi2GetBooleanStatus`: fmi2Terminated is true once fmi2Terminate was called (the FMU
     /// itself never asks to stop).
     pub fn get_boolean_status(&mut self, kind: u32) -> Result<bool, Status> {
-        const F: &str = "fmi2GetBooleanStatus";
-        self.allowed(F)?;
-        self.trace(|| format!("{F}(kind = {kind})"));
-        if kind == TERMINATED {
-            Ok(self.state.phase == Terminated)
-        } else {
-            Err(self.no_such_status(F, kind))
-        }
+        self.status_kind(Operation::GetBooleanStatus, kind, Some(TERMINATED))?;
+        Ok(self.state.phase == Terminated)
     }
 
     // --- FMU state -------------------------------------------------------------------------
 
     /// `fmi2GetFMUstate`: a copy of everything.
     pub fn get_state(&mut self) -> Result<InstanceState, Status> {
-        const F: &str = "fmi2GetFMUstate";
-        self.begin(F)?;
+        self.begin(Operation::GetFMUState)?;
         Ok(self.state.clone())
     }
 
     /// `fmi2SetFMUstate`.
     pub fn set_state(&mut self, state: &InstanceState) -> Status {
-        const F: &str = "fmi2SetFMUstate";
-        if let Err(s) = self.allowed(F) {
+        const OP: Operation = Operation::SetFMUState;
+        if let Err(s) = self.allowed(OP) {
             return s;
         }
-        self.trace(|| format!("{F}(phase = {})", state.phase.describe()));
+        let f = self.called(OP);
+        self.trace(|| format!("{f}(phase = {})", state.phase.describe()));
         self.state = state.clone();
         self.provisional = None;
         Status::Ok
     }
 
-    /// Checks that the state functions (free, size, serialize) may be called.
-    pub fn state_function(&mut self, function: &str) -> Result<(), Status> {
-        self.begin(function)
+    /// Checks that the state function `operation` (free, size, serialize) may be called.
+    pub fn state_function(&mut self, operation: Operation) -> Result<(), Status> {
+        self.begin(operation)
     }
 
-    /// `fmi2SerializeFMUstate` / `fmi2SerializedFMUstateSize`: the bytes of a state.
-    pub fn serialize(&mut self, function: &str, state: &InstanceState) -> Result<Vec<u8>, Status> {
-        self.state_function(function)?;
+    /// `fmi2SerializeFMUstate` / `fmi2SerializedFMUstateSize` (the `operation`): the bytes of a
+    /// state.
+    pub fn serialize(
+        &mut self,
+        operation: Operation,
+        state: &InstanceState,
+    ) -> Result<Vec<u8>, Status> {
+        self.state_function(operation)?;
         Ok(state::serialize(state))
     }
 
     /// `fmi2DeSerializeFMUstate`.
     pub fn deserialize(&mut self, bytes: &[u8]) -> Result<InstanceState, Status> {
-        const F: &str = "fmi2DeSerializeFMUstate";
-        self.state_function(F)?;
+        const OP: Operation = Operation::DeserializeFMUState;
+        self.state_function(OP)?;
+        let f = self.called(OP);
         state::deserialize(bytes).map_err(|why| {
             self.refuse(
                 Status::Error,
-                format!("{F}: the {} bytes are refused: {why}", bytes.len()),
+                format!("{f}: the {} bytes are refused: {why}", bytes.len()),
             )
         })
     }

@@ -8,6 +8,7 @@
 //! - [`notices`]: the model's notices as log categories, and the `notice_status` parameter.
 //! - [`state`]: the FMU state ([`state::InstanceState`]) and its serialized form.
 //! - [`resource_uri`]: the `resourceLocation` URI as a directory path.
+//! - [`vocabulary`]: how a shell's standard names the calls in messages.
 
 pub mod instance;
 pub mod logger;
@@ -15,3 +16,4 @@ pub mod notices;
 pub mod phase;
 pub mod resource_uri;
 pub mod state;
+pub mod vocabulary;

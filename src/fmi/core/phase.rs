@@ -1,7 +1,7 @@
 //! The co-simulation state machine: the phases an instance goes through and, in one table, which
 //! call is allowed in which phase (as the Reference FMUs' `fmi2Functions.c` masks do). The
-//! calls are named without the standard's prefix (`DoStep` for `fmi2DoStep` and `fmi3DoStep`),
-//! so that every shell checks its calls against the same table.
+//! calls are version-neutral [`Operation`]s (`DoStep` for `fmi2DoStep` and `fmi3DoStep`), so
+//! that every shell checks its calls against the same table.
 
 use serde::{Deserialize, Serialize};
 
@@ -48,70 +48,91 @@ const GET: &[Phase] = &[InitializationMode, StepComplete, Terminated, Error];
 const SET: &[Phase] = &[Instantiated, InitializationMode, StepComplete];
 const STATUS: &[Phase] = &[StepComplete, Terminated];
 
-/// Which call is allowed in which phase: the one table of the state machine. The state functions
-/// and fmi2Reset are allowed in Error, where the standard lets an importer restore a state.
-const ALLOWED: &[(&str, &[Phase])] = &[
-    ("SetDebugLogging", NOT_FATAL),
-    ("SetupExperiment", &[Instantiated]),
-    ("EnterInitializationMode", &[Instantiated]),
-    ("ExitInitializationMode", &[InitializationMode]),
-    ("Terminate", &[StepComplete]),
-    ("Reset", NOT_FATAL),
-    ("GetReal", GET),
-    ("GetInteger", GET),
-    ("GetBoolean", GET),
-    ("GetString", GET),
-    ("SetReal", SET),
-    ("SetInteger", SET),
-    ("SetBoolean", SET),
-    ("SetString", SET),
-    ("GetFMUstate", NOT_FATAL),
-    ("SetFMUstate", NOT_FATAL),
-    ("FreeFMUstate", NOT_FATAL),
-    ("SerializedFMUstateSize", NOT_FATAL),
-    ("SerializeFMUstate", NOT_FATAL),
-    ("DeSerializeFMUstate", NOT_FATAL),
-    ("DoStep", &[StepComplete]),
-    ("GetStatus", STATUS),
-    ("GetRealStatus", STATUS),
-    ("GetIntegerStatus", STATUS),
-    ("GetBooleanStatus", STATUS),
-    ("GetStringStatus", STATUS),
-];
+/// Declares [`Operation`] and [`Operation::ALL`] from one list.
+macro_rules! operations {
+    ($($op:ident,)*) => {
+        /// The calls of the core, whatever a standard names them (`GetReal` is `fmi2GetReal`
+        /// and `fmi3GetFloat64`): the phase table is keyed by them, and a shell's
+        /// [`Vocabulary`](super::vocabulary::Vocabulary) names them in messages. Each is named
+        /// as FMI 2 or FMI 3 does, without the prefix (the FMU state functions as FMI 3 does).
+        #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+        pub enum Operation {
+            $($op,)*
+        }
 
-/// The phases in which `function` (with or without its `fmi2`/`fmi3` prefix; in any case, as FMI 2
-/// writes `FMUstate` and `DeSerialize` where FMI 3 writes `FMUState` and `Deserialize`) may be called;
-/// none for a call the table does not know (a programming error, caught by a test).
-pub fn allowed_in(function: &str) -> &'static [Phase] {
-    let call = function
-        .strip_prefix("fmi2")
-        .or_else(|| function.strip_prefix("fmi3"))
-        .unwrap_or(function);
-    ALLOWED
-        .iter()
-        .find(|(name, _)| name.eq_ignore_ascii_case(call))
-        .map_or(&[], |(_, phases)| phases)
+        impl Operation {
+            /// Every operation, in declaration order (`op as usize` is its index).
+            pub const ALL: &'static [Operation] = &[$(Operation::$op,)*];
+        }
+    };
+}
+
+operations! {
+    SetDebugLogging,
+    SetupExperiment,
+    EnterInitializationMode,
+    ExitInitializationMode,
+    Terminate,
+    Reset,
+    GetReal,
+    GetInteger,
+    GetBoolean,
+    GetString,
+    SetReal,
+    SetInteger,
+    SetBoolean,
+    SetString,
+    GetFMUState,
+    SetFMUState,
+    FreeFMUState,
+    SerializedFMUStateSize,
+    SerializeFMUState,
+    DeserializeFMUState,
+    DoStep,
+    GetStatus,
+    GetRealStatus,
+    GetIntegerStatus,
+    GetBooleanStatus,
+    GetStringStatus,
+}
+
+/// Which call is allowed in which phase: the one table of the state machine (a new operation is
+/// a compile error until it has its row). The state functions and Reset are allowed in Error,
+/// where the standard lets an importer restore a state. (FreeInstance is allowed everywhere,
+/// Fatal included, and is no operation on an instance.)
+pub fn allowed_in(operation: Operation) -> &'static [Phase] {
+    use Operation::*;
+    match operation {
+        SetDebugLogging | Reset => NOT_FATAL,
+        SetupExperiment | EnterInitializationMode => &[Instantiated],
+        ExitInitializationMode => &[InitializationMode],
+        Terminate | DoStep => &[StepComplete],
+        GetReal | GetInteger | GetBoolean | GetString => GET,
+        SetReal | SetInteger | SetBoolean | SetString => SET,
+        GetFMUState
+        | SetFMUState
+        | FreeFMUState
+        | SerializedFMUStateSize
+        | SerializeFMUState
+        | DeserializeFMUState => NOT_FATAL,
+        GetStatus | GetRealStatus | GetIntegerStatus | GetBooleanStatus | GetStringStatus => STATUS,
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
+    /// Every operation is allowed somewhere, never in Fatal; `ALL` lists each once, in order.
     #[test]
-    fn every_call_is_in_the_table_once() {
-        for (k, (name, phases)) in ALLOWED.iter().enumerate() {
-            assert!(!phases.is_empty(), "{name}");
+    fn every_operation_has_phases_but_not_fatal() {
+        for (k, &op) in Operation::ALL.iter().enumerate() {
+            assert_eq!(op as usize, k, "{op:?}");
+            assert!(!allowed_in(op).is_empty(), "{op:?}");
             assert!(
-                !phases.contains(&Fatal),
-                "{name}: nothing but free in Fatal"
+                !allowed_in(op).contains(&Fatal),
+                "{op:?}: only free in Fatal"
             );
-            assert!(
-                ALLOWED[k + 1..].iter().all(|(n, _)| n != name),
-                "{name} twice"
-            );
-            assert_eq!(allowed_in(&format!("fmi2{name}")), *phases);
         }
-        assert!(allowed_in("fmi2NoSuchCall").is_empty());
-        assert_eq!(allowed_in("fmi3DeserializeFMUState"), NOT_FATAL);
     }
 }

@@ -105,14 +105,18 @@ pub fn native_directory(location: &str) -> Result<PathBuf, UriError> {
 
 /// What the instance stores: None for a NULL or empty location (the FMU needs none), the
 /// directory otherwise. An unusable location is logged as a warning and stored as None:
-/// the FMU reads no resource, so instantiation goes on.
-pub fn for_instance(location: Option<&str>, logger: &mut Logger) -> Option<PathBuf> {
+/// the FMU reads no resource, so instantiation goes on (`function` names the call in the log).
+pub fn for_instance(
+    function: &str,
+    location: Option<&str>,
+    logger: &mut Logger,
+) -> Option<PathBuf> {
     let location = location.filter(|l| !l.is_empty())?;
     native_directory(location)
         .map_err(|why| {
             logger.log(
                 Status::Warning,
-                &format!("fmi2Instantiate: fmuResourceLocation {location:?} is not usable: {why}; the FMU needs no resources and goes on"),
+                &format!("{function}: fmuResourceLocation {location:?} is not usable: {why}; the FMU needs no resources and goes on"),
             )
         })
         .ok()
@@ -278,8 +282,8 @@ mod tests {
     fn the_instance_warns_and_goes_on() {
         let (sink, records) = memory_sink();
         let mut logger = Logger::new(sink, false);
-        assert_eq!(for_instance(None, &mut logger), None);
-        assert_eq!(for_instance(Some(""), &mut logger), None);
+        assert_eq!(for_instance("fmi2Instantiate", None, &mut logger), None);
+        assert_eq!(for_instance("fmi2Instantiate", Some(""), &mut logger), None);
         assert!(records.lock().unwrap().is_empty());
         let native = if cfg!(windows) {
             ("file:///C:/a%20b/", r"C:\a b")
@@ -287,10 +291,13 @@ mod tests {
             ("file:///a%20b/", "/a b")
         };
         assert_eq!(
-            for_instance(Some(native.0), &mut logger),
+            for_instance("fmi2Instantiate", Some(native.0), &mut logger),
             Some(PathBuf::from(native.1))
         );
-        assert_eq!(for_instance(Some("ftp://x/y"), &mut logger), None);
+        assert_eq!(
+            for_instance("fmi2Instantiate", Some("ftp://x/y"), &mut logger),
+            None
+        );
         let records = records.lock().unwrap();
         let (status, category, message) = records.last().cloned().expect("a warning");
         assert_eq!((status, category), (Status::Warning, "logStatusWarning"));

@@ -24,7 +24,7 @@
 
 use super::logger::c_sink;
 use super::types::*;
-use crate::fmi::core::instance::Instantiation;
+use crate::fmi::core::instance::{Instantiation, Operation, Vocabulary};
 use crate::fmi::core::logger::Status;
 use crate::fmi::handles::{
     arg, debug_logging, exported, free_component, header_checked, model_exchange_refusals,
@@ -63,6 +63,22 @@ accessors! {
 state_functions! {
     fmi2: fmi2Component, fmi2Status, fmi2FMUstate, fmi2Byte;
     fmi2GetFMUstate, fmi2SetFMUstate, fmi2FreeFMUstate, fmi2SerializedFMUstateSize, fmi2SerializeFMUstate, fmi2DeSerializeFMUstate
+}
+
+/// The FMI 2.0 names of the core's operations, for its messages.
+pub static VOCABULARY: Vocabulary = Vocabulary::new(
+    "fmi2",
+    spelling,
+    ["fmi2Instantiate", "fmi2FreeInstance"],
+    ["fmi2False", "fmi2True"],
+    "fmi2GetRealStatus(fmi2LastSuccessfulTime)",
+);
+
+/// FMI 2.0 names every operation as the core does, but writes `FMUstate` and `DeSerialize`
+/// where FMI 3.0 (and the core) write `FMUState` and `Deserialize`.
+fn spelling(_: Operation, name: &str) -> String {
+    name.replace("FMUState", "FMUstate")
+        .replace("Deserialize", "DeSerialize")
 }
 
 const NO_ME: &str =
@@ -116,6 +132,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             return ptr::null_mut();
         };
         let args = Instantiation {
+            vocabulary: &VOCABULARY,
             instance_name: name.as_deref(),
             fmu_type,
             guid: guid.as_deref(),
@@ -199,7 +216,7 @@ exported! {
     );
     fn fmi2GetStatus(kind: fmi2StatusKind, value: *mut fmi2Status) |inst, F| {
         arg!(inst, F, unsafe { slice_mut(value, 1) }, "value");
-        inst.get_other_status(F, kind)
+        inst.get_other_status(Operation::GetStatus, kind)
     };
     fn fmi2GetRealStatus(kind: fmi2StatusKind, value: *mut fmi2Real) |inst, F| {
         let out = arg!(inst, F, unsafe { slice_mut(value, 1) }, "value");
@@ -207,7 +224,7 @@ exported! {
     };
     fn fmi2GetIntegerStatus(kind: fmi2StatusKind, value: *mut fmi2Integer) |inst, F| {
         arg!(inst, F, unsafe { slice_mut(value, 1) }, "value");
-        inst.get_other_status(F, kind)
+        inst.get_other_status(Operation::GetIntegerStatus, kind)
     };
     fn fmi2GetBooleanStatus(kind: fmi2StatusKind, value: *mut fmi2Boolean) |inst, F| {
         let out = arg!(inst, F, unsafe { slice_mut(value, 1) }, "value");
@@ -215,7 +232,7 @@ exported! {
     };
     fn fmi2GetStringStatus(kind: fmi2StatusKind, value: *mut fmi2String) |inst, F| {
         arg!(inst, F, unsafe { slice_mut(value, 1) }, "value");
-        inst.get_other_status(F, kind)
+        inst.get_other_status(Operation::GetStringStatus, kind)
     };
 
     // --- model exchange: exported (FMI 2.0.5 §2.3 wants every symbol) but not supported ------

@@ -167,7 +167,7 @@ impl Abi for Fmi2 {
         }
     }
     fn well_formed_message(message: &str) -> bool {
-        !message.replace("%%", "").contains('%')
+        !message.replace("%%", "").contains('%') && !message.contains("fmi3")
     }
 }
 

@@ -15,7 +15,9 @@
 #![allow(clippy::missing_safety_doc, non_snake_case)]
 
 use super::types::*;
-use crate::fmi::core::instance::{Instance, Instantiation, CO_SIMULATION, PV_LOOP_POINTS};
+use crate::fmi::core::instance::{
+    Instance, Instantiation, Operation, Vocabulary, CO_SIMULATION, PV_LOOP_POINTS,
+};
 use crate::fmi::core::logger::{Sink, Status};
 use crate::fmi::handles::{
     arg, debug_logging, exported, free_component, header_checked, model_exchange_refusals,
@@ -24,6 +26,32 @@ use crate::fmi::handles::{
 use std::ffi::CString;
 use std::panic;
 use std::ptr;
+
+/// The FMI 3.0 names of the core's operations, for its messages. The call being made is named
+/// by the exported function itself (fmi3GetInt32 or fmi3GetInt64 for the one GetInteger); these
+/// name an operation a message refers to.
+pub static VOCABULARY: Vocabulary = Vocabulary::new(
+    "fmi3",
+    spelling,
+    ["fmi3InstantiateCoSimulation", "fmi3FreeInstance"],
+    ["false", "true"],
+    "fmi3DoStep's lastSuccessfulTime",
+);
+
+/// FMI 3.0 names the state functions as the core does; Real and Integer are Float64 and Int64
+/// (or Int32), and the experiment is an argument of fmi3EnterInitializationMode. (It has no
+/// status getters: the shell never makes those operations.)
+fn spelling(operation: Operation, name: &str) -> String {
+    match operation {
+        Operation::SetupExperiment => "EnterInitializationMode",
+        Operation::GetReal => "GetFloat64",
+        Operation::SetReal => "SetFloat64",
+        Operation::GetInteger => "GetInt64",
+        Operation::SetInteger => "SetInt64",
+        _ => name,
+    }
+    .to_string()
+}
 
 /// The offset of Integer and Enumeration value references in the FMI 3 description.
 pub const INTEGER_OFFSET: u32 = 100_000;
@@ -196,6 +224,7 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
             c_sink(log_message, instance_environment).unwrap_or_else(|| Box::new(|_, _, _| {}));
         // The resource path is a native path in FMI 3; the FMU reads no resources.
         let args = Instantiation {
+            vocabulary: &VOCABULARY,
             instance_name: name.as_deref(),
             fmu_type: CO_SIMULATION,
             guid: token.as_deref(),

@@ -201,8 +201,9 @@ impl Abi for Fmi3 {
         }
     }
     fn well_formed_message(message: &str) -> bool {
-        // Plain text: the FMI 2 escapes of the core's messages are undone.
-        !message.contains("%%") && !message.contains("##")
+        // Plain text: the FMI 2 escapes of the core's messages are undone; and the calls are
+        // named as FMI 3 names them.
+        !message.contains("%%") && !message.contains("##") && !message.contains("fmi2")
     }
 }
 

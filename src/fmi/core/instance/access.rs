@@ -53,15 +53,16 @@ impl Instance {
 
     /// `fmi2GetReal`.
     pub fn get_real(&mut self, vr: &[u32], value: &mut [f64]) -> Status {
-        const F: &str = "fmi2GetReal";
-        if let Err(s) = self.allowed(F) {
+        const OP: Operation = Operation::GetReal;
+        if let Err(s) = self.allowed(OP) {
             return s;
         }
+        let f = self.called(OP);
         let wants_outputs = vr.iter().any(|&r| {
             variables::lookup(BaseType::Real, r).is_some_and(|v| v.causality == Causality::Output)
         });
         if wants_outputs {
-            if let Err(s) = self.ensure_outputs(F) {
+            if let Err(s) = self.ensure_outputs(f) {
                 return s;
             }
         }
@@ -83,23 +84,23 @@ impl Instance {
             }
         }
         if let Some(r) = unknown {
-            return self.unknown(F, "Real", r);
+            return self.unknown(f, "Real", r);
         }
         if let Some(k) = value.iter().position(|x| !x.is_finite()) {
             let name = variables::lookup(BaseType::Real, vr[k]).map_or("?", |v| v.name);
             return self.refuse(
                 Status::Error,
-                format!("{F}: '{name}' (vr {}) = {} is not finite (the model is outside its domain); the values are for debugging only", vr[k], value[k]),
+                format!("{f}: '{name}' (vr {}) = {} is not finite (the model is outside its domain); the values are for debugging only", vr[k], value[k]),
             );
         }
-        self.trace(|| format!("{F}(vr = {}) -> {}", list(vr), list(value)));
+        self.trace(|| format!("{f}(vr = {}) -> {}", list(vr), list(value)));
         Status::Ok
     }
 
     /// `fmi2GetInteger` (Integer and Enumeration variables).
     pub fn get_integer(&mut self, vr: &[u32], value: &mut [i32]) -> Status {
         self.get_each(
-            "fmi2GetInteger",
+            Operation::GetInteger,
             "Integer",
             vr,
             value,
@@ -109,7 +110,7 @@ impl Instance {
 
     /// `fmi2GetBoolean`: writes exactly 0 or 1.
     pub fn get_boolean(&mut self, vr: &[u32], value: &mut [i32]) -> Status {
-        self.get_each("fmi2GetBoolean", "Boolean", vr, value, |r, p| {
+        self.get_each(Operation::GetBoolean, "Boolean", vr, value, |r, p| {
             variables::get_boolean(r, p).map(i32::from)
         })
     }
@@ -117,15 +118,16 @@ impl Instance {
     /// A getter of parameter values: each of `vr` by `get`, or the first unknown refused.
     fn get_each<T: Copy + std::fmt::Display>(
         &mut self,
-        function: &str,
+        operation: Operation,
         base: &str,
         vr: &[u32],
         value: &mut [T],
         get: impl Fn(u32, &crate::model::params::Parameters) -> Option<T>,
     ) -> Status {
-        if let Err(s) = self.allowed(function) {
+        if let Err(s) = self.allowed(operation) {
             return s;
         }
+        let function = self.called(operation);
         for (k, &r) in vr.iter().enumerate() {
             match get(r, &self.state.parameters) {
                 Some(x) => value[k] = x,
@@ -138,19 +140,20 @@ impl Instance {
 
     /// `fmi2GetString`: the FMU has no String variables (the values are not touched).
     pub fn get_string<T>(&mut self, vr: &[u32], _value: &mut [T]) -> Status {
-        self.string_access("fmi2GetString", vr)
+        self.string_access(Operation::GetString, vr)
     }
 
     /// `fmi2SetString`: the FMU has no String variables.
     pub fn set_string<T>(&mut self, vr: &[u32], _value: &[T]) -> Status {
-        self.string_access("fmi2SetString", vr)
+        self.string_access(Operation::SetString, vr)
     }
 
     /// A String getter or setter: only an empty list is accepted.
-    pub(super) fn string_access(&mut self, function: &str, vr: &[u32]) -> Status {
-        if let Err(s) = self.allowed(function) {
+    pub(super) fn string_access(&mut self, operation: Operation, vr: &[u32]) -> Status {
+        if let Err(s) = self.allowed(operation) {
             return s;
         }
+        let function = self.called(operation);
         self.trace(|| format!("{function}(vr = {})", list(vr)));
         match vr.first() {
             None => Status::Ok,
@@ -169,8 +172,9 @@ impl Instance {
             Causality::Output => Some("an output".to_string()),
             Causality::Independent => Some("the independent variable".to_string()),
             Causality::Parameter if self.state.phase == StepComplete => Some(format!(
-                "a {} parameter: it can only be set before fmi2ExitInitializationMode",
-                format!("{:?}", v.variability).to_lowercase()
+                "a {} parameter: it can only be set before {}",
+                format!("{:?}", v.variability).to_lowercase(),
+                self.named(Operation::ExitInitializationMode)
             )),
             Causality::Parameter | Causality::Input => None,
         };
@@ -230,27 +234,30 @@ impl Instance {
 
     /// `fmi2SetReal`.
     pub fn set_real(&mut self, vr: &[u32], value: &[f64]) -> Status {
-        self.set_each("fmi2SetReal", BaseType::Real, vr, value, |inst, v, x, p, i| {
+        const OP: Operation = Operation::SetReal;
+        let f = self.called(OP);
+        self.set_each(OP, BaseType::Real, vr, value, |inst, v, x, p, i| {
             if !x.is_finite() {
                 return Err(inst.refuse(
                     Status::Error,
                     format!(
-                        "fmi2SetReal: '{}' (vr {}) = {x} refused: not a finite number; nothing was set",
+                        "{f}: '{}' (vr {}) = {x} refused: not a finite number; nothing was set",
                         v.name, v.value_reference
                     ),
                 ));
             }
-            inst.in_range("fmi2SetReal", v, x)?;
+            inst.in_range(f, v, x)?;
             variables::set_real(v.value_reference, p, i, x)
-                .ok_or_else(|| inst.unknown("fmi2SetReal", "Real", v.value_reference))
+                .ok_or_else(|| inst.unknown(f, "Real", v.value_reference))
         })
     }
 
     /// `fmi2SetInteger` (Integer and Enumeration variables).
     pub fn set_integer(&mut self, vr: &[u32], value: &[i32]) -> Status {
-        const F: &str = "fmi2SetInteger";
-        self.set_each(F, BaseType::Integer, vr, value, |inst, v, x, p, _| {
-            inst.in_range(F, v, f64::from(x))?;
+        const OP: Operation = Operation::SetInteger;
+        let f = self.called(OP);
+        self.set_each(OP, BaseType::Integer, vr, value, |inst, v, x, p, _| {
+            inst.in_range(f, v, f64::from(x))?;
             let r = v.value_reference;
             match variables::set_integer(r, p, x) {
                 Ok(()) => Ok(()),
@@ -259,23 +266,24 @@ impl Instance {
                     Err(inst.refuse(
                         Status::Discard,
                         format!(
-                            "{F}: '{}' (vr {r}) = {x} refused: not an item of {type_name} (allowed: {}); nothing was set",
+                            "{f}: '{}' (vr {r}) = {x} refused: not an item of {type_name} (allowed: {}); nothing was set",
                             v.name,
                             allowed.join(", ")
                         ),
                     ))
                 }
-                Err(SetError::Unknown) => Err(inst.unknown(F, "Integer", r)),
+                Err(SetError::Unknown) => Err(inst.unknown(f, "Integer", r)),
             }
         })
     }
 
     /// `fmi2SetBoolean`: any non-zero value is true.
     pub fn set_boolean(&mut self, vr: &[u32], value: &[i32]) -> Status {
-        const F: &str = "fmi2SetBoolean";
-        self.set_each(F, BaseType::Boolean, vr, value, |inst, v, x, p, _| {
+        const OP: Operation = Operation::SetBoolean;
+        let f = self.called(OP);
+        self.set_each(OP, BaseType::Boolean, vr, value, |inst, v, x, p, _| {
             let r = v.value_reference;
-            variables::set_boolean(r, p, x != 0).ok_or_else(|| inst.unknown(F, "Boolean", r))
+            variables::set_boolean(r, p, x != 0).ok_or_else(|| inst.unknown(f, "Boolean", r))
         })
     }
 
@@ -283,7 +291,7 @@ impl Instance {
     /// parameters and inputs, which are committed only when every value passed (all or nothing).
     fn set_each<T: Copy + std::fmt::Display>(
         &mut self,
-        function: &str,
+        operation: Operation,
         base: BaseType,
         vr: &[u32],
         value: &[T],
@@ -295,9 +303,10 @@ impl Instance {
             &mut crate::model::params::Inputs,
         ) -> Result<(), Refused>,
     ) -> Status {
-        if let Err(s) = self.allowed(function) {
+        if let Err(s) = self.allowed(operation) {
             return s;
         }
+        let function = self.called(operation);
         self.trace(|| format!("{function}(vr = {}, value = {})", list(vr), list(value)));
         let (mut p, mut i) = (self.state.parameters, self.state.inputs);
         let name = format!("{base:?}");

@@ -15,7 +15,7 @@ impl Instance {
     /// The pV loop of the steady revolution at the operating point in force (for `function`,
     /// allowed where the Real getters are).
     pub fn pv_loop(&mut self, function: &str) -> Result<PvLoop, Refused> {
-        self.allowed("fmi2GetReal")?;
+        self.allowed(super::Operation::GetReal)?;
         self.ensure_outputs(function)?;
         let sim = self.state.simulation.as_ref().or(self.provisional.as_ref());
         let Some(pv) = sim.map(|s| s.model().pv_loop(s.constants(), PV_LOOP_POINTS)) else {

@@ -12,7 +12,7 @@
 //!   phase (the standard's: only fmi2Reset, fmi2SetFMUstate or fmi2FreeInstance go on from
 //!   there); its non-finite outputs read with fmi2Error, never with fmi2OK.
 
-use super::{close, non_finite_outputs, Instance, Phase, Refused, Status};
+use super::{close, non_finite_outputs, Instance, Operation, Phase, Refused, Status};
 use crate::fmi::core::notices;
 use crate::model::envelope::Notice;
 use crate::model::simulation::{ModelError, Simulation};
@@ -23,11 +23,12 @@ pub const MAX_SUBSTEPS_PER_STEP: f64 = 1.0e6;
 impl Instance {
     /// `fmi2DoStep`.
     pub fn do_step(&mut self, t: f64, h: f64, no_set_prior: bool) -> Status {
-        const F: &str = "fmi2DoStep";
-        if let Err(s) = self.allowed(F) {
+        const OP: Operation = Operation::DoStep;
+        if let Err(s) = self.allowed(OP) {
             return s;
         }
-        self.trace(|| format!("{F}(currentCommunicationPoint = {t}, communicationStepSize = {h}, noSetFMUStatePriorToCurrentPoint = {})", super::fmi_bool(no_set_prior)));
+        let (f, no_set) = (self.called(OP), self.boolean(no_set_prior));
+        self.trace(|| format!("{f}(currentCommunicationPoint = {t}, communicationStepSize = {h}, noSetFMUStatePriorToCurrentPoint = {no_set})"));
         let step = match self.check_step(t, h) {
             Ok(step) => step,
             Err(s) => return s,
@@ -36,9 +37,10 @@ impl Instance {
             Ok(done) => done,
             Err(s) => return s,
         };
-        let mut status = self.log_notices(F, raised);
+        let mut status = self.log_notices(f, raised);
         if let Some(reached) = stopped_at {
-            let m = format!("{F}: the step from t = {t} by {h} needs more than {} crank-angle substeps, the bound of work per call: it stopped at t = {reached} (fmi2GetRealStatus(fmi2LastSuccessfulTime)); go on from there, or with smaller steps", self.max_substeps);
+            let read = self.vocabulary.last_successful_time;
+            let m = format!("{f}: the step from t = {t} by {h} needs more than {} crank-angle substeps, the bound of work per call: it stopped at t = {reached} ({read}); go on from there, or with smaller steps", self.max_substeps);
             status = status.max(self.refuse(Status::Discard, m));
         }
         status
@@ -59,18 +61,18 @@ impl Instance {
 
     /// Checks the arguments; the length of the step to take from the simulation's time.
     fn check_step(&mut self, t: f64, h: f64) -> Result<f64, Refused> {
-        const F: &str = "fmi2DoStep";
+        let f = self.called(Operation::DoStep);
         if !(h.is_finite() && h > 0.0) {
             return Err(self.refuse(
                 Status::Error,
-                format!("{F}: communicationStepSize = {h} refused: it must be finite and > 0"),
+                format!("{f}: communicationStepSize = {h} refused: it must be finite and > 0"),
             ));
         }
         let now = self.time();
         if !(t.is_finite() && close(t, now)) {
             return Err(self.refuse(
                 Status::Error,
-                format!("{F}: currentCommunicationPoint = {t} does not continue the last step, which ended at t = {now}"),
+                format!("{f}: currentCommunicationPoint = {t} does not continue the last step, which ended at t = {now}"),
             ));
         }
         let target = t + h;
@@ -78,7 +80,7 @@ impl Instance {
             if target > stop && !close(target, stop) {
                 return Err(self.refuse(
                     Status::Error,
-                    format!("{F}: the step from t = {t} by {h} ends at {target}, past stopTime = {stop}"),
+                    format!("{f}: the step from t = {t} by {h} ends at {target}, past stopTime = {stop}"),
                 ));
             }
         }
@@ -88,7 +90,7 @@ impl Instance {
             return Err(self.refuse(
                 Status::Error,
                 format!(
-                    "{F}: communicationStepSize = {h} is below the time resolution at t = {now}"
+                    "{f}: communicationStepSize = {h} is below the time resolution at t = {now}"
                 ),
             ));
         }
@@ -99,13 +101,14 @@ impl Instance {
     /// time reached when the bound stopped it short. A refusal is logged here and changes
     /// nothing; a model failure moves the instance to the Error phase.
     fn take_step(&mut self, step: f64) -> Result<(Vec<Notice>, Option<f64>), Refused> {
-        const F: &str = "fmi2DoStep";
+        let f = self.called(Operation::DoStep);
+        let go_on = [Operation::Reset, Operation::SetFMUState].map(|op| self.named(op));
         let inputs = self.state.inputs;
         let max_substeps = self.max_substeps;
         let Some(simulation) = self.state.simulation.as_mut() else {
             return Err(self.refuse(
                 Status::Error,
-                format!("{F}: no simulation in Step Complete"),
+                format!("{f}: no simulation in Step Complete"),
             ));
         };
         let t = simulation.time();
@@ -114,13 +117,13 @@ impl Instance {
             Err(ModelError::Parameter(e)) => {
                 return Err(self.refuse(
                     Status::Error,
-                    format!("{F}: input refused: {e}; the step was not taken, set a valid input and call {F} again"),
+                    format!("{f}: input refused: {e}; the step was not taken, set a valid input and call {f} again"),
                 ))
             }
             Err(ModelError::Step(e)) => {
                 return Err(self.refuse(
                     Status::Error,
-                    format!("{F}: {e}; the step was not taken"),
+                    format!("{f}: {e}; the step was not taken"),
                 ))
             }
             Ok(()) => non_finite_outputs(simulation).map(|bad| format!("non-finite outputs {bad}")),
@@ -132,7 +135,7 @@ impl Instance {
             self.state.phase = Phase::Error;
             return Err(self.refuse(
                 Status::Error,
-                format!("{F}: the model failed in the step from t = {t} by {step}: {e}; the instance is in the Error state (fmi2Reset or fmi2SetFMUstate to go on)"),
+                format!("{f}: the model failed in the step from t = {t} by {step}: {e}; the instance is in the Error state ({} or {} to go on)", go_on[0], go_on[1]),
             ));
         }
         Ok((raised, bounded.then_some(reached)))

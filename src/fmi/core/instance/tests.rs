@@ -153,8 +153,11 @@ fn bad_values_are_refused_whole_and_named() {
     assert_eq!(inst.set_integer(&[vr("substeps")], &[3]), Status::Discard);
     assert_eq!(inst.set_integer(&[9999], &[3]), Status::Error);
     assert_eq!(inst.set_boolean(&[9999], &[1]), Status::Error);
-    assert_eq!(inst.string_access("fmi2SetString", &[0]), Status::Error);
-    assert_eq!(inst.string_access("fmi2SetString", &[]), Status::Ok);
+    assert_eq!(
+        inst.string_access(Operation::SetString, &[0]),
+        Status::Error
+    );
+    assert_eq!(inst.string_access(Operation::SetString, &[]), Status::Ok);
     assert_eq!((inst.state.parameters, inst.state.inputs), before);
     assert_eq!(inst.set_real(&[d, d], &[0.02, 0.03]), Status::Ok);
     assert_eq!(inst.state.parameters.piston.diameter, 0.03);
