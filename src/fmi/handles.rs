@@ -3,7 +3,7 @@
 //! (checked by a magic number), C arrays and strings as slices and strings, and
 //! [`with_instance`], which runs a call on the safe [`Instance`] inside `catch_unwind`.
 
-use crate::fmi::core::instance::Instance;
+use crate::fmi::core::instance::{Instance, Operation};
 use crate::fmi::core::logger::Status;
 use crate::fmi::core::state::InstanceState;
 use libc::{c_char, c_uint, c_void};
@@ -187,6 +187,7 @@ pub(crate) fn with_instance(
         return Status::Error.to_c();
     };
     let instance = &mut component.instance;
+    instance.set_call(function);
     match panic::catch_unwind(AssertUnwindSafe(|| f(instance))) {
         Ok(status) => status.to_c(),
         Err(payload) => {
@@ -238,13 +239,14 @@ pub(crate) unsafe fn store_state(
 pub(crate) unsafe fn serialized(
     inst: &mut Instance,
     function: &'static str,
+    operation: Operation,
     fmu_state: *mut c_void,
 ) -> Result<Vec<u8>, Status> {
     // SAFETY: NULL or a state of this FMU (checked by its magic).
     let Some(b) = (unsafe { state_box(fmu_state) }) else {
         return Err(inst.invalid_argument(function, "FMUstate is NULL or not a state of this FMU"));
     };
-    inst.serialize(function, &b.state)
+    inst.serialize(operation, &b.state)
 }
 
 /// `SetFMUstate` / `SetFMUState`: the instance takes the state behind `fmu_state`.
@@ -273,7 +275,7 @@ pub(crate) unsafe fn free_state(
     if fmu_state.is_null() || !fmu_state.is_aligned() {
         return inst.null_argument(function, "FMUstate");
     }
-    if let Err(status) = inst.state_function(function) {
+    if let Err(status) = inst.state_function(Operation::FreeFMUState) {
         return status;
     }
     // SAFETY: a valid pointer by the FMI contract.
@@ -309,7 +311,7 @@ pub(crate) unsafe fn state_size(
     // SAFETY: NULL or valid for one usize, by the caller's contract.
     let out = arg!(inst, function, unsafe { slice_mut(size, 1) }, "size");
     // SAFETY: forwarded.
-    match unsafe { serialized(inst, function, fmu_state) } {
+    match unsafe { serialized(inst, function, Operation::SerializedFMUStateSize, fmu_state) } {
         Ok(bytes) => {
             out[0] = bytes.len();
             Status::Ok
@@ -329,7 +331,8 @@ pub(crate) unsafe fn serialize_into(
     size: usize,
 ) -> Status {
     // SAFETY: forwarded.
-    let bytes = match unsafe { serialized(inst, function, fmu_state) } {
+    let bytes = match unsafe { serialized(inst, function, Operation::SerializeFMUState, fmu_state) }
+    {
         Ok(bytes) => bytes,
         Err(status) => return status,
     };
@@ -381,9 +384,10 @@ pub(crate) unsafe fn debug_logging(
 
 /// Exported functions that take an instance handle first and return a status: each is
 /// `fn NAME(arguments) |instance, NAME_STRING| body`, run by [`with_instance`]. The first line
-/// names the shell's handle and status types.
+/// names the standard's module in `fmi-sys` (`fmi2`, `fmi3`) and the shell's handle and status
+/// types; every function is checked against its header signature by [`header_checked`].
 macro_rules! exported {
-    ($handle:ty, $status:ty; $(fn $name:ident($($arg:ident: $ty:ty),* $(,)?) |$inst:ident, $f:ident| $body:expr;)*) => {
+    ($headers:ident: $handle:ty, $status:ty; $(fn $name:ident($($arg:ident: $ty:ty),* $(,)?) |$inst:ident, $f:ident| $body:expr;)*) => {
         $(
             #[no_mangle]
             pub unsafe extern "C" fn $name(c: $handle, $($arg: $ty),*) -> $status {
@@ -394,19 +398,69 @@ macro_rules! exported {
                     |$inst: &mut $crate::fmi::core::instance::Instance| $body,
                 )
             }
+            $crate::fmi::handles::header_checked!($headers: $name);
         )*
     };
 }
 pub(crate) use exported;
 
+/// A compile-time check, in test builds (`fmi-sys` is a dev-dependency), that each exported
+/// function has exactly the signature of the official headers: bindgen's `fmiXxxTYPE` in
+/// `fmi_sys::fmi2` or `fmi_sys::fmi3`. A mismatch in any argument, its order or the result
+/// type fails `cargo test` to compile.
+macro_rules! header_checked {
+    ($headers:ident: $($name:ident),+ $(,)?) => {
+        $(
+            #[cfg(test)]
+            paste::paste! {
+                const _: ::fmi_sys::$headers::[<$name TYPE>] = Some($name);
+            }
+        )+
+    };
+}
+pub(crate) use header_checked;
+
+/// The model-exchange functions that FMI 2.0 and 3.0 share in shape, exported (each standard
+/// wants every symbol) and refused with `why`, since the FMU is co-simulation only. The first
+/// line names the standard's module in `fmi-sys` and the shell's handle, status, real and
+/// boolean types; then each function's name in that standard.
+macro_rules! model_exchange_refusals {
+    ($headers:ident: $handle:ty, $status:ty, $real:ty, $boolean:ty, $why:expr;
+     enter_continuous_time_mode: $enter_continuous_time_mode:ident,
+     completed_integrator_step: $completed_integrator_step:ident,
+     set_time: $set_time:ident,
+     set_continuous_states: $set_continuous_states:ident,
+     get_derivatives: $get_derivatives:ident,
+     get_event_indicators: $get_event_indicators:ident,
+     get_continuous_states: $get_continuous_states:ident,
+     get_nominals_of_continuous_states: $get_nominals:ident $(,)?) => {
+        $crate::fmi::handles::exported! {
+            $headers: $handle, $status;
+            fn $enter_continuous_time_mode() |inst, F| inst.unsupported(F, $why);
+            fn $completed_integrator_step(
+                _no_set_fmu_state_prior_to_current_point: $boolean,
+                _enter_event_mode: *mut $boolean,
+                _terminate_simulation: *mut $boolean,
+            ) |inst, F| inst.unsupported(F, $why);
+            fn $set_time(_time: $real) |inst, F| inst.unsupported(F, $why);
+            fn $set_continuous_states(_x: *const $real, _nx: usize) |inst, F| inst.unsupported(F, $why);
+            fn $get_derivatives(_derivatives: *mut $real, _nx: usize) |inst, F| inst.unsupported(F, $why);
+            fn $get_event_indicators(_indicators: *mut $real, _ni: usize) |inst, F| inst.unsupported(F, $why);
+            fn $get_continuous_states(_x: *mut $real, _nx: usize) |inst, F| inst.unsupported(F, $why);
+            fn $get_nominals(_x_nominal: *mut $real, _nx: usize) |inst, F| inst.unsupported(F, $why);
+        }
+    };
+}
+pub(crate) use model_exchange_refusals;
+
 /// The six state functions of a shell, from their names in its standard (FMI 2 writes
-/// `FMUstate` and `DeSerialize`, FMI 3 `FMUState` and `Deserialize`) and its handle, status,
-/// state and byte types.
+/// `FMUstate` and `DeSerialize`, FMI 3 `FMUState` and `Deserialize`), its module in `fmi-sys`
+/// and its handle, status, state and byte types.
 macro_rules! state_functions {
-    ($handle:ty, $status:ty, $state:ty, $byte:ty;
+    ($headers:ident: $handle:ty, $status:ty, $state:ty, $byte:ty;
      $get:ident, $set:ident, $free:ident, $size:ident, $serialize:ident, $deserialize:ident) => {
         $crate::fmi::handles::exported! {
-            $handle, $status;
+            $headers: $handle, $status;
             fn $get(fmu_state: *mut $state) |inst, F| unsafe {
                 $crate::fmi::handles::store_state(inst, F, fmu_state, |i| i.get_state())
             };

@@ -15,15 +15,43 @@
 #![allow(clippy::missing_safety_doc, non_snake_case)]
 
 use super::types::*;
-use crate::fmi::core::instance::{Instance, Instantiation, CO_SIMULATION, PV_LOOP_POINTS};
+use crate::fmi::core::instance::{
+    Instance, Instantiation, Operation, Vocabulary, CO_SIMULATION, PV_LOOP_POINTS,
+};
 use crate::fmi::core::logger::{Sink, Status};
 use crate::fmi::handles::{
-    arg, debug_logging, exported, free_component, new_component, slice, slice_mut, state_functions,
-    string,
+    arg, debug_logging, exported, free_component, header_checked, model_exchange_refusals,
+    new_component, slice, slice_mut, state_functions, string,
 };
 use std::ffi::CString;
 use std::panic;
 use std::ptr;
+
+/// The FMI 3.0 names of the core's operations, for its messages. The call being made is named
+/// by the exported function itself (fmi3GetInt32 or fmi3GetInt64 for the one GetInteger); these
+/// name an operation a message refers to.
+pub static VOCABULARY: Vocabulary = Vocabulary::new(
+    "fmi3",
+    spelling,
+    ["fmi3InstantiateCoSimulation", "fmi3FreeInstance"],
+    ["false", "true"],
+    "fmi3DoStep's lastSuccessfulTime",
+);
+
+/// FMI 3.0 names the state functions as the core does; Real and Integer are Float64 and Int64
+/// (or Int32), and the experiment is an argument of fmi3EnterInitializationMode. (It has no
+/// status getters: the shell never makes those operations.)
+fn spelling(operation: Operation, name: &str) -> String {
+    match operation {
+        Operation::SetupExperiment => "EnterInitializationMode",
+        Operation::GetReal => "GetFloat64",
+        Operation::SetReal => "SetFloat64",
+        Operation::GetInteger => "GetInt64",
+        Operation::SetInteger => "SetInt64",
+        _ => name,
+    }
+    .to_string()
+}
 
 /// The offset of Integer and Enumeration value references in the FMI 3 description.
 pub const INTEGER_OFFSET: u32 = 100_000;
@@ -62,19 +90,17 @@ unsafe fn get_float64(
     const F: &str = "fmi3GetFloat64";
     // SAFETY (all three slices): the FMI contract's sizes, nValueReferences and nValues.
     let vr = arg!(inst, F, unsafe { slice(vr, nvr) }, "valueReferences");
-    if !vr.iter().any(|&r| pv_array(r).is_some()) {
-        let out = arg!(inst, F, unsafe { slice_mut(values, nvr) }, "values");
-        return inst.get_real(vr, out);
-    }
     let wanted: usize = vr
         .iter()
         .map(|&r| pv_array(r).map_or(1, |_| PV_LOOP_POINTS))
         .sum();
-    if n_values != wanted {
-        let what = format!("nValues = {n_values}, but the value references name {wanted} elements");
-        return inst.invalid_argument(F, &what);
+    if let Err(refused) = counted(inst, F, n_values, wanted) {
+        return refused;
     }
     let out = arg!(inst, F, unsafe { slice_mut(values, n_values) }, "values");
+    if !vr.iter().any(|&r| pv_array(r).is_some()) {
+        return inst.get_real(vr, out);
+    }
     let pv = match inst.pv_loop(F) {
         Ok(pv) => pv,
         Err(status) => return status,
@@ -108,6 +134,22 @@ unsafe fn get_float64(
         at = end;
     }
     Status::Ok
+}
+
+/// Refuses a call whose nValues is not the number of elements its value references name
+/// (`wanted`; nValueReferences for scalars): the values array holds nValues elements, so reading
+/// or writing another count would go past the importer's buffer.
+fn counted(
+    inst: &mut Instance,
+    function: &str,
+    n_values: usize,
+    wanted: usize,
+) -> Result<(), Status> {
+    if n_values == wanted {
+        return Ok(());
+    }
+    let what = format!("nValues = {n_values}, but the value references name {wanted} elements");
+    Err(inst.invalid_argument(function, &what))
 }
 
 /// The FMI 2 value reference of an FMI 3 one of the type whose offset is `offset` (an
@@ -157,6 +199,7 @@ fn c_sink(log: fmi3LogMessageCallback, environment: fmi3InstanceEnvironment) -> 
 pub unsafe extern "C" fn fmi3GetVersion() -> *const libc::c_char {
     c"3.0".as_ptr()
 }
+header_checked!(fmi3: fmi3GetVersion);
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
@@ -181,6 +224,7 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
             c_sink(log_message, instance_environment).unwrap_or_else(|| Box::new(|_, _, _| {}));
         // The resource path is a native path in FMI 3; the FMU reads no resources.
         let args = Instantiation {
+            vocabulary: &VOCABULARY,
             instance_name: name.as_deref(),
             fmu_type: CO_SIMULATION,
             guid: token.as_deref(),
@@ -191,6 +235,7 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
     });
     made.unwrap_or(ptr::null_mut())
 }
+header_checked!(fmi3: fmi3InstantiateCoSimulation);
 
 /// Model exchange and scheduled execution: not provided (the description declares neither).
 #[no_mangle]
@@ -204,12 +249,14 @@ pub unsafe extern "C" fn fmi3InstantiateModelExchange(_name: fmi3String, _token:
 pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(_name: fmi3String, _token: fmi3String, _resources: fmi3String, _visible: fmi3Boolean, _logging_on: fmi3Boolean, _environment: fmi3InstanceEnvironment, _log: fmi3LogMessageCallback, _clock_update: fmi3ClockUpdateCallback, _lock: fmi3LockPreemptionCallback, _unlock: fmi3UnlockPreemptionCallback) -> fmi3Instance {
     ptr::null_mut()
 }
+header_checked!(fmi3: fmi3InstantiateModelExchange, fmi3InstantiateScheduledExecution);
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3FreeInstance(c: fmi3Instance) {
     // SAFETY: NULL or a live handle by the FMI contract.
     unsafe { free_component(c) }
 }
+header_checked!(fmi3: fmi3FreeInstance);
 
 /// Reads `nvr` values of an integer-like type through the core's i32 getter.
 fn get_widened<T>(
@@ -235,7 +282,7 @@ fn get_widened<T>(
 macro_rules! no_variables_of {
     ($($name:ident($values:ty)),* $(,)?) => {
         exported! {
-            fmi3Instance, fmi3Status;
+            fmi3: fmi3Instance, fmi3Status;
             $(fn $name(_vr: *const fmi3ValueReference, _nvr: usize, _values: $values, _n: usize)
                 |inst, F| inst.unsupported(F, NO_TYPE);)*
         }
@@ -253,7 +300,7 @@ no_variables_of! {
 }
 
 state_functions! {
-    fmi3Instance, fmi3Status, fmi3FMUState, fmi3Byte;
+    fmi3: fmi3Instance, fmi3Status, fmi3FMUState, fmi3Byte;
     fmi3GetFMUState, fmi3SetFMUState, fmi3FreeFMUState, fmi3SerializedFMUStateSize, fmi3SerializeFMUState, fmi3DeserializeFMUState
 }
 
@@ -262,7 +309,7 @@ const NO_CLOCKS: &str = "the FMU has no clocks, no event mode and no configurati
 const NO_TYPE: &str = "the FMU has no variable of this type";
 
 exported! {
-    fmi3Instance, fmi3Status;
+    fmi3: fmi3Instance, fmi3Status;
     fn fmi3SetDebugLogging(logging_on: fmi3Boolean, n_categories: usize, categories: *const fmi3String)
         |inst, F| unsafe { debug_logging(inst, F, logging_on, n_categories, categories) };
     fn fmi3EnterInitializationMode(
@@ -289,7 +336,8 @@ exported! {
     fn fmi3GetFloat64(vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Float64, n: usize) |inst, _F| {
         unsafe { get_float64(inst, vr, nvr, values, n) }
     };
-    fn fmi3SetFloat64(vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Float64, _n: usize) |inst, F| {
+    fn fmi3SetFloat64(vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Float64, n: usize) |inst, F| {
+        if let Err(refused) = counted(inst, F, n, nvr) { return refused; }
         let vr = arg!(inst, F, unsafe { slice(vr, nvr) }, "valueReferences");
         if let Some(&r) = vr.iter().find(|&&r| pv_array(r).is_some()) {
             let name = PV_LOOP_NAMES[pv_array(r).unwrap_or_default()];
@@ -298,28 +346,33 @@ exported! {
         let values = arg!(inst, F, unsafe { slice(values, nvr) }, "values");
         inst.set_real(vr, values)
     };
-    fn fmi3GetInt32(vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Int32, _n: usize) |inst, F| {
+    fn fmi3GetInt32(vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Int32, n: usize) |inst, F| {
+        if let Err(refused) = counted(inst, F, n, nvr) { return refused; }
         let vr = arg!(inst, F, unsafe { slice(vr, nvr) }, "valueReferences");
         let out = arg!(inst, F, unsafe { slice_mut(values, nvr) }, "values");
         get_widened(inst, vr, out, INTEGER_OFFSET, Instance::get_integer, |x| x)
     };
-    fn fmi3GetInt64(vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Int64, _n: usize) |inst, F| {
+    fn fmi3GetInt64(vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Int64, n: usize) |inst, F| {
+        if let Err(refused) = counted(inst, F, n, nvr) { return refused; }
         let vr = arg!(inst, F, unsafe { slice(vr, nvr) }, "valueReferences");
         let out = arg!(inst, F, unsafe { slice_mut(values, nvr) }, "values");
         get_widened(inst, vr, out, INTEGER_OFFSET, Instance::get_integer, i64::from)
     };
-    fn fmi3GetBoolean(vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Boolean, _n: usize) |inst, F| {
+    fn fmi3GetBoolean(vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Boolean, n: usize) |inst, F| {
+        if let Err(refused) = counted(inst, F, n, nvr) { return refused; }
         let vr = arg!(inst, F, unsafe { slice(vr, nvr) }, "valueReferences");
         let out = arg!(inst, F, unsafe { slice_mut(values.cast::<u8>(), nvr) }, "values");
         get_widened(inst, vr, out, BOOLEAN_OFFSET, Instance::get_boolean, |x| u8::from(x != 0))
     };
-    fn fmi3SetInt32(vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Int32, _n: usize) |inst, F| {
+    fn fmi3SetInt32(vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Int32, n: usize) |inst, F| {
+        if let Err(refused) = counted(inst, F, n, nvr) { return refused; }
         let vr = arg!(inst, F, unsafe { slice(vr, nvr) }, "valueReferences");
         let values = arg!(inst, F, unsafe { slice(values, nvr) }, "values");
         let vr: Vec<u32> = vr.iter().map(|&r| to_fmi2(r, INTEGER_OFFSET)).collect();
         inst.set_integer(&vr, values)
     };
-    fn fmi3SetInt64(vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Int64, _n: usize) |inst, F| {
+    fn fmi3SetInt64(vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Int64, n: usize) |inst, F| {
+        if let Err(refused) = counted(inst, F, n, nvr) { return refused; }
         let vr = arg!(inst, F, unsafe { slice(vr, nvr) }, "valueReferences");
         let values = arg!(inst, F, unsafe { slice(values, nvr) }, "values");
         let vr: Vec<u32> = vr.iter().map(|&r| to_fmi2(r, INTEGER_OFFSET)).collect();
@@ -327,7 +380,8 @@ exported! {
         let narrow: Vec<i32> = values.iter().map(|&x| i32::try_from(x).unwrap_or(i32::MIN)).collect();
         inst.set_integer(&vr, &narrow)
     };
-    fn fmi3SetBoolean(vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Boolean, _n: usize) |inst, F| {
+    fn fmi3SetBoolean(vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Boolean, n: usize) |inst, F| {
+        if let Err(refused) = counted(inst, F, n, nvr) { return refused; }
         let vr = arg!(inst, F, unsafe { slice(vr, nvr) }, "valueReferences");
         let values = arg!(inst, F, unsafe { slice(values.cast::<u8>(), nvr) }, "values");
         let vr: Vec<u32> = vr.iter().map(|&r| to_fmi2(r, BOOLEAN_OFFSET)).collect();
@@ -345,14 +399,19 @@ exported! {
         early_return: *mut fmi3Boolean,
         last_successful_time: *mut fmi3Float64,
     ) |inst, F| {
-        let status = inst.do_step(current_communication_point, communication_step_size, no_set_fmu_state_prior_to_current_point);
-        for (flag, name) in [(event_handling_needed, "eventHandlingNeeded"), (terminate_simulation, "terminateSimulation"), (early_return, "earlyReturn")] {
-            match unsafe { slice_mut(flag.cast::<u8>(), 1) } {
-                Some(out) => out[0] = 0,
-                None => return inst.null_argument(F, name),
+        // The output arguments are checked before the step: a refused call changes nothing.
+        let flags = [event_handling_needed, terminate_simulation, early_return]
+            .map(|flag| unsafe { slice_mut(flag.cast::<u8>(), 1) });
+        for (flag, name) in flags.iter().zip(["eventHandlingNeeded", "terminateSimulation", "earlyReturn"]) {
+            if flag.is_none() {
+                return inst.null_argument(F, name);
             }
         }
         let time = arg!(inst, F, unsafe { slice_mut(last_successful_time, 1) }, "lastSuccessfulTime");
+        let status = inst.do_step(current_communication_point, communication_step_size, no_set_fmu_state_prior_to_current_point);
+        for out in flags.into_iter().flatten() {
+            out[0] = 0;
+        }
         time[0] = inst.time();
         status
     };
@@ -382,14 +441,18 @@ exported! {
     fn fmi3SetShiftFraction(_vr: *const fmi3ValueReference, _nvr: usize, _counters: *const fmi3UInt64, _r: *const fmi3UInt64) |inst, F| inst.unsupported(F, NO_CLOCKS);
     fn fmi3ActivateModelPartition(_clock: fmi3ValueReference, _t: fmi3Float64) |inst, F| inst.unsupported(F, NO_CLOCKS);
     fn fmi3GetOutputDerivatives(_vr: *const fmi3ValueReference, _nvr: usize, _o: *const fmi3Int32, _v: *mut fmi3Float64, _n: usize) |inst, F| inst.unsupported(F, "the FMU declares maxOutputDerivativeOrder = 0");
-    fn fmi3EnterContinuousTimeMode() |inst, F| inst.unsupported(F, NO_ME);
-    fn fmi3CompletedIntegratorStep(_n: fmi3Boolean, _e: *mut fmi3Boolean, _t: *mut fmi3Boolean) |inst, F| inst.unsupported(F, NO_ME);
-    fn fmi3SetTime(_t: fmi3Float64) |inst, F| inst.unsupported(F, NO_ME);
-    fn fmi3SetContinuousStates(_x: *const fmi3Float64, _n: usize) |inst, F| inst.unsupported(F, NO_ME);
-    fn fmi3GetContinuousStateDerivatives(_x: *mut fmi3Float64, _n: usize) |inst, F| inst.unsupported(F, NO_ME);
-    fn fmi3GetEventIndicators(_x: *mut fmi3Float64, _n: usize) |inst, F| inst.unsupported(F, NO_ME);
-    fn fmi3GetContinuousStates(_x: *mut fmi3Float64, _n: usize) |inst, F| inst.unsupported(F, NO_ME);
-    fn fmi3GetNominalsOfContinuousStates(_x: *mut fmi3Float64, _n: usize) |inst, F| inst.unsupported(F, NO_ME);
     fn fmi3GetNumberOfEventIndicators(_n: *mut usize) |inst, F| inst.unsupported(F, NO_ME);
     fn fmi3GetNumberOfContinuousStates(_n: *mut usize) |inst, F| inst.unsupported(F, NO_ME);
+}
+
+model_exchange_refusals! {
+    fmi3: fmi3Instance, fmi3Status, fmi3Float64, fmi3Boolean, NO_ME;
+    enter_continuous_time_mode: fmi3EnterContinuousTimeMode,
+    completed_integrator_step: fmi3CompletedIntegratorStep,
+    set_time: fmi3SetTime,
+    set_continuous_states: fmi3SetContinuousStates,
+    get_derivatives: fmi3GetContinuousStateDerivatives,
+    get_event_indicators: fmi3GetEventIndicators,
+    get_continuous_states: fmi3GetContinuousStates,
+    get_nominals_of_continuous_states: fmi3GetNominalsOfContinuousStates,
 }

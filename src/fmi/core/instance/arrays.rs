@@ -16,7 +16,7 @@ impl Instance {
     /// The pV loop of the last completed revolution (for `function`, allowed where the Real
     /// getters are).
     pub fn pv_loop(&mut self, function: &str) -> Result<PvLoop, Refused> {
-        self.allowed("fmi2GetReal")?;
+        self.allowed(super::Operation::GetReal)?;
         self.ensure_outputs(function)?;
         let sim = match self.state.simulation.as_mut() {
             Some(s) => Some(s),
