@@ -54,7 +54,7 @@ pub use arrays::PV_LOOP_POINTS;
 pub use step::MAX_SUBSTEPS_PER_STEP;
 
 pub use super::phase::{Operation, Phase};
-pub use super::vocabulary::Vocabulary;
+pub use super::vocabulary::{FunctionName, Vocabulary};
 
 use super::logger::{Category, Logger, Sink, Status};
 use super::state::{self, Experiment, InstanceState};
@@ -266,13 +266,16 @@ impl Instance {
     }
 
     /// The name of the call being made, which makes `operation`: the shell's function.
-    fn called(&self, operation: Operation) -> &'static str {
-        self.call.unwrap_or_else(|| self.named(operation))
+    fn called(&self, operation: Operation) -> FunctionName {
+        match self.call {
+            Some(function) => FunctionName::Called(function),
+            None => self.named(operation),
+        }
     }
 
     /// The standard's function of `operation`, for messages that refer to it.
-    fn named(&self, operation: Operation) -> &'static str {
-        self.vocabulary.function(operation)
+    fn named(&self, operation: Operation) -> FunctionName {
+        FunctionName::Of(self.vocabulary, operation)
     }
 
     /// A Boolean as the standard's headers write it.

@@ -7,7 +7,7 @@
 //! tests).
 
 pub use super::phase::Operation;
-use std::sync::OnceLock;
+use std::fmt;
 
 /// A standard's names.
 #[derive(Debug)]
@@ -24,8 +24,6 @@ pub struct Vocabulary {
     pub booleans: [&'static str; 2],
     /// Where an importer reads the time a step reached.
     pub last_successful_time: &'static str,
-    /// The full names, made once (indexed by operation).
-    names: OnceLock<Vec<String>>,
 }
 
 impl Vocabulary {
@@ -43,22 +41,27 @@ impl Vocabulary {
             free_instance,
             booleans,
             last_successful_time,
-            names: OnceLock::new(),
         }
     }
+}
 
-    /// The standard's function that makes `operation`, with its prefix.
-    pub fn function(&'static self, operation: Operation) -> &'static str {
-        let names = self.names.get_or_init(|| {
-            let name = |op: &Operation| {
-                format!(
-                    "{}{}",
-                    self.prefix,
-                    (self.spelling)(*op, &format!("{op:?}"))
-                )
-            };
-            Operation::ALL.iter().map(name).collect()
-        });
-        &names[operation as usize]
+/// A function's name in a message: the exported function being called, as its shell named it,
+/// or the standard's function of an operation. Composed when the message is formatted: no
+/// name is stored (a static cache would be lost memory once an importer unloads the library).
+#[derive(Clone, Copy)]
+pub enum FunctionName {
+    Called(&'static str),
+    Of(&'static Vocabulary, Operation),
+}
+
+impl fmt::Display for FunctionName {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            FunctionName::Called(name) => f.write_str(name),
+            FunctionName::Of(words, op) => {
+                let name = (words.spelling)(op, &format!("{op:?}"));
+                write!(f, "{}{name}", words.prefix)
+            }
+        }
     }
 }

@@ -3,6 +3,7 @@
 //! anything is committed; a get never returns a non-finite Real with fmi2OK.
 
 use super::*;
+use std::fmt::Display;
 
 impl Instance {
     // --- getters ---------------------------------------------------------------------------
@@ -16,7 +17,7 @@ impl Instance {
     }
 
     /// Makes outputs available before initialization (a provisional simulation).
-    pub(super) fn ensure_outputs(&mut self, function: &str) -> Result<(), Refused> {
+    pub(super) fn ensure_outputs(&mut self, function: impl Display) -> Result<(), Refused> {
         if self.state.simulation.is_some() || self.provisional.is_some() {
             return Ok(());
         }
@@ -44,7 +45,7 @@ impl Instance {
         }
     }
 
-    pub(super) fn unknown(&mut self, function: &str, base: &str, vr: u32) -> Refused {
+    pub(super) fn unknown(&mut self, function: impl Display, base: &str, vr: u32) -> Refused {
         self.refuse(
             Status::Error,
             format!("{function}: unknown {base} value reference {vr}"),
@@ -167,7 +168,11 @@ impl Instance {
     // --- setters ---------------------------------------------------------------------------
 
     /// Whether `v` may be set now; a refusal names the variable and the rule.
-    pub(super) fn settable(&mut self, function: &str, v: &VariableInfo) -> Result<(), Refused> {
+    pub(super) fn settable(
+        &mut self,
+        function: impl Display,
+        v: &VariableInfo,
+    ) -> Result<(), Refused> {
         let why = match v.causality {
             Causality::Output => Some("an output".to_string()),
             Causality::Independent => Some("the independent variable".to_string()),
@@ -188,7 +193,7 @@ impl Instance {
     fn refuse_set(
         &mut self,
         status: Status,
-        function: &str,
+        function: impl Display,
         v: &VariableInfo,
         what: String,
     ) -> Refused {
@@ -202,7 +207,7 @@ impl Instance {
     /// A value outside the variable's declared min/max is refused with Discard.
     pub(super) fn in_range(
         &mut self,
-        function: &str,
+        function: impl Display,
         v: &VariableInfo,
         x: f64,
     ) -> Result<(), Refused> {

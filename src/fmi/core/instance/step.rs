@@ -143,7 +143,11 @@ impl Instance {
 
     /// Logs each notice in its category with the status `notice_status` chooses; that status
     /// when there was a notice, fmi2OK otherwise.
-    pub(super) fn log_notices(&mut self, function: &str, raised: Vec<Notice>) -> Status {
+    pub(super) fn log_notices(
+        &mut self,
+        function: impl std::fmt::Display,
+        raised: Vec<Notice>,
+    ) -> Status {
         if raised.is_empty() {
             return Status::Ok;
         }
