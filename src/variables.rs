@@ -14,6 +14,18 @@ pub enum BaseType {
     Enumeration,
 }
 
+impl BaseType {
+    /// The type's name in the (FMI 2.0) description.
+    pub fn name(self) -> &'static str {
+        match self {
+            BaseType::Real => "Real",
+            BaseType::Integer => "Integer",
+            BaseType::Boolean => "Boolean",
+            BaseType::Enumeration => "Enumeration",
+        }
+    }
+}
+
 /// FMI causality.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Causality {

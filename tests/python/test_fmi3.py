@@ -428,3 +428,21 @@ def test_an_fmi2_name_with_no_fmi3_wording_stops_the_conversion():
     assert bad != xml
     with pytest.raises(ValueError, match="fmi2SetReal"):
         fmi3.convert(bad)
+
+
+def test_fmi3_messages_give_the_importers_value_references_and_types():
+    """A message names a variable by the value reference the FMI 3 importer used and the type
+    by its FMI 3 name: an Int32 out of range, an item that is not in an Enumeration, a reference
+    of another type, an unknown Boolean."""
+    s = Slave3()
+    s.fmu.enterInitializationMode(startTime=0.0)
+    substeps, mode, boolean = (VARS3[n] for n in ("substeps", "notice_status", "losses.shuttle"))
+    assert s.status(s.fmu.setInt32, [substeps.valueReference], [1]) == DISCARD
+    assert f"'substeps' (vr {substeps.valueReference})" in s.log[-1][2], s.log[-1]
+    assert s.status(s.fmu.setInt64, [mode.valueReference], [99]) == DISCARD
+    assert f"'notice_status' (vr {mode.valueReference}) = 99" in s.log[-1][2], s.log[-1]
+    assert s.status(s.fmu.setFloat64, [substeps.valueReference], [1.0]) == ERROR
+    assert s.log[-1][2] == f"fmi3SetFloat64: unknown Float64 value reference {substeps.valueReference}", s.log[-1]
+    assert s.status(s.fmu.getBoolean, [boolean.valueReference + 999], ) == ERROR
+    assert s.log[-1][2].endswith(f"unknown Boolean value reference {boolean.valueReference + 999}"), s.log[-1]
+    s.fmu.freeInstance()

@@ -54,7 +54,7 @@ pub use arrays::PV_LOOP_POINTS;
 pub use step::MAX_SUBSTEPS_PER_STEP;
 
 pub use super::phase::{Operation, Phase};
-pub use super::vocabulary::{FunctionName, Vocabulary};
+pub use super::vocabulary::{FunctionName, Variables, Vocabulary};
 
 use super::logger::{Category, Logger, Sink, Status};
 use super::state::{self, Experiment, InstanceState};

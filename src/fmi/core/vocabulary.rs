@@ -7,6 +7,7 @@
 //! tests).
 
 pub use super::phase::Operation;
+use crate::variables::BaseType;
 use std::fmt;
 
 /// A standard's names.
@@ -24,6 +25,18 @@ pub struct Vocabulary {
     pub booleans: [&'static str; 2],
     /// Where an importer reads the time a step reached.
     pub last_successful_time: &'static str,
+    /// How the standard numbers and names the variables.
+    pub variables: Variables,
+}
+
+/// How a standard numbers the core's variables and names their types.
+#[derive(Debug)]
+pub struct Variables {
+    /// The standard's value reference of a core (FMI 2) one of a base type, as the importer
+    /// passed it (FMI 3 moves the Integer and Boolean spaces).
+    pub reference: fn(BaseType, u32) -> u32,
+    /// The standard's name of a base type (`Real`, `Float64`).
+    pub type_name: fn(BaseType) -> &'static str,
 }
 
 impl Vocabulary {
@@ -33,6 +46,7 @@ impl Vocabulary {
         [instantiate, free_instance]: [&'static str; 2],
         booleans: [&'static str; 2],
         last_successful_time: &'static str,
+        variables: Variables,
     ) -> Vocabulary {
         Vocabulary {
             prefix,
@@ -41,6 +55,7 @@ impl Vocabulary {
             free_instance,
             booleans,
             last_successful_time,
+            variables,
         }
     }
 }

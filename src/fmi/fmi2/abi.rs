@@ -24,12 +24,13 @@
 
 use super::logger::c_sink;
 use super::types::*;
-use crate::fmi::core::instance::{Instantiation, Operation, Vocabulary};
+use crate::fmi::core::instance::{Instantiation, Operation, Variables, Vocabulary};
 use crate::fmi::core::logger::Status;
 use crate::fmi::handles::{
     arg, debug_logging, exported, free_component, header_checked, model_exchange_refusals,
     new_component, slice, slice_mut, state_functions, string, with_instance,
 };
+use crate::variables::BaseType;
 use std::ffi::CStr;
 use std::panic;
 use std::ptr;
@@ -72,6 +73,10 @@ pub static VOCABULARY: Vocabulary = Vocabulary::new(
     ["fmi2Instantiate", "fmi2FreeInstance"],
     ["fmi2False", "fmi2True"],
     "fmi2GetRealStatus(fmi2LastSuccessfulTime)",
+    Variables {
+        reference: |_, r| r,
+        type_name: BaseType::name,
+    },
 );
 
 /// FMI 2.0 names every operation as the core does, but writes `FMUstate` and `DeSerialize`

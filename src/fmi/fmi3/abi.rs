@@ -16,13 +16,14 @@
 
 use super::types::*;
 use crate::fmi::core::instance::{
-    Instance, Instantiation, Operation, Vocabulary, CO_SIMULATION, PV_LOOP_POINTS,
+    Instance, Instantiation, Operation, Variables, Vocabulary, CO_SIMULATION, PV_LOOP_POINTS,
 };
 use crate::fmi::core::logger::{Sink, Status};
 use crate::fmi::handles::{
     arg, debug_logging, exported, free_component, header_checked, model_exchange_refusals,
     new_component, slice, slice_mut, state_functions, string,
 };
+use crate::variables::BaseType;
 use std::ffi::CString;
 use std::panic;
 use std::ptr;
@@ -36,6 +37,10 @@ pub static VOCABULARY: Vocabulary = Vocabulary::new(
     ["fmi3InstantiateCoSimulation", "fmi3FreeInstance"],
     ["false", "true"],
     "fmi3DoStep's lastSuccessfulTime",
+    Variables {
+        reference: from_fmi2,
+        type_name,
+    },
 );
 
 /// FMI 3.0 names the state functions as the core does; Real and Integer are Float64 and Int64
@@ -152,12 +157,36 @@ fn counted(
     Err(inst.invalid_argument(function, &what))
 }
 
-/// The FMI 2 value reference of an FMI 3 one of the type whose offset is `offset` (an
-/// impossible one, refused by the core as unknown, for a reference of another type).
+/// The FMI 2 value reference of an FMI 3 one of the type whose offset is `offset`. A reference
+/// of another type lands outside every FMI 2 space (each is below [`INTEGER_OFFSET`]), so the
+/// core refuses it as unknown, and [`from_fmi2`] gives the importer's number back for the
+/// message (the arithmetic wraps both ways).
 pub fn to_fmi2(vr: u32, offset: u32) -> u32 {
-    vr.checked_sub(offset)
-        .filter(|&r| r < INTEGER_OFFSET)
-        .unwrap_or(u32::MAX)
+    vr.wrapping_sub(offset)
+}
+
+/// The offset of a base type's value references in the FMI 3 description.
+fn offset(base: BaseType) -> u32 {
+    match base {
+        BaseType::Real => 0,
+        BaseType::Integer | BaseType::Enumeration => INTEGER_OFFSET,
+        BaseType::Boolean => BOOLEAN_OFFSET,
+    }
+}
+
+/// The FMI 3 value reference of the core's (FMI 2) one: what the importer passed.
+pub fn from_fmi2(base: BaseType, vr: u32) -> u32 {
+    vr.wrapping_add(offset(base))
+}
+
+/// FMI 3's type names; Integer and Enumeration variables are read and set as Int64.
+fn type_name(base: BaseType) -> &'static str {
+    match base {
+        BaseType::Real => "Float64",
+        BaseType::Integer => "Int32 or Enumeration",
+        BaseType::Enumeration => "Enumeration",
+        BaseType::Boolean => "Boolean",
+    }
 }
 
 /// The importer's environment pointer, handed back to its logger only.

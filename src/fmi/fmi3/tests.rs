@@ -8,9 +8,20 @@ use super::abi::*;
 fn value_references_map_back_by_type() {
     assert_eq!(to_fmi2(INTEGER_OFFSET + 7, INTEGER_OFFSET), 7);
     assert_eq!(to_fmi2(BOOLEAN_OFFSET + 3, BOOLEAN_OFFSET), 3);
-    // A reference of another type is no reference of this one.
-    assert_eq!(to_fmi2(5, INTEGER_OFFSET), u32::MAX);
-    assert_eq!(to_fmi2(BOOLEAN_OFFSET + 3, INTEGER_OFFSET), u32::MAX);
+    // A reference of another type lands outside every FMI 2 space (the core refuses it as
+    // unknown), and maps back to the importer's number for the message.
+    use crate::variables::{BaseType, VARIABLES};
+    assert!(VARIABLES.iter().all(|v| v.value_reference < INTEGER_OFFSET));
+    for (vr, base, offset) in [
+        (5, BaseType::Integer, INTEGER_OFFSET),
+        (BOOLEAN_OFFSET + 3, BaseType::Enumeration, INTEGER_OFFSET),
+        (INTEGER_OFFSET + 1, BaseType::Real, 0),
+        (7, BaseType::Boolean, BOOLEAN_OFFSET),
+    ] {
+        let r = to_fmi2(vr, offset);
+        assert!(r >= INTEGER_OFFSET, "{vr} -> {r}");
+        assert_eq!(from_fmi2(base, r), vr);
+    }
 }
 
 /// A getter or setter whose nValues is not the number of elements its references name is

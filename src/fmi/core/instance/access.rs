@@ -45,10 +45,20 @@ impl Instance {
         }
     }
 
-    pub(super) fn unknown(&mut self, function: impl Display, base: &str, vr: u32) -> Refused {
+    /// A value reference as the importer's standard numbers it (FMI 3 moves the Integer and
+    /// Boolean spaces), for messages.
+    pub(super) fn shown(&self, base: BaseType, vr: u32) -> u32 {
+        (self.vocabulary.variables.reference)(base, vr)
+    }
+
+    pub(super) fn unknown(&mut self, function: impl Display, base: BaseType, vr: u32) -> Refused {
+        let (name, vr) = (
+            (self.vocabulary.variables.type_name)(base),
+            self.shown(base, vr),
+        );
         self.refuse(
             Status::Error,
-            format!("{function}: unknown {base} value reference {vr}"),
+            format!("{function}: unknown {name} value reference {vr}"),
         )
     }
 
@@ -85,16 +95,23 @@ impl Instance {
             }
         }
         if let Some(r) = unknown {
-            return self.unknown(f, "Real", r);
+            return self.unknown(f, BaseType::Real, r);
         }
         if let Some(k) = value.iter().position(|x| !x.is_finite()) {
             let name = variables::lookup(BaseType::Real, vr[k]).map_or("?", |v| v.name);
             return self.refuse(
                 Status::Error,
-                format!("{f}: '{name}' (vr {}) = {} is not finite (the model is outside its domain); the values are for debugging only", vr[k], value[k]),
+                format!("{f}: '{name}' (vr {}) = {} is not finite (the model is outside its domain); the values are for debugging only", self.shown(BaseType::Real, vr[k]), value[k]),
             );
         }
-        self.trace(|| format!("{f}(vr = {}) -> {}", list(vr), list(value)));
+        let words = self.vocabulary;
+        self.trace(|| {
+            format!(
+                "{f}(vr = {}) -> {}",
+                shown_list(words, BaseType::Real, vr),
+                list(value)
+            )
+        });
         Status::Ok
     }
 
@@ -102,7 +119,7 @@ impl Instance {
     pub fn get_integer(&mut self, vr: &[u32], value: &mut [i32]) -> Status {
         self.get_each(
             Operation::GetInteger,
-            "Integer",
+            BaseType::Integer,
             vr,
             value,
             variables::get_integer,
@@ -111,16 +128,20 @@ impl Instance {
 
     /// `fmi2GetBoolean`: writes exactly 0 or 1.
     pub fn get_boolean(&mut self, vr: &[u32], value: &mut [i32]) -> Status {
-        self.get_each(Operation::GetBoolean, "Boolean", vr, value, |r, p| {
-            variables::get_boolean(r, p).map(i32::from)
-        })
+        self.get_each(
+            Operation::GetBoolean,
+            BaseType::Boolean,
+            vr,
+            value,
+            |r, p| variables::get_boolean(r, p).map(i32::from),
+        )
     }
 
     /// A getter of parameter values: each of `vr` by `get`, or the first unknown refused.
     fn get_each<T: Copy + std::fmt::Display>(
         &mut self,
         operation: Operation,
-        base: &str,
+        base: BaseType,
         vr: &[u32],
         value: &mut [T],
         get: impl Fn(u32, &crate::model::params::Parameters) -> Option<T>,
@@ -135,7 +156,14 @@ impl Instance {
                 None => return self.unknown(function, base, r),
             }
         }
-        self.trace(|| format!("{function}(vr = {}) -> {}", list(vr), list(value)));
+        let words = self.vocabulary;
+        self.trace(|| {
+            format!(
+                "{function}(vr = {}) -> {}",
+                shown_list(words, base, vr),
+                list(value)
+            )
+        });
         Status::Ok
     }
 
@@ -197,7 +225,7 @@ impl Instance {
         v: &VariableInfo,
         what: String,
     ) -> Refused {
-        let (name, r) = (v.name, v.value_reference);
+        let (name, r) = (v.name, self.shown(v.base, v.value_reference));
         self.refuse(
             status,
             format!("{function}: '{name}' (vr {r}) {what}; nothing was set"),
@@ -247,13 +275,14 @@ impl Instance {
                     Status::Error,
                     format!(
                         "{f}: '{}' (vr {}) = {x} refused: not a finite number; nothing was set",
-                        v.name, v.value_reference
+                        v.name,
+                        inst.shown(v.base, v.value_reference)
                     ),
                 ));
             }
             inst.in_range(f, v, x)?;
             variables::set_real(v.value_reference, p, i, x)
-                .ok_or_else(|| inst.unknown(f, "Real", v.value_reference))
+                .ok_or_else(|| inst.unknown(f, BaseType::Real, v.value_reference))
         })
     }
 
@@ -271,13 +300,14 @@ impl Instance {
                     Err(inst.refuse(
                         Status::Discard,
                         format!(
-                            "{f}: '{}' (vr {r}) = {x} refused: not an item of {type_name} (allowed: {}); nothing was set",
+                            "{f}: '{}' (vr {}) = {x} refused: not an item of {type_name} (allowed: {}); nothing was set",
                             v.name,
+                            inst.shown(v.base, r),
                             allowed.join(", ")
                         ),
                     ))
                 }
-                Err(SetError::Unknown) => Err(inst.unknown(f, "Integer", r)),
+                Err(SetError::Unknown) => Err(inst.unknown(f, BaseType::Integer, r)),
             }
         })
     }
@@ -288,7 +318,8 @@ impl Instance {
         let f = self.called(OP);
         self.set_each(OP, BaseType::Boolean, vr, value, |inst, v, x, p, _| {
             let r = v.value_reference;
-            variables::set_boolean(r, p, x != 0).ok_or_else(|| inst.unknown(f, "Boolean", r))
+            variables::set_boolean(r, p, x != 0)
+                .ok_or_else(|| inst.unknown(f, BaseType::Boolean, r))
         })
     }
 
@@ -312,12 +343,15 @@ impl Instance {
             return s;
         }
         let function = self.called(operation);
-        self.trace(|| format!("{function}(vr = {}, value = {})", list(vr), list(value)));
+        let words = self.vocabulary;
+        self.trace(|| {
+            let refs = shown_list(words, base, vr);
+            format!("{function}(vr = {refs}, value = {})", list(value))
+        });
         let (mut p, mut i) = (self.state.parameters, self.state.inputs);
-        let name = format!("{base:?}");
         for (&r, &x) in vr.iter().zip(value) {
             let Some(v) = variables::lookup(base, r) else {
-                return self.unknown(function, &name, r);
+                return self.unknown(function, base, r);
             };
             if let Err(s) = self.settable(function, v) {
                 return s;
@@ -329,4 +363,10 @@ impl Instance {
         self.commit(p, i);
         Status::Ok
     }
+}
+
+/// The value references `vr` of a base type as the importer's standard numbers them, as a list.
+fn shown_list(words: &Vocabulary, base: BaseType, vr: &[u32]) -> String {
+    let shown = |&r: &u32| (words.variables.reference)(base, r);
+    list(&vr.iter().map(shown).collect::<Vec<_>>())
 }
