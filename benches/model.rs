@@ -4,7 +4,8 @@
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 use std::f64::consts::PI;
 use std::hint::black_box;
-use stirling_fmu::model::cycle::{Model, PV_LOOP_POINTS};
+use stirling_fmu::model::cycle::pv_loop::PV_LOOP_POINTS;
+use stirling_fmu::model::cycle::Model;
 use stirling_fmu::model::params::Inputs;
 use stirling_fmu::model::simulation::Simulation;
 use stirling_fmu::presets;

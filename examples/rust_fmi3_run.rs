@@ -23,8 +23,8 @@
 use fmi::fmi3::import::Fmi3Import;
 use fmi::fmi3::{CoSimulation, Common, Fmi3Error, Fmi3Model, Fmi3Res, GetSet};
 use fmi::traits::FmiImport;
-use stirling_fmu::fmi::core::instance::PV_LOOP_POINTS;
 use stirling_fmu::fmi::fmi3::abi::{BOOLEAN_OFFSET, INTEGER_OFFSET, PV_LOOP_NAMES, PV_LOOP_VR};
+use stirling_fmu::model::cycle::pv_loop::PV_LOOP_POINTS;
 
 mod common;
 use common::{start_values, Run, Start};

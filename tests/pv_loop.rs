@@ -8,7 +8,8 @@
 mod common;
 use common::preset;
 use std::f64::consts::PI;
-use stirling_fmu::model::cycle::{Model, PvLoop, PV_LOOP_POINTS};
+use stirling_fmu::model::cycle::pv_loop::{PvLoop, PV_LOOP_POINTS};
+use stirling_fmu::model::cycle::Model;
 use stirling_fmu::model::params::{CrankAngleSource, Inputs, Parameters, TimeResolution};
 use stirling_fmu::model::simulation::Simulation;
 

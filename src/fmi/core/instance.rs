@@ -50,9 +50,6 @@ mod arrays;
 mod envelope_tests;
 mod step;
 
-pub use arrays::PV_LOOP_POINTS;
-pub use step::MAX_SUBSTEPS_PER_STEP;
-
 pub use super::phase::{Operation, Phase};
 pub use super::vocabulary::{FunctionName, Variables, Vocabulary};
 
@@ -188,6 +185,10 @@ fn list<T: std::fmt::Display>(values: &[T]) -> String {
     let items: Vec<String> = values.iter().map(T::to_string).collect();
     format!("{{{}}}", items.join(", "))
 }
+
+/// The most crank-angle substeps one step call (`fmi2DoStep`, `fmi3DoStep`) marches: the bound of
+/// work per call.
+pub const MAX_SUBSTEPS_PER_STEP: f64 = 1.0e6;
 
 /// What a refused call returns after logging.
 type Refused = Status;

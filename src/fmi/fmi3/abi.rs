@@ -16,13 +16,14 @@
 
 use super::types::*;
 use crate::fmi::core::instance::{
-    Instance, Instantiation, Operation, Variables, Vocabulary, CO_SIMULATION, PV_LOOP_POINTS,
+    Instance, Instantiation, Operation, Variables, Vocabulary, CO_SIMULATION,
 };
 use crate::fmi::core::logger::{Sink, Status};
 use crate::fmi::handles::{
     arg, debug_logging, exported, free_component, header_checked, model_exchange_refusals,
     new_component, slice, slice_mut, state_functions, string,
 };
+use crate::model::cycle::pv_loop::PV_LOOP_POINTS;
 use crate::variables::BaseType;
 use std::ffi::CString;
 use std::panic;

@@ -5,7 +5,7 @@
 use super::abi::*;
 use super::types::*;
 use crate::fmi::conformance::{conformance_tests, Abi, Env, Handle};
-use crate::fmi::core::instance::PV_LOOP_POINTS;
+use crate::model::cycle::pv_loop::PV_LOOP_POINTS;
 use std::ffi::{c_char, CStr, CString};
 use std::ptr;
 

@@ -13,9 +13,7 @@ use super::params::*;
 use std::f64::consts::PI;
 
 mod constants;
-mod pv_loop;
-
-pub use pv_loop::{PvLoop, PV_LOOP_POINTS};
+pub mod pv_loop;
 
 /// A validated machine: parameters, gas, mechanism and derived geometry.
 #[derive(Clone, Debug)]

@@ -6,7 +6,8 @@
 //! inputs the FMU's averages equal them to round-off.
 
 use super::balance::{self, Energies};
-use super::cycle::{CycleConstants, Instant, Model, PvLoop, PV_LOOP_POINTS};
+use super::cycle::pv_loop::{PvLoop, PV_LOOP_POINTS};
+use super::cycle::{CycleConstants, Instant, Model};
 use super::envelope::{self, Category, Notice};
 use super::outputs::{CycleAverages, EnergyTotals, Outputs};
 use super::params::{

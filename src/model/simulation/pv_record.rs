@@ -15,7 +15,7 @@
 //! - before the first completed revolution the loop is the steady revolution at the start inputs,
 //!   and in `cycle_average` mode the steady revolution at the inputs in force.
 
-use super::super::cycle::PV_LOOP_POINTS;
+use super::super::cycle::pv_loop::PV_LOOP_POINTS;
 use super::super::params::Inputs;
 use serde::{Deserialize, Serialize};
 

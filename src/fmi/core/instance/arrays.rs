@@ -1,5 +1,5 @@
 //! The array outputs (FMI 3 only; FMI 2 has no arrays): the pV loop of the last completed
-//! revolution, [`PV_LOOP_POINTS`] crank angles over one revolution.
+//! revolution, [`PV_LOOP_POINTS`](crate::model::cycle::pv_loop::PV_LOOP_POINTS) crank angles over one revolution.
 //!
 //! Refresh rule ([`Simulation::pv_loop`]): the revolution the cycle averages come from. It
 //! changes when a revolution completes; before the first, it is the steady revolution at the
@@ -9,8 +9,7 @@
 //! [`Simulation::pv_loop`]: crate::model::simulation::Simulation::pv_loop
 
 use super::{Instance, Refused};
-use crate::model::cycle::PvLoop;
-pub use crate::model::cycle::PV_LOOP_POINTS;
+use crate::model::cycle::pv_loop::PvLoop;
 
 impl Instance {
     /// The pV loop of the last completed revolution (for `function`, allowed where the Real

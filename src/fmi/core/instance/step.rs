@@ -2,7 +2,7 @@
 //! recorded on the way): the arguments, the inputs and the step are all checked before anything
 //! changes ([`Simulation::advance`]), and the step's work is bounded.
 //!
-//! - Bounded work: one call marches at most [`MAX_SUBSTEPS_PER_STEP`] crank-angle substeps
+//! - Bounded work: one call marches at most [`MAX_SUBSTEPS_PER_STEP`](super::MAX_SUBSTEPS_PER_STEP) crank-angle substeps
 //!   (measured 0.13 to 0.21 s for such a call on the 2-core development machine). A
 //!   longer step is taken up to the time the bound allows and returns fmi2Discard:
 //!   `fmi2GetRealStatus(fmi2LastSuccessfulTime)` gives the time reached (FMI 2.0 §4.2.3),
@@ -16,9 +16,6 @@ use super::{close, non_finite_outputs, Instance, Operation, Phase, Refused, Stat
 use crate::fmi::core::notices;
 use crate::model::envelope::Notice;
 use crate::model::simulation::{ModelError, Simulation};
-
-/// The most crank-angle substeps one `fmi2DoStep` marches (the bound of work per call).
-pub const MAX_SUBSTEPS_PER_STEP: f64 = 1.0e6;
 
 impl Instance {
     /// `fmi2DoStep`.
