@@ -277,11 +277,6 @@ impl Simulation {
             self.revolution_cache = sums
                 .filter(|_| inputs.speed != 0.0)
                 .map(|s| RevolutionIntegral::from_rate_sums(&constants, &s));
-            if inputs.speed * self.state.inputs.speed < 0.0 {
-                // Reversed: the revolution under way is no revolution; the next starts at the
-                // next boundary (at rest, `rest` does the same).
-                self.state.restart_revolution();
-            }
             self.state.inputs = inputs;
             self.check_envelope();
         }

@@ -70,11 +70,6 @@ impl PvRecord {
         let Some(last) = self.under_way.last_mut() else {
             return;
         };
-        if last.inputs.speed * inputs.speed < 0.0 {
-            // A reversal is no revolution (Simulation::set_inputs restarts too; this also
-            // catches a reversal through a speed of 0 set but never stepped at).
-            return self.restart();
-        }
         if last.inputs.same_operating_point(&inputs) {
             return;
         }
@@ -95,6 +90,15 @@ impl PvRecord {
         } else {
             self.under_way.push(Segment { from, inputs });
         }
+    }
+
+    /// Whether a step at `inputs` turns against the revolution under way (then that is no
+    /// revolution). Compared with the revolution's own direction, not the last inputs', so that a
+    /// reversal through a speed of 0 set but never stepped at counts too.
+    pub fn reversed_by(&self, inputs: &Inputs) -> bool {
+        self.under_way
+            .last()
+            .is_some_and(|s| s.inputs.speed * inputs.speed < 0.0)
     }
 
     /// The shaft reaches a boundary at `inputs`: the revolution under way is shown if it is

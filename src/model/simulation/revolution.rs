@@ -45,7 +45,7 @@ pub(super) fn whole_revolutions(grid: &Grid, theta0: f64, theta1: f64) -> Option
 pub(super) fn revolution_position(grid: &Grid, theta: f64, forwards: bool) -> f64 {
     let n = grid.n as i64;
     if let Some(k) = grid.index_of(theta) {
-        let p = k.rem_euclid(n);
+        let p = grid.phase(k) as i64;
         let p = if forwards { p } else { (n - p) % n };
         return p as f64 / n as f64;
     }
@@ -80,6 +80,11 @@ impl Simulation {
     /// marched, the whole ones in between come from the cache.
     pub(super) fn turn(&mut self, start: &Instant, theta0: f64, theta1: f64) {
         let grid = Grid::new(self.constants.substeps);
+        if self.state.pv.reversed_by(&self.state.inputs) {
+            // Reversed: the revolution under way is no revolution; the next begins at the next
+            // boundary (at rest, `rest` does the same).
+            self.state.restart_revolution();
+        }
         let position = revolution_position(&grid, theta0, theta1 >= theta0);
         self.state.pv.enter(position, self.state.inputs);
         let whole = if self.use_revolution_cache {
