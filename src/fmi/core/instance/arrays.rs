@@ -1,5 +1,6 @@
 //! The array outputs (FMI 3 only; FMI 2 has no arrays): the pV loop of the last completed
-//! revolution, [`PV_LOOP_POINTS`](crate::model::cycle::pv_loop::PV_LOOP_POINTS) crank angles over one revolution.
+//! revolution, [`PV_LOOP_POINTS`](crate::model::cycle::pv_loop::PV_LOOP_POINTS) crank angles over
+//! one revolution.
 //!
 //! Refresh rule ([`Simulation::pv_loop`]): the revolution the cycle averages come from. It
 //! changes when a revolution completes; before the first, it is the steady revolution at the
@@ -21,17 +22,14 @@ impl Instance {
             Some(s) => Some(s),
             None => self.provisional.as_mut(),
         };
-        let pv = match sim.map(|s| s.pv_loop().cloned()) {
-            Some(Ok(pv)) => pv,
-            Some(Err(e)) => {
-                let why = format!("{function}: the pV loop cannot be evaluated: {e}");
-                return Err(self.refuse(super::Status::Error, why));
-            }
-            None => {
-                let why = format!("{function}: no simulation to compute the pV loop from");
-                return Err(self.refuse(super::Status::Error, why));
-            }
-        };
+        let pv = match sim {
+            Some(s) => s
+                .pv_loop()
+                .cloned()
+                .map_err(|e| format!("the pV loop cannot be evaluated: {e}")),
+            None => Err("no simulation to compute the pV loop from".to_string()),
+        }
+        .map_err(|why| self.refuse(super::Status::Error, format!("{function}: {why}")))?;
         self.trace(|| format!("{function}: the pV loop of the last completed revolution"));
         Ok(pv)
     }
