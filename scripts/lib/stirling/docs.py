@@ -123,7 +123,7 @@ def index_html(d: desc.Description, model_reference: Path = MODEL_REFERENCE, pre
     parts.append("<h2 id=\"log-categories\">Log categories</h2><table><tr><th>name</th><th>description</th></tr>")
     for name, description in d.categories:
         if v3:
-            description = fmi3.fmi3_text(fmi3.CATEGORY_DESCRIPTIONS.get(name, description))
+            description = fmi3.category_description(name, description)
         parts.append(f"<tr><td><code>{text(name)}</code></td><td>{text(description)}</td></tr>")
     parts.append("</table><p>Status messages (warnings, errors, fatal) are on by default; <code>logFmiCalls</code> "
                  f"follows <code>loggingOn</code>; <code>fmi{fmi_version[0]}SetDebugLogging</code> switches any of "
@@ -140,7 +140,7 @@ def variables_section(d: desc.Description, v3: bool = False) -> list[str]:
     for v in d.variables:
         unit = v.unit + (f" ({v.display_unit})" if v.display_unit else "")
         kind = (fmi3.TYPES.get(v.type, v.type) if v3 else v.type) + (f" {v.declared_type}" if v.declared_type else "")
-        vr = v.value_reference + (fmi3.VR_OFFSET[v.type] if v3 else 0)
+        vr = fmi3.reference(v.type, v.value_reference, v.name) if v3 else v.value_reference
         words = fmi3.fmi3_text if v3 else str
         description = text(words(v.description))
         if v.items:

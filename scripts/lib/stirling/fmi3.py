@@ -51,6 +51,19 @@ def fmi3_text(text: str) -> str:
     return STATUS_NAME.sub(r"fmi3\1", text)
 
 
+def category_description(name: str, description: str) -> str:
+    """The FMI 3 description of the log category `name` (its FMI 2 one is `description`)."""
+    return fmi3_text(CATEGORY_DESCRIPTIONS.get(name, description))
+
+
+def reference(kind: str, vr: int, name: str = "") -> int:
+    """The FMI 3 value reference of the FMI 2 one `vr` of type `kind` (Real, Integer, ...);
+    ValueError when it does not fit below the type offsets."""
+    if vr >= min(o for o in VR_OFFSET.values() if o > 0):
+        raise ValueError(f"{name}: value reference {vr} does not fit below the type offsets")
+    return vr + VR_OFFSET[kind]
+
+
 # The pV-loop arrays: name, unit, display unit, description. Value references PV_LOOP_VR + index.
 PV_LOOP_VR = 300_000
 PV_LOOP_POINTS = 360
@@ -118,19 +131,16 @@ def convert(fmi2_xml: str | bytes) -> str:
         if src.find(tag) is not None:
             root.append(src.find(tag))
     for category in root.iterfind("LogCategories/Category"):
-        category.set("description", CATEGORY_DESCRIPTIONS.get(category.get("name"), category.get("description", "")))
+        category.set("description", category_description(category.get("name"), category.get("description", "")))
     variables = ET.SubElement(root, "ModelVariables")
     by_index = {}
     for index, sv in enumerate(src.find("ModelVariables").findall("ScalarVariable"), start=1):
         (typed,) = [c for c in sv if c.tag in TYPES]
         v = ET.SubElement(variables, TYPES[typed.tag])
-        vr = int(sv.get("valueReference"))
-        if vr >= min(o for o in VR_OFFSET.values() if o > 0):
-            raise ValueError(f"{sv.get('name')}: value reference {vr} does not fit below the type offsets")
         for key in ("name", "description", "causality", "variability", "initial"):
             if sv.get(key) is not None:
                 v.set(key, sv.get(key))
-        v.set("valueReference", str(vr + VR_OFFSET[typed.tag]))
+        v.set("valueReference", str(reference(typed.tag, int(sv.get("valueReference")), sv.get("name"))))
         for key in ATTRIBUTES:
             if typed.get(key) is not None:
                 v.set(key, typed.get(key))
