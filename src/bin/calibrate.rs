@@ -11,12 +11,13 @@
 //! Every value is SI. Exit status: 0 fitted, 1 bad input, 2 bad usage, 3 no convergence.
 
 use std::process::ExitCode;
+use stirling_fmu::calibration::batch;
 use stirling_fmu::calibration::data::{self, FitSpec};
 use stirling_fmu::calibration::fit::{calibrate, Calibration};
 use stirling_fmu::calibration::lm::{Jacobian, Settings};
 use stirling_fmu::calibration::{ssv, Problem};
-use stirling_fmu::presets::{self, Preset};
-use stirling_fmu::variables::{self, Causality, NamedValue};
+use stirling_fmu::presets::Preset;
+use stirling_fmu::variables::{self, NamedValue};
 
 struct Args {
     data: String,
@@ -94,37 +95,7 @@ fn parse_args() -> Result<Args, String> {
 
 /// The preset with the `--set` values applied (and recorded in its value list).
 fn base(args: &Args) -> Result<Preset, String> {
-    let mut preset = match presets::built_in(&args.preset) {
-        Some(p) => p,
-        None if std::path::Path::new(&args.preset).exists() => {
-            presets::load(std::path::Path::new(&args.preset))?
-        }
-        None => {
-            let names: Vec<&str> = presets::BUILT_IN.iter().map(|(n, _)| *n).collect();
-            return Err(format!(
-                "no preset '{}': use one of {} or an .ssv file",
-                args.preset,
-                names.join(", ")
-            ));
-        }
-    };
-    for (name, text) in &args.set {
-        let v =
-            variables::by_name(name).ok_or(format!("--set {name}: no variable of that name"))?;
-        let value = data::named(v.base, text).map_err(|e| format!("--set {name}: {e}"))?;
-        match v.causality {
-            Causality::Input => preset.inputs.set_named(name, &value),
-            Causality::Parameter => preset.parameters.set_named(name, &value),
-            _ => Err("not an input or parameter".into()),
-        }
-        .map_err(|e| format!("--set {name}: {e}"))?;
-        ssv::assign(&mut preset.values, name, value);
-    }
-    preset
-        .parameters
-        .validate()
-        .map_err(|e| format!("the preset with --set: {e}"))?;
-    Ok(preset)
+    batch::base_preset(&args.preset, &args.set)
 }
 
 fn main() -> ExitCode {

@@ -8,15 +8,14 @@
 //! gets σ = the root mean square of its measured values, so that outputs of different units weigh
 //! alike, and the standard errors are scaled by the residual variance.
 
+pub mod batch;
 pub mod data;
 pub mod fit;
 pub mod lm;
 pub mod ssv;
 
-use crate::model::cycle::Model;
 use crate::model::outputs::Outputs;
 use crate::model::params::{Inputs, Parameters};
-use crate::model::simulation::steady_cycle;
 use crate::variables::{self, BaseType, Causality, VariableInfo};
 
 /// One measured operating point.
@@ -183,18 +182,22 @@ pub fn evaluate(
     inputs: &Inputs,
     outputs: &[Measure],
 ) -> Result<Vec<f64>, String> {
-    let model = Model::new(*parameters).map_err(|e| e.to_string())?;
-    let constants = model.cycle_constants(*inputs).map_err(|e| e.to_string())?;
-    let (_, averages, _) = steady_cycle(&model, &constants);
-    let o = Outputs {
-        cycle: averages,
-        ..Outputs::default()
-    };
-    let values: Vec<f64> = outputs
+    let (_, _, o) = batch::steady_outputs(parameters, inputs)?;
+    values_of(outputs, parameters, inputs, &o)
+}
+
+/// The values of `measures` in the model's outputs `o`; an error if one is not finite.
+pub fn values_of(
+    measures: &[Measure],
+    parameters: &Parameters,
+    inputs: &Inputs,
+    o: &Outputs,
+) -> Result<Vec<f64>, String> {
+    let values: Vec<f64> = measures
         .iter()
         .map(|m| {
             m.of(|v| {
-                variables::get_real(v.value_reference, parameters, inputs, &o, 0.0)
+                variables::get_real(v.value_reference, parameters, inputs, o, 0.0)
                     .expect("cycle outputs are reals")
             })
         })

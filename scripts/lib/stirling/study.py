@@ -200,6 +200,20 @@ def engine_of(args) -> str:
     return "serial" if args.serial else args.engine
 
 
+def upload_code(client) -> None:
+    """Remote workers import this package (stirling) from a zip sent by the client."""
+    src = Path(__file__).resolve().parent
+    tmp = Path(tempfile.mkdtemp(prefix="stirling-code-"))
+    archive = tmp / "stirling_code.zip"
+    with zipfile.ZipFile(archive, "w") as z:
+        for f in sorted(src.glob("*.py")):
+            z.write(f, f"stirling/{f.name}")
+    try:
+        client.upload_file(str(archive))
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
 class Runner:
     """Evaluates points serially in this process, on a new LocalCluster of `workers` processes with
     one thread each, or on an existing cluster (`scheduler` address, e.g. tcp://10.0.0.5:8786; its
@@ -276,17 +290,7 @@ class Runner:
         return None if self.client is None or not (self.dashboard or self.scheduler) else self.client.dashboard_link
 
     def _upload_code(self) -> None:
-        """Remote workers import this package (stirling) from a zip sent by the client."""
-        src = Path(__file__).resolve().parent
-        tmp = Path(tempfile.mkdtemp(prefix="stirling-code-"))
-        archive = tmp / "stirling_code.zip"
-        with zipfile.ZipFile(archive, "w") as z:
-            for f in sorted(src.glob("*.py")):
-                z.write(f, f"stirling/{f.name}")
-        try:
-            self.client.upload_file(str(archive))
-        finally:
-            shutil.rmtree(tmp, ignore_errors=True)
+        upload_code(self.client)
 
     def evaluate(self, values: list[dict], outputs: list[str] | None = None, progress: bool | None = None,
                  desc: str = "points") -> list[dict]:
