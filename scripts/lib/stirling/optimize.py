@@ -34,7 +34,7 @@ import numpy as np
 from . import cli, fmu, optimum_report, study, units
 from .design import RATIO, Design
 from .errors import UserError
-from .evaluator import DaskEvaluator, Evaluator, Spec
+from .evaluator import REFUSED, DaskEvaluator, Evaluator, Spec
 from .search import Infeasible, Search, sensitivities
 
 
@@ -54,7 +54,7 @@ def split_vary(texts: list[str], d) -> list[str]:
     return out
 
 
-def main(argv=None) -> None:
+def main(argv=None) -> dict:
     parser = cli.parser("scripts/optimize", __doc__)
     parser.add_argument("--preset", default="omega", help="omega (default), omega-uncalibrated, ppg102 or an .ssv file")
     parser.add_argument("--vary", action="append", required=True, metavar="NAME[UNIT]=LOW:HIGH[,...]")
@@ -70,7 +70,7 @@ def main(argv=None) -> None:
     parser.add_argument("--out", type=Path, help="folder (default report/optimize/NAME)")
     parser.add_argument("--name", help="the optimum preset's name (default: PRESET-optimum)")
     args = parser.parse_args(argv)
-    run(args, argv if argv is not None else sys.argv[1:])
+    return run(args, argv if argv is not None else sys.argv[1:])
 
 
 def run(args, argv) -> dict:
@@ -88,7 +88,7 @@ def run(args, argv) -> dict:
         base_notices = e.explain([design.base_values["T_cold"]])
     if flags[0] & 1:
         raise UserError(f"the model refuses the base preset: {'; '.join(base_notices)}")
-    base = dict(zip(everything, y[0]))
+    base = dict(zip(everything, map(float, y[0])))
     for c in design.constraints:
         if c.limit is None:
             c.limit = float(base[c.name])
@@ -121,6 +121,13 @@ def run(args, argv) -> dict:
             optimum_report.infeasible(out, design, search, bad, base, run_info)
             x = search.points.x[bad.index]
             misses = optimum_report.misses(design, search.points.y[bad.index])
+            if search.points.flags[bad.index] & REFUSED:
+                with Evaluator(spec, threads=1) as e:
+                    misses = "is refused by the model: " + "; ".join(
+                        m.removeprefix("refused: ") for m in e.explain(design.rows(x[None, :])[0]))
+            if not design.constraints:
+                raise UserError(f"the model refuses every design evaluated, e.g. "
+                                f"({optimum_report.point_text(design, x)}) {misses.removeprefix('is ')}") from None
             raise UserError(f"no design meets the constraints; the least-violating point "
                             f"({optimum_report.point_text(design, x)}) {misses}; see {out / 'report.md'}") from None
         seconds = time.perf_counter() - t0
@@ -136,12 +143,12 @@ def run(args, argv) -> dict:
     with Evaluator(full, threads=1) as e:
         y_all, _ = e(design.rows(x))
         notices = e.explain(design.rows(x[knee : knee + 1])[0])
-        optimum_values = dict(zip(everything, y_all[knee]))
+        optimum_values = dict(zip(everything, map(float, y_all[knee])))
         run_info = _info(args, argv, engine, search, seconds, started)
         result = optimum_report.write(out, design, search, chosen, knee, base, optimum_values, names, sens,
                                       notices, run_info, e, name, y_all)
     print(optimum_report.summary(design, search, chosen, knee, base, optimum_values, run_info, out))
-    return result
+    return {**result, "design": design, "search": search, "info": run_info}
 
 
 def _import_library(objectives: int) -> None:

@@ -17,8 +17,8 @@ from .figures import plt
 from .search import Infeasible, Search
 
 # A constraint is binding when its slack at the optimum is within this fraction of its limit
-# (the polish stops within about 1e-9 of an active bound; the search's best point within 1e-4).
-BINDING = 1e-3
+# (the polish lands within about 1e-9 of an active bound).
+BINDING = 1e-5
 
 
 def _unit(name: str, values, given: units.Unit | None = None) -> units.Unit:

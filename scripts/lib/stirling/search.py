@@ -84,6 +84,8 @@ class Search:
     def outputs(self, x) -> tuple[np.ndarray, np.ndarray]:
         """Outputs (n, M) and flags of design vectors x (n, k); every new point is recorded."""
         x = np.atleast_2d(np.asarray(x, float)).copy()
+        if x.shape[0] == 0:
+            return np.empty((0, len(self.names))), np.empty(0, dtype=int)
         for j, v in enumerate(self.design.variables):
             if v.choice:
                 x[:, j] = np.round(x[:, j])
@@ -251,7 +253,7 @@ class Search:
         class Record(Callback):
             def notify(self, algorithm):
                 opt = algorithm.opt
-                feasible = [] if opt is None else [p for p in opt if p.feasible[0]]
+                feasible = [] if opt is None else [p for p in opt if p.feas]
                 search.history.append({"stage": "NSGA-II", "step": algorithm.n_gen,
                                        "evaluations": len(search.points.x), "front": len(feasible),
                                        "F": np.array([p.F for p in feasible]) if feasible else None})
@@ -269,7 +271,7 @@ class Search:
         for j, v in enumerate(variables):
             if v.choice:
                 rounded[:, j] = np.round(rounded[:, j])
-        found = [index[row.tobytes()] for row in rounded]
+        found = strictly_non_dominated(self, [index[row.tobytes()] for row in rounded])
         order = np.argsort(np.array(self.points.y)[found, self.obj[0]])
         self._hypervolumes()
         return np.array(found)[order]
@@ -289,6 +291,23 @@ class Search:
         for h in self.history:
             F = h.pop("F", None)
             h["hypervolume"] = None if F is None else float(hv((F - low) / span))
+
+
+def strictly_non_dominated(search: Search, found: list[int], tolerance: float = 1e-6) -> list[int]:
+    """The points of `found` that no other point of it dominates once differences below
+    `tolerance` of each objective's span count as ties: NSGA-II keeps the extremes of its front
+    by crowding distance, and a point a hair beyond a bound in one objective (1e-14) but worse in
+    the others is non-dominated only in that hair; this drops such weakly dominated points."""
+    _, y, flags, _ = search.points.arrays()
+    f = search.objective(y[found], flags[found])
+    tol = tolerance * np.maximum(f.max(axis=0) - f.min(axis=0), np.finfo(float).tiny)
+    keep = []
+    for i in range(len(found)):
+        no_worse = np.all(f <= f[i] + tol, axis=1)
+        better = np.any(f < f[i] - tol, axis=1)
+        if not np.any(no_worse & better):
+            keep.append(found[i])
+    return keep
 
 
 def sensitivities(search: Search, x: np.ndarray) -> tuple[list[str], np.ndarray]:
