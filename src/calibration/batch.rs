@@ -55,6 +55,14 @@ impl Varied {
                     .split('|')
                     .map(|t| super::data::named(base, t.trim()).map_err(|e| format!("{name}: {e}")))
                     .collect::<Result<Vec<_>, _>>()?;
+                // an item the variable does not have is refused here, not at the first row
+                let (mut p, mut i) = (variables::start_parameters(), variables::start_inputs());
+                for value in &values {
+                    match v.causality {
+                        Causality::Input => i.set_named(name, value),
+                        _ => p.set_named(name, value),
+                    }?;
+                }
                 Ok(Varied::Choice(v, values))
             }
         }

@@ -413,6 +413,9 @@ def main() -> None:
     finally:
         fmu.close()
     calibrate()
+    from . import optimize_bench
+
+    optimize_bench.run(out)
     reproduce(args.skip_reproduce)
 
 

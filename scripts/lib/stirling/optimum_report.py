@@ -139,11 +139,18 @@ def pareto_plot(path: Path, design: Design, search: Search, chosen, knee_index: 
                     label="outside a correlation's range")
         ax.plot([fa[knee_index]], [fb[knee_index]], "D", color="tab:green", ms=8, label="knee (optimum.ssv)")
         ax.plot([ua.show(base[na])], [ub.show(base[nb])], "*", color="k", ms=15, label="base preset")
+        # the view: the front and the base preset, with a margin (early random points lie far off)
+        xs, ys = np.append(fa, ua.show(base[na])), np.append(fb, ub.show(base[nb]))
+        for lim, v in ((ax.set_xlim, xs), (ax.set_ylim, ys)):
+            pad = 0.15 * (v.max() - v.min() or abs(v.max()) or 1.0)
+            lim(v.min() - pad, v.max() + pad)
         ax.set_xlabel(units.axis_label(f"{units.short(na)} ({obj[a].sense})", ua))
         ax.set_ylabel(units.axis_label(f"{units.short(nb)} ({obj[b].sense})", ub))
         ax.legend(fontsize=8, loc="best")
     fig.suptitle(f"Pareto front of preset '{Path(design.preset).stem}', varying "
-                 + ", ".join(v.name for v in design.variables), fontsize=10)
+                 + ", ".join(v.name for v in design.variables)
+                 + f"\n({len(chosen)} front points of {len(y)} evaluated; the view is the front and the base preset)",
+                 fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=figures.DPI)
     plt.close(fig)
@@ -241,6 +248,10 @@ def report_md(design, search, chosen, knee_index, base, optimum, names, sens, no
               "|---|" + "---|" * len(design.variables)]
     for n, row in zip(names, sens):
         lines.append(f"| `{n}` | " + " | ".join("–" if not math.isfinite(s) else f"{s:+.4f}" for s in row) + " |")
+    idle = [v.name for j, v in enumerate(design.variables) if not v.choice and np.all(sens[:, j] == 0)]
+    if idle:
+        lines.append(f"\n**No effect**: {', '.join(f'`{n}`' for n in idle)} changes none of these outputs in "
+                     f"this preset (its model options do not use it); its optimum value is arbitrary.")
     lines += ["", "## The " + ("knee" if front else "optimum") + " against the base preset", "",
               "| output | base | optimum | change |", "|---|---|---|---|"]
     for n in base:
