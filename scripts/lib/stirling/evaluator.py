@@ -104,6 +104,14 @@ class Evaluator:
         self.evaluations += n
         return out[:, :self.m].copy(), out[:, self.m].astype(int)
 
+    def cpu_seconds(self) -> float:
+        """The evaluator process's CPU time so far, user + system (Linux's /proc; NaN elsewhere)."""
+        try:
+            fields = Path(f"/proc/{self.process.pid}/stat").read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            return float("nan")
+        return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
     def explain(self, row) -> list[str]:
         """Why the model refuses `row`, or the notices it raises (one a line)."""
         row = np.asarray(row, dtype="<f8").reshape(self.k)

@@ -44,6 +44,11 @@ def run(out, points: int = 20000) -> None:
     with Evaluator(SPEC, threads=1) as f:
         rate = _rate(f, rows[:5000])
         out("optimize_us_per_evaluation_one_thread", f"{1e6 / rate:.1f}")
+        cpu = f.cpu_seconds()
+        f(rows)
+        cpu = (f.cpu_seconds() - cpu) / len(rows)
+        out("optimize_us_cpu_per_evaluation", f"{1e6 * cpu:.1f} (the evaluator's CPU time a point: on 2 idle cores "
+                                             f"about {2 / cpu:.0f} a second; load average {os.getloadavg()[0]:.1f})")
     from dask.distributed import Client, LocalCluster
 
     t0 = time.perf_counter()
