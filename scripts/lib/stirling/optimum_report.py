@@ -132,7 +132,9 @@ def pareto_plot(path: Path, design: Design, search: Search, chosen, knee_index: 
                     label="evaluated, misses a constraint")
         fa, fb = ua.show(y[chosen, ia]), ub.show(y[chosen, ib])
         order = np.argsort(fa)
-        ax.plot(fa[order], fb[order], "-o", color="tab:blue", ms=4, lw=1.2, label="Pareto front")
+        # with three objectives or more a pair shows a projection: points, not a curve
+        ax.plot(fa[order], fb[order], "-o" if len(obj) == 2 else "o", color="tab:blue", ms=4, lw=1.2,
+                label="Pareto front")
         outside = (flags[chosen] & OUTSIDE_CORRELATION) != 0
         if outside.any():
             ax.plot(fa[outside], fb[outside], "o", mfc="none", mec="tab:orange", ms=10, mew=1.5,
