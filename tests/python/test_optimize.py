@@ -143,8 +143,9 @@ def test_a_constraint_on_its_boundary_is_reported_binding(tmp_path):
 
 
 def test_the_same_seed_the_same_run_and_dask_gives_it_too(tmp_path):
-    """--seed reproduces every evaluated point; --scheduler (a local cluster here) runs the same
-    batches on Dask workers and finds the same optimum."""
+    """--seed reproduces every evaluated point, of differential evolution and of NSGA-II;
+    --scheduler (a local cluster here) runs the same batches on Dask workers and finds the same
+    optimum."""
     from dask.distributed import LocalCluster
 
     args = ("--vary", "displacer.gap[um]=100:200,phase_shift[deg]=70:100", "--objective", "max:cycle.COP",
@@ -157,6 +158,12 @@ def test_the_same_seed_the_same_run_and_dask_gives_it_too(tmp_path):
     assert "Dask cluster" in c["info"]["engine"]
     assert np.array_equal(a["x"], c["x"]) and a["optimum"] == c["optimum"]
     assert (tmp_path / "a" / "evaluations.csv").read_text() == (tmp_path / "c" / "evaluations.csv").read_text()
+    # NSGA-II too
+    front = ("--vary", "displacer.gap[um]=50:250,pump.gap_nusselt=2:10", "--objective", "min:cycle.loss.shuttle",
+             "--objective", "min:cycle.loss.pump", "--seed", "3")
+    run(tmp_path / "d", *front, budget=400)
+    run(tmp_path / "e", *front, budget=400)
+    assert (tmp_path / "d" / "front.csv").read_text() == (tmp_path / "e" / "front.csv").read_text()
 
 
 BAD = [

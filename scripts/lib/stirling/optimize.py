@@ -106,7 +106,7 @@ def run(args, argv) -> dict:
             engine = f"on the Dask cluster at {args.scheduler} ({evaluate.slots} worker threads)"
         else:
             evaluate = Evaluator(spec, threads=args.threads)
-            engine = f"in Rust batches in-process, on {args.threads or os.cpu_count()} thread(s)"
+            engine = f"by the local Rust batch evaluator (one process, {args.threads or os.cpu_count()} threads)"
         search = Search(design, evaluate, base)
         _import_library(len(design.objectives))
         t0 = time.perf_counter()

@@ -37,7 +37,7 @@ def run(out, points: int = 20000) -> None:
 
     rows = _rows(points)
     with Evaluator(SPEC) as f:
-        out("optimize_evals_per_s_in_process", f"{_rate(f, rows):.0f} (OMEGA, 360 substeps, batches of {points}, "
+        out("optimize_evals_per_s_in_process", f"{_rate(f, rows):.0f} (OMEGA, 360 substeps, batches of {points} to one local evaluator process, "
                                                f"{os.cpu_count()} threads; target >= 50000)")
         out("optimize_evals_per_s_in_process_batch_60", f"{_rate(f, rows[:60], runs=50):.0f} (one differential "
                                                         f"evolution generation of 4 variables)")
