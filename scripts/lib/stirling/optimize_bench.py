@@ -37,13 +37,16 @@ def run(out, points: int = 20000) -> None:
 
     rows = _rows(points)
     with Evaluator(SPEC) as f:
-        out("optimize_evals_per_s_in_process", f"{_rate(f, rows):.0f} (OMEGA, 360 substeps, batches of {points} to one local evaluator process, "
-                                               f"{os.cpu_count()} threads; target >= 50000)")
+        out("optimize_evals_per_s_in_process", f"{_rate(f, rows):.0f} (OMEGA, 360 substeps, batches of {points} "
+                                               f"to one local evaluator process, {os.cpu_count()} threads; "
+                                               f"target >= 50000)")
         out("optimize_evals_per_s_in_process_batch_60", f"{_rate(f, rows[:60], runs=50):.0f} (one differential "
                                                         f"evolution generation of 4 variables)")
     with Evaluator(SPEC, threads=1) as f:
         rate = _rate(f, rows[:5000])
         out("optimize_us_per_evaluation_one_thread", f"{1e6 / rate:.1f}")
+        one = min(_timed(f, rows[:1]) for _ in range(50))
+        out("optimize_us_per_batch_of_one", f"{1e6 * one:.0f} (the pipe's round trip and one point)")
         cpu = f.cpu_seconds()
         f(rows)
         cpu = (f.cpu_seconds() - cpu) / len(rows)
