@@ -4,11 +4,15 @@
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 use std::f64::consts::PI;
 use std::hint::black_box;
+use stirling_fmu::fmi::core::instance::{Instance, Instantiation, CO_SIMULATION};
+use stirling_fmu::fmi::core::logger::Status;
+use stirling_fmu::fmi::fmi2::abi::VOCABULARY;
+use stirling_fmu::fmi::Busy;
 use stirling_fmu::model::cycle::pv_loop::PV_LOOP_POINTS;
 use stirling_fmu::model::cycle::Model;
 use stirling_fmu::model::params::Inputs;
 use stirling_fmu::model::simulation::Simulation;
-use stirling_fmu::presets;
+use stirling_fmu::{presets, variables};
 
 fn omega() -> (Model, stirling_fmu::model::params::Inputs) {
     let preset = presets::parse(presets::OMEGA_SSV).expect("omega");
@@ -108,12 +112,66 @@ fn pv_loop(c: &mut Criterion) {
     });
 }
 
+/// An instance of the FMI core at the start values, in Step Complete at t = 0 (no logger).
+fn started_instance() -> Instance {
+    let args = Instantiation {
+        vocabulary: &VOCABULARY,
+        instance_name: Some("bench"),
+        fmu_type: CO_SIMULATION,
+        guid: Some(variables::GUID),
+        resource_location: None,
+        logging_on: false,
+    };
+    let mut inst = Instance::instantiate(args, Box::new(|_, _, _| {})).expect("instantiated");
+    assert_eq!(inst.setup_experiment(None, 0.0, None), Status::Ok);
+    assert_eq!(inst.enter_initialization_mode(), Status::Ok);
+    assert_eq!(inst.exit_initialization_mode(), Status::Ok);
+    inst
+}
+
+/// The reentrancy guard every call on an instance handle takes (src/fmi/handles.rs): alone, and
+/// around one fmi2DoStep of one substep on the FMI core, against the same doStep without it
+/// (before and after the guard, in one run: `call_guard`, `dostep_unguarded`,
+/// `dostep_guarded`).
+fn call_guard(c: &mut Criterion) {
+    let busy = Busy::default();
+    c.bench_function("call_guard", |b| {
+        b.iter(|| {
+            let entered = black_box(&busy).enter();
+            black_box(entered.is_some())
+        })
+    });
+    let h = 2.0 * PI / variables::start_inputs().speed / 360.0;
+    for guarded in [false, true] {
+        let mut inst = started_instance();
+        let mut t = 0.0;
+        let name = if guarded {
+            "dostep_guarded"
+        } else {
+            "dostep_unguarded"
+        };
+        c.bench_function(name, |b| {
+            b.iter(|| {
+                let status = if guarded {
+                    let _entered = black_box(&busy).enter().expect("free");
+                    inst.do_step(t, h, false)
+                } else {
+                    inst.do_step(t, h, false)
+                };
+                t += h;
+                black_box(status)
+            })
+        });
+    }
+}
+
 criterion_group!(
     benches,
     substep,
     revolution,
     cycle_constants,
     cycle_constants_efficiency_friction,
-    pv_loop
+    pv_loop,
+    call_guard
 );
 criterion_main!(benches);

@@ -426,8 +426,9 @@ fn speed_zero_is_continuous_but_for_the_shuttle() {
 
 /// At the crank-angle limits nothing hangs: starting at ±1e9 rad and turning outward at full
 /// speed, each step's work is what [`Simulation::substeps_in`] says (counted, bounded), the
-/// reached angle wraps into the declared range, and a step no grid could index is refused with
-/// nothing changed. Exact: counts and bounds.
+/// reached angle goes on unwrapped past the declared range (that range is the input's; the
+/// shaft position is exact, its angle as a double precise to ε |θ|), and a step beyond what a
+/// shaft position holds is refused with nothing changed. Exact: counts and bounds.
 #[test]
 fn crank_angle_limits_take_bounded_work() {
     let (mut p, i) = preset("omega");
@@ -440,10 +441,21 @@ fn crank_angle_limits_take_bounded_work() {
             let h = 0.01;
             let bound = sim.substeps_in(h);
             assert!(bound > 0.0 && bound < 1e4, "{bound}");
-            for _ in 0..5 {
+            for k in 1..=5 {
                 sim.step(h).unwrap();
                 assert!(sim.outputs().all_finite());
-                assert!(sim.crank_angle().abs() <= hi, "{}", sim.crank_angle());
+                let turns = if source == CrankAngleSource::Input {
+                    1
+                } else {
+                    k
+                };
+                let expected = angle + turns as f64 * speed * h;
+                let precision = 4.0 * f64::EPSILON * expected.abs();
+                assert!(
+                    (sim.crank_angle() - expected).abs() <= precision,
+                    "{} vs {expected}",
+                    sim.crank_angle()
+                );
             }
             let before = serde_json::to_string(&sim).unwrap();
             let huge = 1.0e300;

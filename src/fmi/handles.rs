@@ -2,15 +2,24 @@
 //! (`fmi2Component`, `fmi3Instance`) and a state handle (`fmi2FMUstate`, `fmi3FMUState`) point to
 //! (checked by a magic number), C arrays and strings as slices and strings, and
 //! [`with_instance`], which runs a call on the safe [`Instance`] inside `catch_unwind`.
+//!
+//! One instance called from two threads at once is a misuse (FMI 2.0 §2.1.3, FMI 3.0 §2.2.1:
+//! an instance is never called concurrently), but must not kill the process: each instance
+//! handle carries a [`Busy`] flag, set for the length of a call. A call that finds it set
+//! returns Error, logs "called while another call on this instance is running" and touches
+//! nothing else of the instance. Separate instances share nothing and run fully concurrently.
 
 use crate::fmi::core::instance::{Instance, Operation};
-use crate::fmi::core::logger::Status;
+use crate::fmi::core::logger::{Category, Sink, Status};
 use crate::fmi::core::state::InstanceState;
 use libc::{c_char, c_uint, c_void};
 use std::any::Any;
+use std::cell::{Cell, UnsafeCell};
 use std::ffi::CStr;
 use std::panic::{self, AssertUnwindSafe};
 use std::ptr;
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::sync::{Arc, Mutex};
 
 /// Returns from a closure with the refusal when a slice could not be made.
 macro_rules! arg {
@@ -23,11 +32,81 @@ macro_rules! arg {
 }
 pub(crate) use arg;
 
+/// Whether a call is running on an instance: one atomic flag, taken by a compare-exchange and
+/// released when the [`Entered`] it gives drops (about two uncontended atomic operations a
+/// call; `scripts/bench` prints the figure).
+#[derive(Debug, Default)]
+pub struct Busy(AtomicBool);
+
+/// A call's hold of a [`Busy`] flag, released on drop (a panic caught inside the call too).
+#[derive(Debug)]
+pub struct Entered<'a>(&'a AtomicBool);
+
+impl Busy {
+    /// Takes the flag for one call; None while another call holds it.
+    #[inline]
+    pub fn enter(&self) -> Option<Entered<'_>> {
+        self.0
+            .compare_exchange(false, true, Ordering::Acquire, Ordering::Relaxed)
+            .ok()
+            .map(|_| Entered(&self.0))
+    }
+}
+
+impl Drop for Entered<'_> {
+    #[inline]
+    fn drop(&mut self) {
+        self.0.store(false, Ordering::Release);
+    }
+}
+
 /// What an `fmi2Component` points to.
 #[repr(C)]
 pub(crate) struct Component {
-    pub(crate) magic: u64,
-    pub(crate) instance: Instance,
+    /// [`COMPONENT_MAGIC`] while the handle is live; read atomically, since a misusing importer
+    /// may call from several threads.
+    pub(crate) magic: AtomicU64,
+    busy: Busy,
+    /// The importer's logger, shared with the instance's, for the one message a call that finds
+    /// the instance busy logs.
+    sink: Arc<Mutex<Sink>>,
+    /// Accessed only by the call that holds `busy`.
+    instance: UnsafeCell<Instance>,
+}
+
+thread_local! {
+    /// Whether this thread is inside the importer's logger, called from an instance's call
+    /// (a logger that calls back into that instance must not wait for its own lock).
+    static IN_LOGGER: Cell<bool> = const { Cell::new(false) };
+}
+
+/// Calls the shared sink, waiting for another thread's message to finish.
+fn deliver(sink: &Mutex<Sink>, status: Status, category: &'static str, message: &str) {
+    let mut f = sink.lock().unwrap_or_else(|e| e.into_inner());
+    IN_LOGGER.with(|l| l.set(true));
+    f(status, category, message);
+    IN_LOGGER.with(|l| l.set(false));
+}
+
+impl Component {
+    /// Refuses a call that found the instance busy: the message, and nothing else changed. From
+    /// within the importer's logger (a callback into the same instance) the message is dropped
+    /// if the logger is still in use, rather than waiting for itself.
+    #[cold]
+    fn refuse_concurrent(&self, function: &str) -> c_uint {
+        let message = crate::fmi::core::logger::escape(&format!(
+            "{function}: called while another call on this instance is running: refused, nothing changed (an FMU instance must not be called from two threads at once)"
+        ));
+        let (status, category) = (Status::Error, Category::StatusError.name());
+        if IN_LOGGER.with(Cell::get) {
+            if let Ok(mut f) = self.sink.try_lock() {
+                f(status, category, &message);
+            }
+        } else {
+            deliver(&self.sink, status, category, &message);
+        }
+        status.to_c()
+    }
 }
 
 /// What an `fmi2FMUstate` points to.
@@ -43,7 +122,7 @@ pub(crate) const STATE_MAGIC: u64 = u64::from_le_bytes(*b"StirlSta");
 /// The `T` behind a handle, if its leading magic number is `magic`.
 ///
 /// SAFETY (caller): `p` is NULL or a live pointer to a `#[repr(C)]` `T` whose first field is
-/// its `u64` magic (a [`Component`] or a [`StateBox`]) made by this FMU.
+/// its `u64` magic (a [`StateBox`]) made by this FMU.
 unsafe fn by_magic<'a, T>(p: *mut c_void, magic: u64) -> Option<&'a mut T> {
     let p = p.cast::<T>();
     if p.is_null() || !p.is_aligned() {
@@ -59,12 +138,20 @@ unsafe fn by_magic<'a, T>(p: *mut c_void, magic: u64) -> Option<&'a mut T> {
     }
 }
 
-/// The component behind a handle, if it is one of ours.
+/// The component behind a handle, if it is one of ours: shared, since calls from several
+/// threads may hold it at once (only the one holding its [`Busy`] flag reaches the instance).
 ///
 /// SAFETY (caller): `c` is NULL or a pointer returned by `fmi2Instantiate` and not yet freed.
-pub(crate) unsafe fn component<'a>(c: *mut c_void) -> Option<&'a mut Component> {
-    // SAFETY: forwarded to the caller.
-    unsafe { by_magic(c, COMPONENT_MAGIC) }
+pub(crate) unsafe fn component<'a>(c: *mut c_void) -> Option<&'a Component> {
+    let p = c.cast::<Component>();
+    if p.is_null() || !p.is_aligned() {
+        return None;
+    }
+    // SAFETY: non-NULL, aligned and, by the caller's contract, a live Component, whose first
+    // field is its atomic magic; the magic guards against a state handle or another FMU's handle
+    // passed by mistake.
+    let component = unsafe { &*p };
+    (component.magic.load(Ordering::Acquire) == COMPONENT_MAGIC).then_some(component)
 }
 
 /// The state behind a handle, if it is one of ours.
@@ -80,8 +167,17 @@ pub(crate) unsafe fn state_box<'a>(s: *mut c_void) -> Option<&'a mut StateBox> {
 /// SAFETY (caller): as for [`component`].
 #[cfg(test)]
 pub(crate) unsafe fn instance_of<'a>(c: *mut c_void) -> Option<&'a mut Instance> {
+    // SAFETY: forwarded to the caller, who makes no call into the FMU while the borrow lives.
+    unsafe { component(c) }.map(|c| unsafe { &mut *c.instance.get() })
+}
+
+/// The busy flag of a handle of ours (the tests hold it as another thread's call would).
+///
+/// SAFETY (caller): as for [`component`].
+#[cfg(test)]
+pub(crate) unsafe fn busy_of<'a>(c: *mut c_void) -> Option<&'a Busy> {
     // SAFETY: forwarded to the caller.
-    unsafe { component(c) }.map(|c| &mut c.instance)
+    unsafe { component(c) }.map(|c| &c.busy)
 }
 
 /// A new instance handle for `args` (NULL, after logging why, when the core refuses them).
@@ -89,10 +185,17 @@ pub(crate) fn new_component(
     args: crate::fmi::core::instance::Instantiation<'_>,
     sink: crate::fmi::core::logger::Sink,
 ) -> *mut c_void {
+    let shared = Arc::new(Mutex::new(sink));
+    let own = shared.clone();
+    let sink: Sink = Box::new(move |status, category, message| {
+        deliver(&own, status, category, message);
+    });
     match Instance::instantiate(args, sink) {
         Some(instance) => Box::into_raw(Box::new(Component {
-            magic: COMPONENT_MAGIC,
-            instance,
+            magic: AtomicU64::new(COMPONENT_MAGIC),
+            busy: Busy::default(),
+            sink: shared,
+            instance: UnsafeCell::new(instance),
         }))
         .cast(),
         None => ptr::null_mut(),
@@ -100,17 +203,24 @@ pub(crate) fn new_component(
 }
 
 /// Frees an instance handle (`FreeInstance` of every shell); NULL, a foreign or an already freed
-/// handle is ignored.
+/// handle is ignored, and a handle another call is running on is refused (logged, not freed).
 ///
 /// SAFETY (caller): `c` is NULL or a pointer made by [`new_component`].
-pub(crate) unsafe fn free_component(c: *mut c_void) {
+pub(crate) unsafe fn free_component(c: *mut c_void, function: &'static str) {
     let _ = panic::catch_unwind(|| {
         // SAFETY: forwarded to the caller.
         let Some(component) = (unsafe { component(c) }) else {
             return;
         };
-        component.instance.freed();
-        component.magic = 0;
+        let Some(entered) = component.busy.enter() else {
+            component.refuse_concurrent(function);
+            return;
+        };
+        // Held until the component is gone: no other call reaches it from here on.
+        std::mem::forget(entered);
+        // SAFETY: this call holds the busy flag.
+        unsafe { &mut *component.instance.get() }.freed();
+        component.magic.store(0, Ordering::Release);
         // SAFETY: made by Box::into_raw in new_component and dropped once: the magic is
         // cleared first, so a second free of the same handle is ignored.
         drop(unsafe { Box::from_raw(c.cast::<Component>()) });
@@ -186,7 +296,11 @@ pub(crate) fn with_instance(
     let Some(component) = (unsafe { component(c) }) else {
         return Status::Error.to_c();
     };
-    let instance = &mut component.instance;
+    let Some(_entered) = component.busy.enter() else {
+        return component.refuse_concurrent(function);
+    };
+    // SAFETY: this call holds the busy flag until `_entered` drops, after its last use.
+    let instance = unsafe { &mut *component.instance.get() };
     instance.set_call(function);
     match panic::catch_unwind(AssertUnwindSafe(|| f(instance))) {
         Ok(status) => status.to_c(),

@@ -20,3 +20,5 @@ pub mod core;
 pub mod fmi2;
 pub mod fmi3;
 mod handles;
+
+pub use handles::{Busy, Entered};

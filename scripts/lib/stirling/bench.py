@@ -89,6 +89,10 @@ def criterion(directory: Path, since: float | None) -> None:
     out("us_per_pv_loop_steady", f"{median_ns('pv_loop_steady') / 1e3:.2f} (the FMI 3 arrays' first read, one operating point)")
     out("us_per_pv_loop_360_operating_points",
         f"{median_ns('pv_loop_360_operating_points') / 1e3:.2f} (first read, every sample at its own operating point)")
+    guard, before, after = (median_ns(b) for b in ("call_guard", "dostep_unguarded", "dostep_guarded"))
+    out("ns_per_call_guard", f"{guard:.1f} (the per-instance reentrancy guard every call takes)")
+    out("ns_per_dostep_unguarded", f"{before:.1f} (one substep on the FMI core, without the guard)")
+    out("ns_per_dostep_guarded", f"{after:.1f} (the same with the guard, {after - before:+.1f} ns)")
 
 
 # --- fmpy ------------------------------------------------------------------------------------

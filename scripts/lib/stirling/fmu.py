@@ -28,8 +28,9 @@ def model_description(fmu: Path = FMU_PATH):
 
 
 def period(values: dict) -> float:
-    """One revolution (s); at rest (speed 0) there is none: math.inf."""
-    speed = float(values["speed"])
+    """One revolution (s), in either direction of rotation; at rest (speed 0) there is none:
+    math.inf."""
+    speed = abs(float(values["speed"]))
     return 2.0 * math.pi / speed if speed > 0 else math.inf
 
 

@@ -28,11 +28,13 @@ use serde::{Deserialize, Serialize};
 
 /// The leading bytes of a serialized state.
 pub const MAGIC: [u8; 8] = *b"STIRLFMU";
-/// Bumped whenever [`InstanceState`]'s serialized shape or anything inside it changes. Version 5
+/// Bumped whenever [`InstanceState`]'s serialized shape or anything inside it changes. Version 6
+/// keeps the shaft position as an integer grid index and a fraction of a substep (and the
+/// substeps turned likewise) instead of one unwrapped angle; version 5
 /// adds the recorded pV loop (which inputs were in force along the last completed revolution);
 /// version 4 holds the parameters once (registry) and the model's notices as data (envelope);
 /// versions 2 and 3 each had one of the two, version 1 neither.
-pub const FORMAT_VERSION: u32 = 5;
+pub const FORMAT_VERSION: u32 = 6;
 
 /// `fmi2SetupExperiment`'s arguments.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -197,12 +199,6 @@ fn check_values(whose: &str, parameters: &Parameters, inputs: &Inputs) -> Result
     Ok(())
 }
 
-/// The shaft angle beyond which the crank-angle grid index (angle / substep) is no longer an
-/// exact integer in floating point: 2^53 substeps.
-pub(crate) fn max_shaft_angle(s: &Simulation) -> f64 {
-    9_007_199_254_740_992.0 * s.substep_angle()
-}
-
 /// The running simulation's own numbers: finite, in range and consistent with the rest.
 fn check_simulation(s: &Simulation, state: &InstanceState) -> Result<(), String> {
     if *s.parameters() != state.parameters {
@@ -210,13 +206,6 @@ fn check_simulation(s: &Simulation, state: &InstanceState) -> Result<(), String>
     }
     check_values("simulation ", s.parameters(), s.inputs())?;
     s.check_numbers()?;
-    let theta = s.crank_angle();
-    if theta.abs() > max_shaft_angle(s) {
-        return Err(format!(
-            "a shaft angle of {theta} rad, beyond the {:e} rad the grid resolves",
-            max_shaft_angle(s)
-        ));
-    }
     let e = &state.experiment;
     let tolerance = 1e-9 * s.time().abs().max(1.0);
     if s.time() < e.start_time - tolerance || e.stop_time.is_some_and(|t| s.time() > t + tolerance)

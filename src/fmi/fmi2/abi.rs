@@ -152,7 +152,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
     // SAFETY: NULL or a live handle by the FMI contract.
-    unsafe { free_component(c) }
+    unsafe { free_component(c, "fmi2FreeInstance") }
 }
 header_checked!(fmi2: fmi2FreeInstance);
 

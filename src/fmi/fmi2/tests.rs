@@ -89,6 +89,72 @@ fn panics_do_not_cross_the_boundary() {
     }
 }
 
+/// The serialized state of an instance (fmi2GetFMUstate, then fmi2SerializeFMUstate).
+fn serialized(c: fmi2Component) -> Vec<u8> {
+    let mut state = ptr::null_mut();
+    let mut size = 0;
+    unsafe {
+        assert_eq!(fmi2GetFMUstate(c, &mut state), fmi2OK);
+        assert_eq!(fmi2SerializedFMUstateSize(c, state, &mut size), fmi2OK);
+        let mut bytes = vec![0u8; size];
+        let p = bytes.as_mut_ptr().cast();
+        assert_eq!(fmi2SerializeFMUstate(c, state, p, size), fmi2OK);
+        assert_eq!(fmi2FreeFMUstate(c, &mut state), fmi2OK);
+        bytes
+    }
+}
+
+/// A call that starts while another call holds the instance (its busy flag, taken here as a
+/// second thread's call would) returns fmi2Error, logs why, and changes nothing: the serialized
+/// state is byte-identical. fmi2FreeInstance is refused too (logged; the handle stays live).
+/// Released, the instance goes on.
+#[test]
+fn a_call_on_a_busy_instance_is_refused_and_changes_nothing() {
+    let mut log = Log::new();
+    let c = instantiate(&mut log, crate::variables::GUID);
+    let speed = [2u32];
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
+        assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
+        assert_eq!(fmi2DoStep(c, 0.0, 0.013, 1), fmi2OK);
+    }
+    let before = serialized(c);
+    let held = unsafe { busy_of(c) }.unwrap().enter().expect("free");
+    let logged = log.len();
+    let mut x = [0.0];
+    let mut state = ptr::null_mut();
+    unsafe {
+        let statuses = [
+            fmi2DoStep(c, 0.013, 0.013, 1),
+            fmi2SetReal(c, speed.as_ptr(), 1, [100.0].as_ptr()),
+            fmi2GetReal(c, speed.as_ptr(), 1, x.as_mut_ptr()),
+            fmi2GetFMUstate(c, &mut state),
+            fmi2Terminate(c),
+            fmi2Reset(c),
+        ];
+        assert_eq!(statuses, [fmi2Error; 6]);
+        fmi2FreeInstance(c);
+    }
+    assert!(state.is_null() && x == [0.0]);
+    drop(held);
+    let refusals = &log[logged..];
+    assert_eq!(refusals.len(), 7, "{refusals:?}");
+    for (status, category, message) in refusals {
+        assert_eq!((*status, category.as_str()), (fmi2Error, "logStatusError"));
+        assert!(
+            message.contains("called while another call on this instance is running"),
+            "{message}"
+        );
+    }
+    assert!(refusals[6].2.starts_with("fmi2FreeInstance"));
+    assert_eq!(serialized(c), before);
+    unsafe {
+        assert_eq!(fmi2DoStep(c, 0.013, 0.013, 1), fmi2OK);
+        fmi2FreeInstance(c);
+    }
+}
+
 #[test]
 fn instantiate_returns_null_with_a_reason() {
     let mut log = Log::new();

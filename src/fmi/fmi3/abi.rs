@@ -284,7 +284,7 @@ header_checked!(fmi3: fmi3InstantiateModelExchange, fmi3InstantiateScheduledExec
 #[no_mangle]
 pub unsafe extern "C" fn fmi3FreeInstance(c: fmi3Instance) {
     // SAFETY: NULL or a live handle by the FMI contract.
-    unsafe { free_component(c) }
+    unsafe { free_component(c, "fmi3FreeInstance") }
 }
 header_checked!(fmi3: fmi3FreeInstance);
 

@@ -5,21 +5,13 @@
 //! [`super::revolution`] replace k of them by k times one.
 
 use super::super::balance::{self, Balance, Energies};
-use super::super::cycle::{grid_angle, CycleConstants, Instant, Model, Rates};
+use super::super::cycle::{CycleConstants, Instant, Model, Rates};
 use super::super::outputs::CycleAverages;
+use super::shaft::ShaftPosition;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
-/// A crank angle within this fraction of a substep of a grid point is that grid point: step
-/// ends computed as θ + ω h land on the grid up to round-off.
-const SNAP: f64 = 1e-9;
-
-/// The largest grid index a step may reach: 2⁵³, below which every integer is a double, far
-/// from `i64`'s limits. The declared ranges keep the start of a step below 1.6e14; only a step
-/// of more than about 1e15 substeps (years of computing) would reach it, and is refused.
-pub const MAX_GRID_INDEX: f64 = 9_007_199_254_740_992.0;
-
-/// Where a crank angle lies on the grid of `n` points a revolution.
+/// The crank-angle grid of `n` points a revolution.
 pub(super) struct Grid {
     pub n: usize,
     pub substep: f64,
@@ -33,46 +25,20 @@ impl Grid {
         }
     }
 
-    /// The grid index of θ when θ is (within [`SNAP`]) a grid point.
-    pub fn index_of(&self, theta: f64) -> Option<i64> {
-        let k = (theta / self.substep).round();
-        ((theta / self.substep - k).abs() < SNAP).then_some(k as i64)
-    }
-
-    /// The nearest grid index beyond θ: above it (`up`) or below it.
-    pub fn beyond(&self, theta: f64, up: bool) -> i64 {
-        let x = theta / self.substep;
-        (if up { x.ceil() } else { x.floor() }) as i64
-    }
-
-    pub fn angle(&self, k: i64) -> f64 {
-        grid_angle(k, self.n)
-    }
-
-    /// Grid index `k` within one revolution.
-    pub fn phase(&self, k: i64) -> usize {
-        k.rem_euclid(self.n as i64) as usize
-    }
-
-    /// Whether every grid index up to |θ| is exact (|θ|/substep ≤ [`MAX_GRID_INDEX`]).
-    pub fn holds(&self, theta: f64) -> bool {
-        (theta / self.substep).abs() <= MAX_GRID_INDEX
-    }
-
-    /// The first grid index at or after θ along the direction (`forwards`: increasing).
-    pub fn at_or_beyond(&self, theta: f64, forwards: bool) -> i64 {
-        self.index_of(theta)
-            .unwrap_or_else(|| self.beyond(theta, forwards))
+    /// A turning of `angle` \[rad\] in substeps.
+    pub fn substeps(&self, angle: f64) -> f64 {
+        angle / self.substep
     }
 }
 
-/// The instant at θ: on the grid table when θ is a grid point (so that it is the instant the
-/// march evaluates there), else at θ itself.
-pub(super) fn instant_at(model: &Model, c: &CycleConstants, theta: f64) -> Instant {
-    let grid = Grid::new(c.substeps);
-    match grid.index_of(theta) {
-        Some(k) => model.instant_on_grid(c, grid.phase(k)),
-        None => model.instant(c, theta),
+/// The instant at a shaft position: on the grid table at a grid point (so that it is the
+/// instant the march evaluates there), else at the angle within the revolution.
+pub(super) fn instant_at(model: &Model, c: &CycleConstants, at: ShaftPosition) -> Instant {
+    let n = c.substeps;
+    if at.on_grid() {
+        model.instant_on_grid(c, at.phase(n))
+    } else {
+        model.instant(c, at.angle_in_revolution(n))
     }
 }
 
@@ -109,55 +75,59 @@ impl CompensatedSum {
     }
 }
 
-/// Integrates from `theta0` to `theta1` along the direction of the speed `omega` (forwards,
-/// θ1 > θ0, for ω > 0; backwards, θ1 < θ0, for ω < 0), calling `node` with each segment's energies
-/// and whether the segment ends on a revolution boundary (a grid point whose index is a multiple
-/// of the substeps). Returns the final instant. The caller keeps |θ|/substep within
-/// [`MAX_GRID_INDEX`], so every index is exact and no arithmetic on it overflows.
+/// Integrates from `from` to `to` along the direction of the speed (forwards, `to` > `from`,
+/// for ω > 0; backwards for ω < 0), calling `node` with each segment's energies and whether the
+/// segment ends on a revolution boundary. Returns the instant at `to` (`start` if `to` is
+/// `from`: nothing turns).
 ///
 /// The hot path of the FMU: the grid points in between are evaluated as their integrands only
 /// ([`Model::rates_on_grid`]), the final point as a whole [`Instant`] for the outputs; each
 /// segment is one [`Energies::trapezoid`] (its duration is positive in either direction; one
 /// substep over |ω| between two grid points), and the boundary test follows the grid index
-/// without a division.
+/// within the revolution without a division. Only the positions' differences and their grid
+/// points within the revolution enter: the march is the same however far the shaft has turned.
 pub(super) fn march(
     model: &Model,
     c: &CycleConstants,
     start: &Instant,
-    theta0: f64,
-    theta1: f64,
+    from: ShaftPosition,
+    to: ShaftPosition,
     mut node: impl FnMut(&Energies, bool),
 ) -> Instant {
-    let grid = Grid::new(c.substeps);
+    if to == from {
+        return *start;
+    }
     let n = c.substeps;
     let omega = c.operating_point.speed;
-    let forwards = theta1 >= theta0;
+    let forwards = to > from;
     let dir: i64 = if forwards { 1 } else { -1 };
-    let substep_time = grid.substep / omega.abs();
-    // The first grid point strictly after θ0 and the last strictly before θ1, along `dir`.
-    let start_index = grid.index_of(theta0);
-    let first = match start_index {
-        Some(k) => k + dir,
-        None => grid.beyond(theta0, forwards),
+    let substep_time = Grid::new(n).substep / omega.abs();
+    // The first grid point strictly beyond `from` and the last strictly before `to`, along `dir`.
+    let first = if forwards || from.on_grid() {
+        from.index + dir
+    } else {
+        from.index
     };
-    let end = grid.index_of(theta1);
-    let last = end
-        .map(|k| k - dir)
-        .unwrap_or_else(|| grid.beyond(theta1, !forwards));
+    let last = if !forwards || !to.on_grid() {
+        to.index + if forwards { 0 } else { 1 }
+    } else {
+        to.index - 1
+    };
     let count = (last - first) * dir + 1;
     let segment = Energies::trapezoid;
     let mut a = start.rates();
-    // Whether the segment's start is a grid point (then a segment to a grid point is a substep).
-    let mut a_on_grid = start_index.is_some();
-    // k.rem_euclid(n) of the grid index k, stepped along with k.
-    let mut phase = grid.phase(first);
+    // The first segment, from `from` to the first grid point (one substep from a grid point).
+    let mut dt = if from.on_grid() {
+        substep_time
+    } else if forwards {
+        (1.0 - from.fraction) * substep_time
+    } else {
+        from.fraction * substep_time
+    };
+    // The grid point within the revolution, stepped along with the index.
+    let mut phase = ShaftPosition::grid(first).phase(n);
     for _ in 0..count.max(0) {
         let b = model.rates_on_grid(c, phase);
-        let dt = if a_on_grid {
-            substep_time
-        } else {
-            (grid.angle(first) - theta0) / omega
-        };
         node(&segment(&a, &b, dt), phase == 0);
         if forwards {
             phase = if phase + 1 == n { 0 } else { phase + 1 };
@@ -165,23 +135,21 @@ pub(super) fn march(
             phase = if phase == 0 { n - 1 } else { phase - 1 };
         }
         a = b;
-        a_on_grid = true;
+        dt = substep_time;
     }
-    let theta_a = if count > 0 { grid.angle(last) } else { theta0 };
-    let (b, dt, boundary) = match end {
-        Some(k) => {
-            // A step shorter than the snap tolerance starts and ends on the same point.
-            let dt = if a_on_grid && count >= 0 {
-                substep_time
-            } else {
-                (grid.angle(k) - theta_a) / omega
-            };
-            let phase = grid.phase(k);
-            (model.instant_on_grid(c, phase), dt, phase == 0)
-        }
-        None => (model.instant(c, theta1), (theta1 - theta_a) / omega, false),
+    // The last segment, from the last grid point (or `from`) to `to`.
+    let behind = if count > 0 {
+        ShaftPosition::grid(last)
+    } else {
+        from
     };
-    node(&segment(&a, &b.rates(), dt), boundary);
+    let dt = if behind.on_grid() && to.on_grid() {
+        substep_time
+    } else {
+        behind.substeps_to(to).abs() * substep_time
+    };
+    let b = instant_at(model, c, to);
+    node(&segment(&a, &b.rates(), dt), to.on_boundary(n));
     b
 }
 

@@ -10,20 +10,21 @@ use super::cycle::pv_loop::{PvLoop, PV_LOOP_POINTS};
 use super::cycle::{CycleConstants, Instant, Model};
 use super::envelope::{self, Category, Notice};
 use super::outputs::{CycleAverages, EnergyTotals, Outputs};
-use super::params::{
-    CrankAngleSource, Inputs, ParameterError, Parameters, TimeResolution, CRANK_ANGLE_RANGE,
-};
+use super::params::{CrankAngleSource, Inputs, ParameterError, Parameters, TimeResolution};
 use march::{accumulate, instant_at, march, CompensatedSum, Grid, RevolutionIntegral};
 use pv_record::{backwards, sample_of, segment_of, PvRecord, Segment};
 use serde::{Deserialize, Serialize};
+use shaft::Turned;
 use std::collections::BTreeSet;
 use std::f64::consts::PI;
 
 mod march;
 mod pv_record;
 mod revolution;
+mod shaft;
 
-pub use march::{steady_cycle, MAX_GRID_INDEX};
+pub use march::steady_cycle;
+pub use shaft::{ShaftPosition, MAX_GRID_INDEX};
 
 /// Why the model refused.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -42,16 +43,16 @@ struct State {
     parameters: Parameters,
     inputs: Inputs,
     time: f64,
-    /// Crank angle reached [rad].
-    theta: f64,
+    /// Shaft position reached.
+    shaft: ShaftPosition,
     /// Energies of the revolution under way.
     revolution: Energies,
     averages: CycleAverages,
     /// Running totals and their compensations (the round-off a compensated sum carries).
     totals: EnergyTotals,
     totals_compensation: EnergyTotals,
-    /// Shaft angle turned since the start [rad].
-    turned: f64,
+    /// Substeps turned since the start.
+    turned: Turned,
     warned: BTreeSet<String>,
     pending_notices: Vec<Notice>,
     /// Which inputs were in force along the revolution shown by the pV outputs and along the
@@ -139,9 +140,9 @@ pub struct Simulation {
     state: State,
     model: Model,
     constants: CycleConstants,
-    /// The instant at `instant_theta` for `constants`: what the outputs show.
+    /// The instant at `instant_at` for `constants`: what the outputs show.
     instant: Instant,
-    instant_theta: f64,
+    instant_at: ShaftPosition,
     outputs: Outputs,
     /// One revolution's integrals at `constants` (derived, rebuilt when first needed).
     revolution_cache: Option<RevolutionIntegral>,
@@ -170,9 +171,9 @@ impl TryFrom<State> for Simulation {
 impl Simulation {
     /// A simulation of a state with its model and cycle constants already built.
     fn assemble(state: State, model: Model, constants: CycleConstants) -> Simulation {
-        let instant = instant_at(&model, &constants, state.theta);
+        let instant = instant_at(&model, &constants, state.shaft);
         let mut s = Simulation {
-            instant_theta: state.theta,
+            instant_at: state.shaft,
             state,
             model,
             constants,
@@ -193,6 +194,19 @@ impl Simulation {
         inputs: Inputs,
         start_time: f64,
     ) -> Result<Simulation, ModelError> {
+        Simulation::new_turned(parameters, inputs, start_time, 0)
+    }
+
+    /// As [`Simulation::new`], with the shaft starting `revolutions` whole revolutions beyond the
+    /// `crank_angle` input: at θ = 2π `revolutions` + `crank_angle`, which may lie far beyond
+    /// the input's declared range (the position is exact however far: a run started whole
+    /// revolutions away gives the same outputs bit for bit).
+    pub fn new_turned(
+        parameters: Parameters,
+        inputs: Inputs,
+        start_time: f64,
+        revolutions: i64,
+    ) -> Result<Simulation, ModelError> {
         let finite = |name: &'static str, v: f64| {
             if v.is_finite() {
                 Ok(())
@@ -210,20 +224,26 @@ impl Simulation {
         let constants = model.cycle_constants(inputs)?;
         let (_, averages, _) = steady_cycle(&model, &constants);
         let n = constants.substeps;
+        let shaft = ShaftPosition::of_angle(inputs.crank_angle, n)
+            .and_then(|p| p.plus_revolutions(revolutions, n))
+            .ok_or_else(|| {
+                ModelError::Step(format!(
+                    "a start {revolutions} revolutions beyond {} rad passes the {MAX_GRID_INDEX:e} substeps a shaft position holds",
+                    inputs.crank_angle
+                ))
+            })?;
         // Starting on a revolution boundary, the first revolution is a whole one.
-        let on_boundary = Grid::new(n)
-            .index_of(inputs.crank_angle)
-            .is_some_and(|k| k.rem_euclid(n as i64) == 0);
+        let on_boundary = shaft.on_boundary(n);
         let state = State {
             parameters,
             inputs,
             time: start_time,
-            theta: inputs.crank_angle,
+            shaft,
             revolution: Energies::default(),
             averages,
             totals: EnergyTotals::default(),
             totals_compensation: EnergyTotals::default(),
-            turned: 0.0,
+            turned: Turned::default(),
             warned: BTreeSet::new(),
             pending_notices: Vec::new(),
             pv: PvRecord::new(inputs, on_boundary),
@@ -281,8 +301,8 @@ impl Simulation {
             self.check_envelope();
         }
         self.state.inputs = inputs;
-        self.instant_theta = self.step_start_angle();
-        self.instant = instant_at(&self.model, &self.constants, self.instant_theta);
+        self.instant_at = self.step_start().0;
+        self.instant = instant_at(&self.model, &self.constants, self.instant_at);
         self.refresh_outputs();
         Ok(())
     }
@@ -292,58 +312,82 @@ impl Simulation {
     /// refused step leaves no trace).
     pub fn advance(&mut self, inputs: Inputs, h: f64) -> Result<(), ModelError> {
         inputs.validate()?;
-        let start = match self.state.parameters.crank_angle_source {
-            CrankAngleSource::Input => inputs.crank_angle,
-            CrankAngleSource::Integrated => self.state.theta,
-        };
+        let (start, _) = self.start_for(&inputs);
         self.check_step(start, inputs.speed, h)?;
         self.set_inputs(inputs)?;
         self.step(h)
     }
 
-    /// Whether a step of `h` \[s\] at `omega` \[rad/s\] from the angle `start` \[rad\] can be
-    /// taken: `h` finite and positive, and, marching the crank angle, every grid index on the way
-    /// exact.
-    fn check_step(&self, start: f64, omega: f64, h: f64) -> Result<(), ModelError> {
+    /// Whether a step of `h` \[s\] at `omega` \[rad/s\] from `start` can be taken: `h` finite
+    /// and positive, and the step's end a shaft position (within [`MAX_GRID_INDEX`]); returns
+    /// that end.
+    fn check_step(
+        &self,
+        start: ShaftPosition,
+        omega: f64,
+        h: f64,
+    ) -> Result<ShaftPosition, ModelError> {
         if !(h.is_finite() && h > 0.0) {
             return Err(ModelError::Step(format!(
                 "step size {h} s is invalid: allowed a finite value > 0"
             )));
         }
-        let averaged = self.state.parameters.time_resolution == TimeResolution::CycleAverage;
-        let grid = Grid::new(self.constants.substeps);
-        let farthest = self.state.theta.abs().max(start.abs()) + 2.0 * PI;
-        if !averaged && !grid.holds(farthest + (omega * h).abs()) {
-            return Err(ModelError::Step(format!(
-                "a step of {h} s at {omega} rad/s turns the shaft by {:e} rad, more than the crank-angle grid can index ({MAX_GRID_INDEX:e} substeps): take shorter steps",
+        let turning = Grid::new(self.constants.substeps).substeps(omega * h);
+        start.advanced(turning).ok_or_else(|| {
+            ModelError::Step(format!(
+                "a step of {h} s at {omega} rad/s turns the shaft by {:e} rad, beyond the {MAX_GRID_INDEX:e} substeps a shaft position holds: take shorter steps",
                 omega * h
-            )));
-        }
-        Ok(())
+            ))
+        })
     }
 
-    fn step_start_angle(&self) -> f64 {
-        match self.state.parameters.crank_angle_source {
-            CrankAngleSource::Input => self.state.inputs.crank_angle,
-            CrankAngleSource::Integrated => self.state.theta,
-        }
+    /// Where the next step starts, and whether that continues the shaft path.
+    fn step_start(&self) -> (ShaftPosition, bool) {
+        self.start_for(&self.state.inputs)
     }
 
-    /// The step's start angle on the unwrapped path: a driven angle that equals the reached one
-    /// modulo 2π continues it (wrapped angle signals work); any other jump restarts the revolution
-    /// under way and is warned about once.
-    fn continue_angle(&mut self, driven: f64) -> f64 {
-        let reached = self.state.theta;
-        let offset = (driven - reached + PI).rem_euclid(2.0 * PI) - PI;
-        let tolerance = 1e-6 * Grid::new(self.constants.substeps).substep;
+    /// Where a step with `inputs` starts: the position reached, or with a driven crank angle
+    /// that angle; a driven angle that equals the reached one modulo 2π continues the path
+    /// (wrapped angle signals work), true in the second place. An angle beyond what a position
+    /// holds (refused by the input's range before) stays at the reached position.
+    fn start_for(&self, inputs: &Inputs) -> (ShaftPosition, bool) {
+        let reached = self.state.shaft;
+        if self.state.parameters.crank_angle_source == CrankAngleSource::Integrated {
+            return (reached, true);
+        }
+        let n = self.constants.substeps;
+        let driven = inputs.crank_angle;
+        let Some(at) = ShaftPosition::of_angle(driven, n) else {
+            return (reached, true);
+        };
+        let offset = (at.angle_in_revolution(n) - reached.angle_in_revolution(n) + PI)
+            .rem_euclid(2.0 * PI)
+            - PI;
+        // A driven angle within its own round-off (or 1e-6 substep) of the path continues it.
+        let tolerance = (1e-6 * Grid::new(n).substep).max(4.0 * f64::EPSILON * driven.abs());
         if offset.abs() <= tolerance {
-            return reached + offset;
+            (reached, true)
+        } else {
+            (at, false)
+        }
+    }
+
+    /// The step's start position: a driven angle that does not continue the shaft path restarts
+    /// the revolution under way and is warned about once.
+    fn continue_angle(&mut self) -> ShaftPosition {
+        let (start, continues) = self.step_start();
+        if continues {
+            return start;
         }
         self.state.restart_revolution();
+        let (driven, reached) = (
+            self.state.inputs.crank_angle,
+            self.state.shaft.angle(self.constants.substeps),
+        );
         self.state.notice(Category::Input, "crank_angle_jump", || format!(
             "the crank_angle input ({driven} rad) does not continue the shaft path ({reached} rad, modulo 2 pi): the revolution under way restarts; drive crank_angle as theta(t) or set crank_angle_source = integrated"
         ));
-        driven
+        start
     }
 
     /// Grid segments a step of `h` \[s\] marches at the inputs in force, about 55 ns each: the
@@ -379,12 +423,12 @@ impl Simulation {
         if !(self.use_revolution_cache && all.is_finite() && omega != 0.0) {
             return all;
         }
-        let theta0 = match self.state.parameters.crank_angle_source {
-            CrankAngleSource::Input => inputs.crank_angle,
-            CrankAngleSource::Integrated => self.state.theta,
+        let (from, _) = self.start_for(inputs);
+        let Some(to) = from.advanced(grid.substeps(omega * h)) else {
+            return all;
         };
-        match revolution::whole_revolutions(&grid, theta0, theta0 + omega * h) {
-            Some(w) => w.marched_segments(&grid, theta0, theta0 + omega * h) + build,
+        match revolution::whole_revolutions(grid.n, from, to) {
+            Some(w) => w.marched_segments(from, to) + build,
             None => all,
         }
     }
@@ -403,41 +447,40 @@ impl Simulation {
 
     /// Advances by `h` \[s\] (> 0) with the inputs in force: forwards for a positive speed,
     /// backwards (the crank angle decreasing) for a negative one, at rest for 0. Refused, with
-    /// nothing changed, for an invalid `h` or, marching the crank angle, a step whose grid index
-    /// would pass [`MAX_GRID_INDEX`].
+    /// nothing changed, for an invalid `h` or a step whose end would pass [`MAX_GRID_INDEX`].
     pub fn step(&mut self, h: f64) -> Result<(), ModelError> {
         let omega = self.state.inputs.speed;
-        self.check_step(self.step_start_angle(), omega, h)?;
+        let to = self.check_step(self.step_start().0, omega, h)?;
         let averaged = self.state.parameters.time_resolution == TimeResolution::CycleAverage;
-        let theta0 = self.continue_angle(self.step_start_angle());
+        let from = self.continue_angle();
         // The instant at the step start is usually the one the last step ended on.
-        let start = if theta0.to_bits() == self.instant_theta.to_bits() {
+        let start = if from == self.instant_at {
             self.instant
         } else {
-            instant_at(&self.model, &self.constants, theta0)
+            instant_at(&self.model, &self.constants, from)
         };
         if averaged {
-            self.average_step(theta0, h);
+            self.average_step(from, to, h);
         } else if omega != 0.0 {
-            self.turn(&start, theta0, theta0 + omega * h);
+            self.turn(&start, from, to);
         } else {
-            self.rest(&start, theta0, h);
+            self.rest(&start, from, h);
         }
         self.state.time += h;
         self.refresh_outputs();
         Ok(())
     }
 
-    /// Marches from θ0 to θ1 with the inputs in force, into the revolution and the totals;
-    /// returns the instant at θ1.
-    fn march_span(&mut self, start: &Instant, theta0: f64, theta1: f64) -> Instant {
+    /// Marches from `from` to `to` with the inputs in force, into the revolution and the
+    /// totals; returns the instant at `to`.
+    fn march_span(&mut self, start: &Instant, from: ShaftPosition, to: ShaftPosition) -> Instant {
         let state = &mut self.state;
         march(
             &self.model,
             &self.constants,
             start,
-            theta0,
-            theta1,
+            from,
+            to,
             |e, boundary| {
                 accumulate(&mut state.revolution, e);
                 state.add_totals(e.input(), e.net_cooling());
@@ -448,22 +491,12 @@ impl Simulation {
         )
     }
 
-    /// The shaft has reached `theta_end` from θ0 (the instant there is `end`). An angle reached
-    /// outside [`CRANK_ANGLE_RANGE`] wraps by whole revolutions (the mechanism is 2π-periodic), so
-    /// the angle keeps its precision and the grid index stays small however long the run.
-    fn reach(&mut self, theta0: f64, theta_end: f64, end: Instant) {
-        let grid = Grid::new(self.constants.substeps);
-        let mut theta_end = grid
-            .index_of(theta_end)
-            .map(|k| grid.angle(k))
-            .unwrap_or(theta_end);
-        self.state.turned += theta_end - theta0;
-        if theta_end.abs() > CRANK_ANGLE_RANGE.1 {
-            theta_end = theta_end.rem_euclid(2.0 * PI);
-        }
-        self.state.theta = theta_end;
+    /// The shaft has reached `to` from `from` (the instant there is `end`).
+    fn reach(&mut self, from: ShaftPosition, to: ShaftPosition, end: Instant) {
+        self.state.turned.add(from, to);
+        self.state.shaft = to;
         self.instant = end;
-        self.instant_theta = theta_end;
+        self.instant_at = to;
     }
 
     /// The constant (parasitic) rates at rest over `h` \[s\], as energies.
@@ -474,14 +507,15 @@ impl Simulation {
     }
 
     /// The shaft stands still for `h`: the constant (parasitic) rates, reported as the averages.
-    fn rest(&mut self, start: &Instant, start_theta: f64, h: f64) {
+    fn rest(&mut self, start: &Instant, at: ShaftPosition, h: f64) {
         let e = Self::rest_energies(start, h);
         let state = &mut self.state;
         state.add_totals(e.input(), e.net_cooling());
         state.averages = balance::averages(&e, &state.parameters, &state.inputs).0;
         state.restart_revolution();
+        self.state.shaft = at;
         self.instant = *start;
-        self.instant_theta = start_theta;
+        self.instant_at = at;
     }
 
     /// The pV loop of the last completed revolution on [`PV_LOOP_POINTS`] crank angles
@@ -524,9 +558,15 @@ impl Simulation {
         self.state.time
     }
 
-    /// Crank angle reached \[rad\].
+    /// Crank angle reached, unwrapped \[rad\]: as a double, precise to its own magnitude
+    /// (ε |θ|); the position it is rounded from ([`Simulation::shaft`]) is exact.
     pub fn crank_angle(&self) -> f64 {
-        self.state.theta
+        self.state.shaft.angle(self.constants.substeps)
+    }
+
+    /// Shaft position reached on the crank-angle grid.
+    pub fn shaft(&self) -> ShaftPosition {
+        self.state.shaft
     }
 
     /// The outputs at the current time.
@@ -570,7 +610,7 @@ impl Simulation {
                 input: self.state.input_total().value(),
                 net_cooling: self.state.net_cooling_total().value(),
             },
-            revolutions: self.state.turned / (2.0 * PI),
+            revolutions: self.state.turned.revolutions(self.constants.substeps),
             gas_mass: self.constants.gas_mass,
         };
     }
@@ -600,8 +640,6 @@ impl Simulation {
         let r = &s.revolution;
         let scalars = [
             ("time", s.time),
-            ("crank angle reached", s.theta),
-            ("angle turned", s.turned),
             ("revolution duration", r.duration),
             ("revolution indicated work", r.indicated_work),
             ("revolution expansion heat", r.expansion_heat),
@@ -611,6 +649,8 @@ impl Simulation {
         if let Some((name, v)) = scalars.iter().find(|(_, v)| !v.is_finite()) {
             return Err(format!("{name} = {v} is not finite"));
         }
+        s.shaft.check()?;
+        s.turned.check()?;
         if !r.loss.all_finite() {
             return Err("the losses of the revolution under way are not finite".into());
         }

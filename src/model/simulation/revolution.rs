@@ -12,57 +12,57 @@
 //! mean of the cycle-average powers at the step's start (the last step's inputs) and end (the
 //! inputs in force): the trapezoid in the inputs' change.
 
-use super::march::{revolution_integral, Grid, RevolutionIntegral};
+use super::march::{revolution_integral, RevolutionIntegral};
+use super::shaft::ShaftPosition;
 use super::{balance, instant_at, Energies, Instant, Simulation};
 
-/// The whole revolutions within a span: from grid index `first` to `last` (both boundaries,
-/// multiples of the substeps), `count` ≥ 1 of them.
+/// The whole revolutions within a span: from the boundary `first` to the boundary `last` (grid
+/// indices, multiples of the substeps), `count` ≥ 1 of them.
 pub(super) struct WholeRevolutions {
     pub first: i64,
     pub last: i64,
     pub count: i64,
 }
 
-/// The whole revolutions between θ0 and θ1 (in the direction from θ0 to θ1), if any.
-pub(super) fn whole_revolutions(grid: &Grid, theta0: f64, theta1: f64) -> Option<WholeRevolutions> {
-    let forwards = theta1 >= theta0;
-    let n = grid.n as i64;
+/// The whole revolutions of `n` substeps between `from` and `to` (in the direction from one to
+/// the other), if any.
+pub(super) fn whole_revolutions(
+    n: usize,
+    from: ShaftPosition,
+    to: ShaftPosition,
+) -> Option<WholeRevolutions> {
+    let forwards = to >= from;
+    let n = n as i64;
     let down = |k: i64| k.div_euclid(n) * n;
     let up = |k: i64| -((-k).div_euclid(n)) * n;
-    let a = grid.at_or_beyond(theta0, forwards);
-    let b = grid.at_or_beyond(theta1, !forwards);
+    // The grid index at or beyond a position along a direction.
+    let beyond = |p: ShaftPosition, up: bool| p.index + i64::from(up && !p.on_grid());
     let (first, last) = if forwards {
-        (up(a), down(b))
+        (up(beyond(from, true)), down(beyond(to, false)))
     } else {
-        (down(a), up(b))
+        (down(beyond(from, false)), up(beyond(to, true)))
     };
     let count = (last - first) / n * if forwards { 1 } else { -1 };
     (count >= 1).then_some(WholeRevolutions { first, last, count })
 }
 
-/// The fraction of the revolution under way turned at θ along the rotation (0 ≤ it < 1): from
-/// the boundary below θ turning `forwards`, from the one above it turning backwards.
-pub(super) fn revolution_position(grid: &Grid, theta: f64, forwards: bool) -> f64 {
-    let n = grid.n as i64;
-    if let Some(k) = grid.index_of(theta) {
-        let p = grid.phase(k) as i64;
-        let p = if forwards { p } else { (n - p) % n };
-        return p as f64 / n as f64;
-    }
-    let turns = theta / (2.0 * std::f64::consts::PI);
-    let f = turns - turns.floor();
-    if forwards {
-        f
+/// The fraction of the revolution under way turned at `at` along the rotation (0 ≤ it < 1):
+/// from the boundary behind it turning `forwards`, from the one ahead of it turning backwards.
+pub(super) fn revolution_position(n: usize, at: ShaftPosition, forwards: bool) -> f64 {
+    let turned = at.phase(n) as f64 + at.fraction;
+    let turned = if forwards || turned == 0.0 {
+        turned
     } else {
-        1.0 - f
-    }
+        n as f64 - turned
+    };
+    turned / n as f64
 }
 
 impl WholeRevolutions {
     /// The segments marched at the two ends of the span (an upper bound).
-    pub fn marched_segments(&self, grid: &Grid, theta0: f64, theta1: f64) -> f64 {
-        let head = (grid.angle(self.first) - theta0).abs() / grid.substep;
-        let tail = (theta1 - grid.angle(self.last)).abs() / grid.substep;
+    pub fn marched_segments(&self, from: ShaftPosition, to: ShaftPosition) -> f64 {
+        let head = from.substeps_to(ShaftPosition::grid(self.first)).abs();
+        let tail = ShaftPosition::grid(self.last).substeps_to(to).abs();
         head.ceil() + tail.ceil() + 2.0
     }
 }
@@ -76,39 +76,31 @@ impl Simulation {
             .get_or_insert_with(|| revolution_integral(model, constants))
     }
 
-    /// The shaft turns from θ0 to θ1 (either direction): the partial revolutions at the ends are
-    /// marched, the whole ones in between come from the cache.
-    pub(super) fn turn(&mut self, start: &Instant, theta0: f64, theta1: f64) {
-        let grid = Grid::new(self.constants.substeps);
+    /// The shaft turns from `from` to `to` (either direction): the partial revolutions at the
+    /// ends are marched, the whole ones in between come from the cache.
+    pub(super) fn turn(&mut self, start: &Instant, from: ShaftPosition, to: ShaftPosition) {
+        let n = self.constants.substeps;
         if self.state.pv.reversed_by(&self.state.inputs) {
             // Reversed: the revolution under way is no revolution; the next begins at the next
             // boundary (at rest, `rest` does the same).
             self.state.restart_revolution();
         }
-        let position = revolution_position(&grid, theta0, theta1 >= theta0);
+        let position = revolution_position(n, from, to >= from);
         self.state.pv.enter(position, self.state.inputs);
         let whole = if self.use_revolution_cache {
-            whole_revolutions(&grid, theta0, theta1)
+            whole_revolutions(n, from, to)
         } else {
             None
         };
         let end = match whole {
-            None => self.march_span(start, theta0, theta1),
+            None => self.march_span(start, from, to),
             Some(w) => {
-                let at_boundary = if grid.index_of(theta0) == Some(w.first) {
-                    *start
-                } else {
-                    self.march_span(start, theta0, grid.angle(w.first))
-                };
+                let at_boundary = self.march_span(start, from, ShaftPosition::grid(w.first));
                 self.skip_revolutions(w.count);
-                if grid.index_of(theta1) == Some(w.last) {
-                    at_boundary
-                } else {
-                    self.march_span(&at_boundary, grid.angle(w.last), theta1)
-                }
+                self.march_span(&at_boundary, ShaftPosition::grid(w.last), to)
             }
         };
-        self.reach(theta0, theta1, end);
+        self.reach(from, to, end);
     }
 
     /// `count` whole revolutions from a boundary, as the march would leave them: the totals grow
@@ -128,16 +120,16 @@ impl Simulation {
         state.close_revolution();
     }
 
-    /// A step of `h` \[s\] of the cycle-averaged model from θ0: no march. The time-resolved
-    /// outputs are the steady cycle's at the step end's crank angle θ0 + ω h.
-    pub(super) fn average_step(&mut self, theta0: f64, h: f64) {
+    /// A step of `h` \[s\] of the cycle-averaged model from `from` to `to` (turned by ω h): no
+    /// march. The time-resolved outputs are the steady cycle's at `to`.
+    pub(super) fn average_step(&mut self, from: ShaftPosition, to: ShaftPosition, h: f64) {
         let omega = self.state.inputs.speed;
         let op = self.state.inputs;
         let energies = if omega != 0.0 {
             self.cached_revolution().energies
         } else {
             // At rest: the constant rates over one second.
-            let at = instant_at(&self.model, &self.constants, theta0);
+            let at = instant_at(&self.model, &self.constants, from);
             let mut e = Energies::default();
             e.add_trapezoid(&at, &at, 1.0);
             e
@@ -151,7 +143,7 @@ impl Simulation {
         self.state.averages = averages;
         self.state.restart_revolution();
         self.state.pv.show_steady(op);
-        self.reach(theta0, theta0 + omega * h, self.instant);
-        self.instant = instant_at(&self.model, &self.constants, self.state.theta);
+        let end = instant_at(&self.model, &self.constants, to);
+        self.reach(from, to, end);
     }
 }

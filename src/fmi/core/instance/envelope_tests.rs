@@ -296,14 +296,19 @@ fn craft(bytes: &[u8], old: f64, new: f64) -> Option<Vec<u8>> {
 fn crafted_states_are_refused() {
     let (mut inst, records) = with_preset("omega");
     assert_eq!(inst.exit_initialization_mode(), Status::Ok);
-    for k in 0..30 {
+    // 31 steps of 140.4 substeps: the shaft between grid points.
+    for k in 0..31 {
         assert_eq!(inst.do_step(k as f64 * 0.013, 0.013, false), Status::Ok);
     }
     let good = bytes(&mut inst);
     let sim = inst.state.simulation.as_ref().unwrap();
-    let (theta, out) = (sim.crank_angle(), *sim.outputs());
+    let (shaft, out) = (sim.shaft(), *sim.outputs());
+    assert!(
+        shaft.fraction > 0.0,
+        "the shaft between grid points: {shaft:?}"
+    );
     let numbers = [
-        ("shaft angle", theta),
+        ("shaft position", shaft.fraction),
         ("average", out.cycle.input_power),
         ("average", out.cycle.COP),
         ("total", out.energy.input),
@@ -314,13 +319,13 @@ fn crafted_states_are_refused() {
         for bad in [f64::NAN, f64::INFINITY, 1e300, -1e300] {
             let Some(crafted) = craft(&good, x, bad) else {
                 assert!(
-                    !matches!(what, "shaft angle" | "time"),
+                    !matches!(what, "shaft position" | "time"),
                     "{what} not in the state"
                 );
                 continue;
             };
             let result = inst.deserialize(&crafted);
-            if what != "shaft angle" && bad.is_finite() {
+            if what != "shaft position" && bad.is_finite() {
                 // A huge but finite average, total or time is not refused as such (no
                 // physical bound is declared for them); accepted, it must step and read out
                 // finitely.
