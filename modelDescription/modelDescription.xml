@@ -216,7 +216,7 @@
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 2 -->
-    <ScalarVariable name="crank_angle" valueReference="1" description="Unwrapped shaft angle theta, 0 with the displacer at top dead centre; over a step the shaft turns as theta(t) + speed (tau - t)" causality="input" variability="continuous">
+    <ScalarVariable name="crank_angle" valueReference="1" description="Unwrapped shaft angle theta, 0 with the displacer at top dead centre; over a step the shaft turns as theta(t) + speed (tau - t). As a double it rounds theta to within 1.1e-16 abs(theta) (6e-8 rad at its maximum of 1e9 rad); the FMU keeps the shaft position itself exactly (whole substeps and a fraction of one), so its results do not depend on how far the shaft has turned" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" min="-1e9" max="1e9" start="0.0"/>
     </ScalarVariable>
     <!-- index 3 -->

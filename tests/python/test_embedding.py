@@ -81,12 +81,22 @@ def test_torque_mean_times_speed_is_the_input_power():
 
 
 def test_cooldown_energy_holds_across_the_coupling():
+    """scripts/cooldown's default run (1800 s in 0.1 s steps, 54 000 revolutions): the cold mass's
+    enthalpy change equals the parasitic load minus the FMU's net-cooling total to round-off
+    (1e-12: the coupling uses the total's increments), and the revolution averages integrated by
+    the master give that total to the README's 2e-4 (they lag the changing temperature by up to a
+    revolution: 1.9e-4 measured). Before issue 20 every cycle average read 0 on 451 rows from
+    t = 1419 s on, and the averages were 1.8e-3 off."""
     from stirling.cooldown import cooldown, time_to
 
-    result = cooldown(stop_time=1500.0, step=0.5, fmu_path=FMU)
+    result = cooldown(fmu_path=FMU)
     balance = result["load_energy"] - result["net_cooling_energy"]
-    assert result["enthalpy_change"] == pytest.approx(balance, rel=0.01)
-    assert result["net_cooling_from_averages"] == pytest.approx(result["net_cooling_energy"], rel=0.01)
+    assert result["enthalpy_change"] == pytest.approx(balance, rel=1e-12)
+    assert result["net_cooling_from_averages"] == pytest.approx(result["net_cooling_energy"], rel=2e-4)
     series = result["series"]
+    # Once the motor has started (the averages are those at rest until a revolution completes),
+    # no average reads 0.
+    turning = series[series["time"] > 2.0]
+    assert np.all(turning["input_power"] > 0) and np.all(turning["mean_pressure"] > 0)
     assert time_to(series, 80.0) is not None
     assert series["T_cold"][-1] == pytest.approx(77.0, abs=0.5)

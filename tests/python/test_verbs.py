@@ -58,6 +58,18 @@ def test_speed_0_runs_and_reports_the_parasitic_leak(tmp_path):
     assert f"{-1e3 * float(last['cycle.net_cooling_power']):.2f} mW" in leak
 
 
+def test_a_negative_speed_runs_backwards_like_any_other_run(tmp_path):
+    """Issue 20: the period of a negative speed was inf, so the run was one 1 s step (2 rows) and
+    the pV plot empty. Backwards it is the forward run's 72 steps a revolution, 30 revolutions."""
+    r = verb("run", "--set", "speed[rpm]=-1800", out=tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert "-30.0 revolutions at -1800 rpm" in r.stdout
+    with (tmp_path / "omega.csv").open() as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) == 30 * 72 + 1
+    assert (tmp_path / "omega-pv.png").stat().st_size > 40_000  # a loop drawn (78 kB)
+
+
 def test_a_value_the_fmu_refuses_is_its_reason_in_one_line(tmp_path):
     line = one_line_error(verb("run", "--set", "T_cold=2000", out=tmp_path), "T_cold", "maximum 1000")
     assert line.startswith("run: the FMU refused")
