@@ -359,13 +359,17 @@ mod tests {
     #[test]
     fn other_versions_and_guids_are_refused_with_a_reason() {
         let bytes = serialize(&sample());
-        let mut v1 = bytes.clone();
-        v1[8..12].copy_from_slice(&1u32.to_le_bytes());
-        let e = deserialize(&v1).unwrap_err();
-        assert!(
-            e.contains("format version 1 (written by an earlier build"),
-            "{e}"
-        );
+        for version in 1..FORMAT_VERSION {
+            let mut older = bytes.clone();
+            older[8..12].copy_from_slice(&version.to_le_bytes());
+            let e = deserialize(&older).unwrap_err();
+            assert!(
+                e.contains(&format!(
+                    "format version {version} (written by an earlier build"
+                )),
+                "{e}"
+            );
+        }
         let mut later = bytes.clone();
         later[8..12].copy_from_slice(&(FORMAT_VERSION + 1).to_le_bytes());
         let e = deserialize(&later).unwrap_err();

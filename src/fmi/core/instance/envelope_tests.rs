@@ -252,8 +252,8 @@ fn the_default_bound_stops_a_huge_step() {
     }
 }
 
-/// A driven crank angle far out (the grid index beyond 2^53) is refused, never marched (it
-/// looped for ever above about 1.6e17 rad).
+/// A driven crank angle far out (beyond the input's declared range; 1.6e17 rad and more is
+/// beyond what a shaft position holds) is refused, never marched (it once looped for ever).
 #[test]
 fn huge_crank_angles_do_not_hang() {
     let (mut inst, _) = with_preset("omega");
