@@ -286,7 +286,8 @@ fn panic_message(payload: &(dyn Any + Send)) -> String {
     }
 }
 
-/// Runs `f` on the instance of `c`, catching any panic.
+/// Runs `f` on the instance of `c`, catching any panic; refused (Error, logged, nothing changed)
+/// while another call holds the instance.
 pub(crate) fn with_instance(
     c: *mut c_void,
     function: &'static str,
