@@ -4,6 +4,7 @@
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 use std::f64::consts::PI;
 use std::hint::black_box;
+use std::time::{Duration, Instant as Clock};
 use stirling_fmu::fmi::core::instance::{Instance, Instantiation, CO_SIMULATION};
 use stirling_fmu::fmi::core::logger::Status;
 use stirling_fmu::fmi::fmi2::abi::VOCABULARY;
@@ -129,10 +130,11 @@ fn started_instance() -> Instance {
     inst
 }
 
-/// The reentrancy guard every call on an instance handle takes (src/fmi/handles.rs): alone, and
-/// around one fmi2DoStep of one substep on the FMI core, against the same doStep without it
-/// (before and after the guard, in one run: `call_guard`, `dostep_unguarded`,
-/// `dostep_guarded`).
+/// The reentrancy guard every call on an instance handle takes (src/fmi/handles.rs): alone
+/// (`call_guard`), and one fmi2DoStep of one substep on the FMI core without it
+/// (`dostep_unguarded`, before) and with it (`dostep_guarded`, after), in one run. The two
+/// doSteps are timed in alternating batches of 32 calls on one instance, each bench keeping its
+/// own batches, so that the machine's load drifts over both alike.
 fn call_guard(c: &mut Criterion) {
     let busy = Busy::default();
     c.bench_function("call_guard", |b| {
@@ -142,24 +144,34 @@ fn call_guard(c: &mut Criterion) {
         })
     });
     let h = 2.0 * PI / variables::start_inputs().speed / 360.0;
-    for guarded in [false, true] {
-        let mut inst = started_instance();
-        let mut t = 0.0;
-        let name = if guarded {
-            "dostep_guarded"
-        } else {
-            "dostep_unguarded"
-        };
+    let mut inst = started_instance();
+    let mut t = 0.0;
+    for (name, wanted) in [("dostep_unguarded", false), ("dostep_guarded", true)] {
         c.bench_function(name, |b| {
-            b.iter(|| {
-                let status = if guarded {
-                    let _entered = black_box(&busy).enter().expect("free");
-                    inst.do_step(t, h, false)
-                } else {
-                    inst.do_step(t, h, false)
-                };
-                t += h;
-                black_box(status)
+            b.iter_custom(|iters| {
+                let mut own = Duration::ZERO;
+                let mut done = 0;
+                while done < iters {
+                    let n = (iters - done).min(32);
+                    for guarded in [true, false] {
+                        let start = Clock::now();
+                        for _ in 0..n {
+                            let status = if guarded {
+                                let _entered = black_box(&busy).enter().expect("free");
+                                inst.do_step(t, h, false)
+                            } else {
+                                inst.do_step(t, h, false)
+                            };
+                            t += h;
+                            black_box(status);
+                        }
+                        if guarded == wanted {
+                            own += start.elapsed();
+                        }
+                    }
+                    done += n;
+                }
+                own
             })
         });
     }
