@@ -10,7 +10,9 @@
 //!   the time to 1e-12 (compensated sums: a few ulps of the total);
 //! - shifted starts: random start angles up to 1e12 rad, random steps, both directions, both
 //!   time resolutions, random input changes: a run gives the same bits as the same run started
-//!   whole revolutions away (nothing the model evaluates depends on how far the shaft turned).
+//!   whole revolutions away (nothing the model evaluates depends on how far the shaft turned);
+//! - beyond 2^53 substeps (once refused: the unwrapped angle no longer named a grid point) the
+//!   shaft steps as at 0; only a step past what a position holds (2^62 substeps) is refused.
 
 use proptest::prelude::*;
 use std::f64::consts::PI;
@@ -182,4 +184,28 @@ proptest! {
         let precision = 4.0 * f64::EPSILON * a.crank_angle().abs().max(b.crank_angle().abs());
         prop_assert!((apart - shift as f64).abs() * 2.0 * PI <= precision.max(1e-9), "{} revolutions apart", apart);
     }
+}
+
+/// Beyond 2^53 substeps, where the old unwrapped angle could no longer even name a grid point,
+/// the shaft steps as it does at 0 (10^15 revolutions, 3.6e17 substeps: the same bits); only a
+/// step whose end a position cannot hold (past 2^62 substeps) is refused, with nothing changed.
+#[test]
+fn beyond_two_to_the_53_substeps_the_shaft_steps_as_at_zero() {
+    let (p, i) = omega_at_1800_rpm();
+    let mut near = Simulation::new(p, i, 0.0).unwrap();
+    let mut far = Simulation::new_turned(p, i, 0.0, 1_000_000_000_000_000).unwrap();
+    assert!(far.shaft().index as f64 > 2f64.powi(53));
+    for h in [0.1, 1e-3, 7.77, 0.0123, 3600.0] {
+        near.step(h).unwrap();
+        far.step(h).unwrap();
+        assert_eq!(bits(&mut near), bits(&mut far), "{h} s");
+    }
+    let before = serde_json::to_string(&far).unwrap();
+    let forever = 1e15; // s: 1.1e19 substeps at 1800 rpm, beyond 2^62 = 4.6e18
+    assert!(far.step(forever).is_err());
+    assert_eq!(serde_json::to_string(&far).unwrap(), before);
+    assert!(near.step(forever).is_err(), "from 0 too");
+    near.step(1e14).unwrap(); // 1.1e18 substeps in one step (3 million years)
+    assert!(near.outputs().all_finite());
+    assert_eq!(near.outputs().cycle, far.outputs().cycle);
 }
