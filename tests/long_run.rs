@@ -209,3 +209,53 @@ fn beyond_two_to_the_53_substeps_the_shaft_steps_as_at_zero() {
     assert!(near.outputs().all_finite());
     assert_eq!(near.outputs().cycle, far.outputs().cycle);
 }
+
+/// At constant inputs a step's outputs are the same bits after 10 or 10^9 revolutions turned
+/// before it (either direction, steps of a fraction of a revolution to many); the running totals
+/// grow by the same amount, to the round-off of their own magnitude (a few ulps).
+#[test]
+fn a_step_after_ten_or_a_billion_revolutions_gives_the_same_outputs() {
+    for sign in [1.0, -1.0] {
+        let (p, mut i) = omega_at_1800_rpm();
+        i.speed *= sign;
+        let period = 2.0 * PI / i.speed.abs();
+        let mut few = Simulation::new(p, i, 0.0).unwrap();
+        let mut many = Simulation::new(p, i, 0.0).unwrap();
+        few.step(10.0 * period).unwrap();
+        many.step(1e9 * period).unwrap();
+        assert_eq!(many.outputs().revolutions, sign * 1e9);
+        for h in [1e-4, 0.0123, 0.1, 1.0, 7.77, 3600.0] {
+            let (a0, b0) = (*few.outputs(), *many.outputs());
+            few.step(h).unwrap();
+            many.step(h).unwrap();
+            let (a, b) = (*few.outputs(), *many.outputs());
+            let mut same = b;
+            same.energy = a.energy;
+            same.revolutions = a.revolutions;
+            assert_eq!(format!("{a:?}"), format!("{same:?}"), "{h} s");
+            for (x0, x, y0, y) in [
+                (
+                    a0.energy.input,
+                    a.energy.input,
+                    b0.energy.input,
+                    b.energy.input,
+                ),
+                (
+                    a0.energy.net_cooling,
+                    a.energy.net_cooling,
+                    b0.energy.net_cooling,
+                    b.energy.net_cooling,
+                ),
+                (a0.revolutions, a.revolutions, b0.revolutions, b.revolutions),
+            ] {
+                let ulps = 4.0 * f64::EPSILON * y.abs();
+                assert!(
+                    ((y - y0) - (x - x0)).abs() <= ulps,
+                    "{h} s: {} vs {}",
+                    y - y0,
+                    x - x0
+                );
+            }
+        }
+    }
+}
