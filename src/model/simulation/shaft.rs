@@ -19,9 +19,10 @@ const SNAP: f64 = 1e-9;
 /// The snap of a long step, in units of the round-off (ε |t|) of its end `t` in substeps.
 const END_SNAP_ULPS: f64 = 16.0;
 
-/// The largest |grid index| a position may reach: 2⁶² (4.6e18 substeps, 7e15 revolutions at
-/// 360 substeps, millions of years at the top speed), far from `i64`'s limits so that no
-/// arithmetic on an index overflows. A step that would pass it is refused.
+/// The largest |grid index| a position may reach: 2⁶² (4.6e18 substeps: 1.3e16 revolutions at
+/// 360 substeps a revolution, 2.5 million years at the top speed of 1000 rad/s; 900 years with
+/// the most substeps, 10⁶), far from `i64`'s limits so that no arithmetic on an index overflows.
+/// A step that would pass it is refused.
 pub const MAX_GRID_INDEX: f64 = 4_611_686_018_427_387_904.0;
 
 /// A shaft position on the grid of `n` points a revolution (`n` is the simulation's, fixed).
