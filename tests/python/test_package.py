@@ -90,7 +90,8 @@ def test_the_library_needs_only_the_c_runtime(archive, tmp_path):
 
 
 def test_documentation_covers_the_model_variables_presets_and_calibration(archive):
-    doc = archive.read("documentation/index.html").decode("utf-8")
+    # variable names may wrap after their dots and underscores (<wbr>)
+    doc = archive.read("documentation/index.html").decode("utf-8").replace("<wbr>", "")
     for v in MD.modelVariables:
         assert f"<code>{v.name}</code>" in doc, v.name
     for heading in ("Model reference", "Assumptions", "Variables", "Presets", "Calibration"):

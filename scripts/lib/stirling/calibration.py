@@ -21,18 +21,33 @@ import argparse
 import csv
 import json
 import math
+import os
 import subprocess
 import sys
 from pathlib import Path
 
-import numpy as np
-
-from . import units
+from . import cli, units
 from . import description as desc
-from .figures import plt
-from .fmu import ROOT
+from .paths import ROOT, TARGET
+
+np = cli.lazy("numpy")
+figures = cli.lazy("stirling.figures")
 
 REPORT = ROOT / "report" / "calibration"
+DEFAULT_BINARY = TARGET / "release" / "calibrate"
+
+
+def build_tool() -> None:
+    """cargo build --release --features calibration --bin calibrate (scripts/calibrate asks for it,
+    after the arguments parse); its output goes to target/calibrate-build.log, shown on failure."""
+    log = TARGET / "calibrate-build.log"
+    log.parent.mkdir(parents=True, exist_ok=True)
+    with log.open("w") as f:
+        code = subprocess.run(["cargo", "build", "--release", "--quiet", "--features", "calibration", "--bin",
+                               "calibrate"], cwd=ROOT, stdout=f, stderr=subprocess.STDOUT).returncode
+    if code != 0:
+        sys.stderr.write(log.read_text())
+        raise SystemExit(f"calibrate: the Rust tool did not build (log above, also in {log})")
 
 
 def _types() -> dict[str, str]:
@@ -149,8 +164,11 @@ def main(argv=None) -> int:
     parser.add_argument("--skip-invalid", action="store_true", help="leave out rows the model refuses")
     parser.add_argument("--jacobian", choices=["forward", "central"], default="forward")
     parser.add_argument("--max-iterations", type=int, default=200)
-    parser.add_argument("--binary", type=Path, default=ROOT / "target" / "release" / "calibrate")
+    parser.add_argument("--binary", type=Path, default=DEFAULT_BINARY,
+                        help="the Rust fitting tool (default: target/release/calibrate, built by scripts/calibrate)")
     args = parser.parse_args(argv)
+    if os.environ.pop("STIRLING_BUILD_CALIBRATE", None) and args.binary == DEFAULT_BINARY:
+        build_tool()
 
     if not args.data.exists():
         raise SystemExit(f"calibrate: {args.data}: no such file")
@@ -212,7 +230,7 @@ def draw(fit: dict, shown: dict, fit_units: dict, report: Path) -> None:
     spread = 1.0 if fit["sigmas_given"] else math.sqrt(chi if chi is not None else float("nan"))
     label = "given σ" if fit["sigmas_given"] else "fitted scatter (no σ given)"
 
-    fig, axes = plt.subplots(1, len(outputs), figsize=(4.6 * len(outputs), 4.4), squeeze=False)
+    fig, axes = figures.plt.subplots(1, len(outputs), figsize=(4.6 * len(outputs), 4.4), squeeze=False)
     for k, (name, ax) in enumerate(zip(outputs, axes[0])):
         u = _display(name, shown)
         rs = [r for r in residuals if r["output"] == k]
@@ -236,12 +254,12 @@ def draw(fit: dict, shown: dict, fit_units: dict, report: Path) -> None:
     fig.suptitle(f"Calibration on {fit['data']}: measured against the fitted model", fontsize=10)
     fig.tight_layout(rect=(0, 0, 1, 0.95))
     fig.savefig(report / "parity.png", dpi=120)
-    plt.close(fig)
+    figures.plt.close(fig)
 
     inputs = [(j, v) for j, v in enumerate(varied)
               if len({p["settings"][j] for p in points if p["settings"][j] is not None}) > 1]
     columns = inputs or [(None, "point")]
-    fig, axes = plt.subplots(len(outputs), len(columns), figsize=(4.4 * len(columns), 3.0 * len(outputs)),
+    fig, axes = figures.plt.subplots(len(outputs), len(columns), figsize=(4.4 * len(columns), 3.0 * len(outputs)),
                              squeeze=False)
     for k, name in enumerate(outputs):
         rs = [r for r in residuals if r["output"] == k]
@@ -262,7 +280,7 @@ def draw(fit: dict, shown: dict, fit_units: dict, report: Path) -> None:
     fig.suptitle(f"Residuals in units of the {label}; band: ±1", fontsize=10)
     fig.tight_layout(rect=(0, 0, 1, 0.95))
     fig.savefig(report / "residuals.png", dpi=120)
-    plt.close(fig)
+    figures.plt.close(fig)
 
     lines = [f"# Calibration on {fit['data']}", "",
              f"Preset `{fit['preset']}`, {len(points)} points, {len(residuals)} measurements, "

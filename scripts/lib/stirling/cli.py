@@ -7,18 +7,69 @@ stderr, `VERB: message`, and exits non-zero. `--debug` (any verb) shows the trac
 from __future__ import annotations
 
 import argparse
+import importlib.util
 import os
 import sys
 
 from .errors import UserError
 
 
+def lazy(name: str):
+    """The module `name`, imported when first used: the verbs answer --help and usage errors
+    without paying for numpy, fmpy, matplotlib or Dask (seconds on a busy machine)."""
+    if name in sys.modules:
+        return sys.modules[name]
+    spec = importlib.util.find_spec(name)
+    if spec is None:
+        raise ModuleNotFoundError(f"No module named {name!r}", name=name)
+    loader = importlib.util.LazyLoader(spec.loader)
+    spec.loader = loader
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[name] = module
+    loader.exec_module(module)
+    return module
+
+
 class Parser(argparse.ArgumentParser):
-    """argparse with one-line errors: `VERB: message (see --help)`."""
+    """argparse with one-line errors: `VERB: message (see --help)`; once the arguments parse, the
+    FMU the verb will use is built if the launcher asked for it (see `build_fmu`)."""
 
     def error(self, message):
         print(f"{self.prog}: {message} (see --help)", file=sys.stderr)
         sys.exit(2)
+
+    def parse_args(self, args=None, namespace=None):
+        parsed = super().parse_args(args, namespace)
+        fmu = getattr(parsed, "fmu", None)
+        if os.environ.get("STIRLING_BUILD_FMU") and fmu is not None:
+            build_fmu(fmu)
+        return parsed
+
+
+def build_fmu(fmu) -> None:
+    """Builds the host's FMU (scripts/build-fmu --platforms linux64) when `fmu` is the package
+    that scripts/lib/launch.sh named in STIRLING_FMU and asked to build (STIRLING_BUILD_FMU):
+    after the arguments parse, so that --help and a usage error build nothing. Once per process."""
+    from pathlib import Path
+
+    from .paths import CHECKOUT, TARGET
+
+    platform = os.environ.pop("STIRLING_BUILD_FMU", "")
+    if CHECKOUT is None or Path(fmu) != Path(os.environ.get("STIRLING_FMU", "")):
+        return
+    import subprocess
+
+    if not Path(fmu).exists():
+        print(f"building the FMU for {platform} only, the host (scripts/build-fmu builds every platform; the first "
+              "build takes a few minutes)", file=sys.stderr)
+    log = TARGET / "build-fmu.log"
+    log.parent.mkdir(parents=True, exist_ok=True)
+    with log.open("w") as f:
+        code = subprocess.run([str(CHECKOUT / "scripts" / "build-fmu"), "--platforms", platform,
+                               "--out", str(Path(fmu).parent)], stdout=subprocess.DEVNULL, stderr=f).returncode
+    if code != 0:
+        sys.stderr.write(log.read_text())
+        raise UserError(f"the FMU did not build (log above, also in {log})")
 
 
 def parser(prog: str, doc: str | None, **kwargs) -> Parser:

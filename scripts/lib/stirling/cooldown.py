@@ -14,13 +14,11 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import numpy as np
-from fmpy import extract
-from fmpy.fmi2 import FMU2Slave
-
-from . import cli
+from . import cli, paths
 from .errors import UserError
-from . import fmu
+
+np = cli.lazy("numpy")
+fmu = cli.lazy("stirling.fmu")
 
 GAS_CONSTANT = 8.314462618  # J/(mol K)
 STEFAN_BOLTZMANN = 5.670374419e-8  # W/(m² K⁴)
@@ -139,7 +137,7 @@ class SpeedController:
 
 def cooldown(stop_time: float = 1800.0, step: float = 0.1, t_hot: float = 300.0, t_start: float = 290.0,
              head: DetectorHead | None = None, controller: SpeedController | None = None,
-             fmu_path: Path = fmu.FMU_PATH, time_resolution: str = "crank_angle") -> dict:
+             fmu_path: Path = paths.FMU_PATH, time_resolution: str = "crank_angle") -> dict:
     """Runs the coupled cooldown; returns the time series, the energy check and the seconds spent
     in the FMU's calls (`fmu_seconds`: setReal, doStep and getReal of the stepping loop).
     `time_resolution` is the FMU parameter: `crank_angle` (the march) or `cycle_average`."""
@@ -151,6 +149,9 @@ def cooldown(stop_time: float = 1800.0, step: float = 0.1, t_hot: float = 300.0,
     if time_resolution != "crank_angle":  # the default; an FMU before issue 12 runs the march only
         overrides["time_resolution"] = time_resolution
     values = fmu.start_values("omega", overrides, fmu_path)
+    from fmpy import extract
+    from fmpy.fmi2 import FMU2Slave
+
     unzipped = extract(str(fmu_path))
     slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipped,
                       modelIdentifier=md.coSimulation.modelIdentifier, instanceName="cooldown")
@@ -277,8 +278,8 @@ def main() -> None:
                              f"step whose energy totals and time to 80 K stay within 0.1 %% and 1 %% of the march at "
                              f"0.1 s, tests/python/test_cycle_average.py; at 2 s the input energy is 0.19 %% off)")
     parser.add_argument("--t-hot", type=float, default=300.0, help="hot-end (radiator) temperature (K)")
-    parser.add_argument("--out", type=Path, default=fmu.ROOT / "report", help="output folder")
-    parser.add_argument("--fmu", type=Path, default=fmu.FMU_PATH, help="the .fmu (default: $STIRLING_FMU, the linux64 package the verb built, target/fmu/linux64/)")
+    parser.add_argument("--out", type=Path, default=paths.ROOT / "report", help="output folder")
+    parser.add_argument("--fmu", type=Path, default=paths.FMU_PATH, help="the .fmu (default: $STIRLING_FMU, the linux64 package the verb built, target/fmu/linux64/)")
     parser.add_argument("--time-resolution", choices=["crank_angle", "cycle_average"], default="crank_angle",
                         help="the FMU's time_resolution: the crank-angle march (default) or the cycle-averaged model")
     args = parser.parse_args()

@@ -1,11 +1,16 @@
-"""The FMU's documentation/index.html: the model reference (modelDescription/documentation/model.md,
-rendered from Markdown, its SVG figures inlined so that the page needs nothing else), then the
-variables, presets and log categories from the model description and the .ssv files. The FMI 3
-FMU's page (`fmi_version="3.0"`) names its types, value references and functions, and lists its
-pV-loop arrays, from the same description through stirling.fmi3's mapping.
+"""The FMU's documentation/index.html, a user guide that stands alone: a table of contents, the
+user and coupling guide (modelDescription/documentation/guide.md, with the table of what each input
+and output means over a step, from the description), the model reference (model.md, its SVG
+figures inlined), then the variables, presets and log categories from the model description and
+the .ssv files. Nothing is fetched when the page is viewed. The FMI 3 FMU's page
+(`fmi_version="3.0"`) names its types, value references and functions, and lists its pV-loop
+arrays, from the same description through stirling.fmi3's mapping.
 
-Used by scripts/build-fmu; `python -m stirling.docs OUT.html` writes the page from the repository's
-description (for a look in a browser without building the FMU).
+Used by scripts/build-fmu; scripts/docs (`python -m stirling.docs`) writes the pages from the
+repository's description, to look at in a browser without building the FMU:
+
+    scripts/docs                    target/doc/index.html and target/doc/fmi3/index.html
+    scripts/docs --out DIR          into DIR
 """
 
 from __future__ import annotations
@@ -17,17 +22,25 @@ from pathlib import Path
 from . import description as desc
 from . import fmi3
 from . import ssv
-from .paths import DOCUMENTATION, PRESETS
+from .paths import DOCUMENTATION, PRESETS, TARGET
 
 MODEL_REFERENCE = DOCUMENTATION / "model.md"
+GUIDE = DOCUMENTATION / "guide.md"
+COUPLING_MARK = "<!-- coupling-table -->"
 
+# Readable at 1280 px and on a phone: the body is at most 64em wide, tables wrap their cells
+# (variable names after their dots and underscores) instead of scrolling, code blocks scroll within themselves.
 STYLE = """
-body{font-family:system-ui,sans-serif;max-width:62em;margin:auto;padding:1em 1.5em;line-height:1.45;color:#222}
-table{border-collapse:collapse;font-size:90%;margin:.6em 0;display:block;overflow-x:auto;max-width:100%}td,th{border:1px solid #bbb;padding:2px 6px;vertical-align:top}
+body{font-family:system-ui,sans-serif;max-width:64em;margin:auto;padding:1em 1.5em;line-height:1.45;color:#222}
+table{border-collapse:collapse;font-size:90%;margin:.6em 0;width:100%}
+td,th{border:1px solid #bbb;padding:2px 6px;vertical-align:top;text-align:left;overflow-wrap:anywhere}td code{overflow-wrap:normal}
 th{background:#eee}code{background:#f4f4f4;padding:0 2px}pre{background:#f6f6f6;border-left:3px solid #9ab;
-padding:.5em .8em;overflow-x:auto;line-height:1.35}pre code{background:none}.cal{background:#fff3c4;font-weight:bold}
+padding:.5em .8em;overflow-x:auto;line-height:1.35;max-width:100%}pre code{background:none}.cal{background:#fff3c4;font-weight:bold}
 h1{border-bottom:2px solid #9ab}h2{border-bottom:1px solid #ccc;margin-top:1.6em}figure{margin:1em 0;text-align:center}
-svg{max-width:100%;height:auto}.toc ul{columns:2}nav.toc{background:#f8f8f8;padding:.3em 1em;border:1px solid #ddd}
+svg{max-width:100%;height:auto}nav.toc{background:#f8f8f8;padding:.3em 1em;border:1px solid #ddd}
+nav.toc>ul{columns:2;column-gap:2em}nav.toc ul ul{font-size:92%}.meta{color:#555;font-size:88%}
+table.variables td:nth-child(1){width:17%}table.variables td:nth-child(2){width:9%}
+table.variables td:nth-child(3),table.variables td:nth-child(4),table.variables td:nth-child(5){width:9%}
 """
 
 
@@ -92,23 +105,16 @@ def index_html(d: desc.Description, model_reference: Path = MODEL_REFERENCE, pre
         parts.append("<tr><th>default experiment</th><td>"
                      + ", ".join(f"{k} = {text(v)}" for k, v in d.experiment.items()) + "</td></tr>")
     parts.append("</table>")
-    parts.append(
-        "<h2>Use from fmpy</h2><pre><code>import fmpy\nimport stirling   # the project's Python package "
-        "(scripts/setup installs it in .venv)\n\n"
-        "result = fmpy.simulate_fmu('StirlingCryocooler.fmu', stop_time=1.0,\n"
-        "                           start_values=stirling.start_values('omega', {'T_cold': 80.0}),\n"
-        "                           output=['cycle.net_cooling_power', 'cycle.input_power', 'cycle.COP'])\n"
-        "print(result['cycle.COP'][-1])</code></pre>"
-        "<p>Without the package, give SI values and enumerations as their integer values (the tables below); "
-        "the presets in <code>resources/</code> are SSP parameter sets.</p>"
-    )
+    intro = len(parts)
+    guide = render_markdown(GUIDE.read_text(), GUIDE.parent)
+    if COUPLING_MARK not in guide:
+        raise ValueError(f"{GUIDE} has no {COUPLING_MARK} for the coupling table")
+    parts.append(guide.replace(COUPLING_MARK, coupling_table(d, v3)))
     if v3:
         parts.append(
-            "<p>The pV loop of the last completed revolution is four Float64 arrays of "
-            f"{fmi3.PV_LOOP_POINTS} elements (value references {fmi3.PV_LOOP_VR} to "
-            f"{fmi3.PV_LOOP_VR + len(fmi3.PV_LOOP) - 1}, the end of the variable table); one "
-            "<code>fmi3GetFloat64</code> call reads them all, row-major, with nValues = "
-            f"{len(fmi3.PV_LOOP)} &times; {fmi3.PV_LOOP_POINTS}:</p><pre><code>"
+            "<p>Reading the pV arrays from fmpy (value references "
+            f"{fmi3.PV_LOOP_VR} to {fmi3.PV_LOOP_VR + len(fmi3.PV_LOOP) - 1}, {fmi3.PV_LOOP_POINTS} elements each):</p>"
+            "<pre><code>"
             "from fmpy import extract, read_model_description\nfrom fmpy.fmi3 import FMU3Slave\n\n"
             "md = read_model_description('StirlingCryocooler.fmu')\n"
             "fmu = FMU3Slave(guid=md.guid, unzipDirectory=extract('StirlingCryocooler.fmu'),\n"
@@ -118,6 +124,7 @@ def index_html(d: desc.Description, model_reference: Path = MODEL_REFERENCE, pre
             f"p, v_c, v_e = (fmu.getFloat64([{fmi3.PV_LOOP_VR} + k], nValues={fmi3.PV_LOOP_POINTS}) "
             "for k in (1, 2, 3))</code></pre>")
     parts.append(render_markdown(model_reference.read_text(), model_reference.parent))
+    parts.append('<h1 id="tables">Variables, presets and log categories</h1>')
     parts += variables_section(d, v3)
     parts += presets_section(d, presets)
     parts.append("<h2 id=\"log-categories\">Log categories</h2><table><tr><th>name</th><th>description</th></tr>")
@@ -128,14 +135,102 @@ def index_html(d: desc.Description, model_reference: Path = MODEL_REFERENCE, pre
     parts.append("</table><p>Status messages (warnings, errors, fatal) are on by default; <code>logFmiCalls</code> "
                  f"follows <code>loggingOn</code>; <code>fmi{fmi_version[0]}SetDebugLogging</code> switches any of "
                  "them.</p>")
-    parts.append("</body></html>")
-    return "\n".join(parts) + "\n"
+    head, body = parts[:intro], parts[intro:]
+    body_html = "\n".join(body)
+    return "\n".join(head + [table_of_contents(body_html), body_html, "</body></html>"]) + "\n"
+
+
+def table_of_contents(body: str) -> str:
+    """The page's contents: each part (h1) with its sections (h2), and the user guide's
+    subsections (h3) too."""
+    items: list[tuple[int, str, str]] = []
+    for m in re.finditer(r'<h([123]) id="([^"]+)"[^>]*>(.*?)</h\1>', body, re.S):
+        items.append((int(m.group(1)), m.group(2), re.sub(r"<[^>]+>", "", m.group(3))))
+    ids = [i for _, i, _ in items]
+    duplicates = sorted({i for i in ids if ids.count(i) > 1})
+    if duplicates:
+        raise ValueError(f"the documentation has duplicate section ids: {', '.join(duplicates)}")
+    out = ['<nav class="toc" id="contents"><b>Contents</b><ul>']
+    part, level = None, 1
+    for depth, ident, title in items:
+        if depth == 3 and part != "user-guide":
+            continue
+        while level < depth:
+            out.append("<ul>")
+            level += 1
+        while level > depth:
+            out.append("</ul></li>")
+            level -= 1
+        if out[-1].endswith("</a>"):
+            out.append("</li>")
+        out.append(f'<li><a href="#{ident}">{title}</a>')
+        if depth == 1:
+            part = ident
+    while level > 1:
+        out.append("</ul></li>")
+        level -= 1
+    if out[-1].endswith("</a>"):
+        out.append("</li>")
+    out.append("</ul></nav>")
+    return "".join(out)
+
+
+# What an output means at a communication point, by its name (the first prefix that matches).
+MEANINGS = [
+    ("cycle.loss.", "mean of each loss over the last completed revolution"),
+    ("cycle.exergy_loss.", "exergy destroyed by each loss over the last completed revolution"),
+    ("cycle.", "average over the last completed revolution (see what cycle.* reads)"),
+    ("loss.", "instantaneous rate of each loss at the step's end"),
+    ("energy.", "running total since the start; its change over a step is that step's energy"),
+    ("revolutions", "running total since the start (negative turning backwards)"),
+    ("gas_mass", "at the step's end (constant with charge_mode = fixed_mass)"),
+    ("pv.", "the last completed revolution on 360 crank angles"),
+]
+GROUPED = ("cycle.loss.", "cycle.exergy_loss.", "loss.")
+
+
+def _meaning(v: desc.Variable) -> str:
+    if v.causality == "input":
+        return "held over the step at the value set before it"
+    for prefix, meaning in MEANINGS:
+        if v.name.startswith(prefix):
+            return meaning
+    return "instantaneous value at the step's end"
+
+
+def coupling_table(d: desc.Description, v3: bool = False) -> str:
+    """Every input and output with its unit and what it means over a step; the per-loss outputs
+    as one row per family."""
+    rows = []
+    seen: dict[str, list[str]] = {}
+    for v in d.variables:
+        if v.causality not in ("input", "output"):
+            continue
+        family = next((g for g in GROUPED if v.name.startswith(g)), None)
+        unit = v.unit + (f" ({v.display_unit})" if v.display_unit else "")
+        if family:
+            if family not in seen:
+                seen[family] = []
+                rows.append((f"{family}NAME", unit, _meaning(v), seen[family]))
+            seen[family].append(v.name[len(family):])
+            continue
+        rows.append((v.name, unit, f"{_meaning(v)}: {v.description}", None))
+    for name, unit, display, description in (fmi3.PV_LOOP if v3 else ()):
+        rows.append((name, f"{unit} ({display})", f"{MEANINGS[-1][1]}: {description}", None))
+    out = ['<table class="coupling"><tr><th>variable</th><th>unit (display)</th><th>after a step from t to t + h</th></tr>']
+    for name, unit, meaning, names in rows:
+        extra = f" (NAME: {', '.join(names)})" if names else ""
+        out.append(f"<tr><td><code>{_breakable(name)}</code></td><td>{text(unit)}</td><td>{text(meaning + extra)}</td></tr>")
+    out.append("</table>")
+    return "".join(out)
 
 
 def variables_section(d: desc.Description, v3: bool = False) -> list[str]:
     """The variable table; for the FMI 3 FMU with its types, value references and arrays."""
-    parts = ['<h2 id="variables">Variables</h2><table><tr><th>name</th><th>vr</th><th>causality</th>'
-             "<th>variability</th><th>type</th><th>unit (display)</th><th>start</th><th>min</th><th>max</th>"
+    parts = ['<h2 id="variables">Variables</h2><p>Each name carries, below it, its value reference, causality, '
+             "variability and type; the unit is the SI unit, with the display unit in brackets; start, min and max "
+             "are SI.</p>"
+             '<table class="variables"><tr><th>name</th><th>unit (display)</th><th>start</th><th>min</th><th>max</th>'
              "<th>description</th></tr>"]
     for v in d.variables:
         unit = v.unit + (f" ({v.display_unit})" if v.display_unit else "")
@@ -147,17 +242,22 @@ def variables_section(d: desc.Description, v3: bool = False) -> list[str]:
             description += "<br>" + "; ".join(f"{text(i.name)} = {i.value}: {text(words(i.description))}"
                                               for i in v.items)
         parts.append(
-            f"<tr><td><code>{text(v.name)}</code></td><td>{vr}</td><td>{text(v.causality)}</td>"
-            f"<td>{text(v.variability)}</td><td>{text(kind)}</td><td>{text(unit)}</td>"
+            f"<tr><td><code>{_breakable(v.name)}</code><br><span class=\"meta\">vr {vr}, {text(v.causality)}, "
+            f"{text(v.variability)}, {text(kind)}</span></td><td>{text(unit)}</td>"
             f"<td>{text(_value(v, v.start) if v.start is not None else '')}</td><td>{text(v.min_text)}</td>"
             f"<td>{text(v.max_text)}</td><td>{description}</td></tr>")
     for k, (name, unit, display, description) in enumerate(fmi3.PV_LOOP if v3 else ()):
         parts.append(
-            f"<tr><td><code>{text(name)}</code></td><td>{fmi3.PV_LOOP_VR + k}</td><td>output</td><td>continuous</td>"
-            f"<td>Float64[{fmi3.PV_LOOP_POINTS}]</td><td>{text(unit)} ({text(display)})</td><td></td><td></td><td></td>"
-            f"<td>{text(description)}</td></tr>")
+            f"<tr><td><code>{_breakable(name)}</code><br><span class=\"meta\">vr {fmi3.PV_LOOP_VR + k}, output, "
+            f"continuous, Float64[{fmi3.PV_LOOP_POINTS}]</span></td><td>{text(unit)} ({text(display)})</td>"
+            f"<td></td><td></td><td></td><td>{text(description)}</td></tr>")
     parts.append("</table>")
     return parts
+
+
+def _breakable(name: str) -> str:
+    """A variable name that wraps only after its dots and underscores (<wbr>), not mid-word."""
+    return "<wbr>".join(text(part) for part in re.split(r"(?<=[._])", name))
 
 
 def presets_section(d: desc.Description, folder: Path) -> list[str]:
@@ -198,11 +298,16 @@ def presets_section(d: desc.Description, folder: Path) -> list[str]:
 def main(argv=None) -> None:
     from .cli import parser
 
-    p = parser("python -m stirling.docs", __doc__)
-    p.add_argument("out", type=Path, help="the HTML file to write")
+    p = parser("scripts/docs", __doc__)
+    p.add_argument("--out", type=Path, default=TARGET / "doc",
+                   help="folder of index.html, and of fmi3/index.html for the FMI 3 FMU (default target/doc)")
     args = p.parse_args(argv)
-    args.out.write_text(index_html(desc.read()))
-    print(args.out)
+    d = desc.read()
+    (args.out / "fmi3").mkdir(parents=True, exist_ok=True)
+    (args.out / "index.html").write_text(index_html(d))
+    (args.out / "fmi3" / "index.html").write_text(index_html(d, fmi_version="3.0"))
+    print(args.out / "index.html")
+    print(args.out / "fmi3" / "index.html")
 
 
 if __name__ == "__main__":

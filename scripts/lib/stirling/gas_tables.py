@@ -26,11 +26,10 @@ Ranges (T in K, p in Pa); every grid point is checked to be single-phase gas or 
 
 import os
 
-import CoolProp
-import CoolProp.CoolProp as CP
-import numpy as np
-
 from . import cli
+
+CoolProp = cli.lazy("CoolProp")
+np = cli.lazy("numpy")
 from .paths import ROOT
 
 # Universal gas constant [J/(mol K)], CODATA 2018 (exact); the model's value.
@@ -56,16 +55,16 @@ SINGLE_PHASE = {"gas", "supercritical_gas", "supercritical"}
 
 def gas_constant(fluid):
     """The model's specific gas constant r = R / M [J/(kg K)]."""
-    return R_UNIVERSAL / CP.PropsSI("M", fluid)
+    return R_UNIVERSAL / CoolProp.CoolProp.PropsSI("M", fluid)
 
 
 def coolprop_point(fluid, T, p):
     """(rho, cp0, mu, k) from CoolProp at T, p; fails if the point is not single-phase gas."""
-    phase = CP.PhaseSI("T", T, "P", p, fluid)
+    phase = CoolProp.CoolProp.PhaseSI("T", T, "P", p, fluid)
     if phase not in SINGLE_PHASE:
         raise SystemExit(f"{fluid} at {T} K, {p} Pa is {phase}, not a gas: fix the range")
     return tuple(
-        CP.PropsSI(key, "T", T, "P", p, fluid) for key in ("Dmass", "CP0MASS", "V", "L")
+        CoolProp.CoolProp.PropsSI(key, "T", T, "P", p, fluid) for key in ("Dmass", "CP0MASS", "V", "L")
     )
 
 
@@ -93,8 +92,8 @@ def write_tables():
         with open(path, "w") as f:
             f.write(f"# CoolProp {CoolProp.__version__}, fluid {fluid}, written by scripts/gas-tables\n")
             f.write(f"# range {T0:g}-{T1:g} K, {p0 / 1e6:g}-{p1 / 1e6:g} MPa; rho is CoolProp's real density\n")
-            f.write(f"# molar_mass_kg_mol={CP.PropsSI('M', fluid)!r}\n")
-            f.write(f"# gas_constant_J_molK={CP.PropsSI('gas_constant', fluid)!r}\n")
+            f.write(f"# molar_mass_kg_mol={CoolProp.CoolProp.PropsSI('M', fluid)!r}\n")
+            f.write(f"# gas_constant_J_molK={CoolProp.CoolProp.PropsSI('gas_constant', fluid)!r}\n")
             f.write("T_K,p_Pa,rho_kg_m3,cp0_J_kgK,mu_Pa_s,k_W_mK\n")
             for T in table_temperatures(name):
                 for p in TABLE_PRESSURES:
@@ -200,7 +199,7 @@ def fit(names):
         on_fit, i = report("cp", cp_model(d, T, r) / cp0 - 1)
         on_tab, j = report("cp", cp_model(d, Tc, r) / cp0c - 1)
         print(f"//   cp: fit grid {on_fit} at {T[i]:.1f} K; tables {on_tab} at {Tc[j]:g} K")
-        print(f"molar_mass: {rust_float(CP.PropsSI('M', fluid), trim=True)},")
+        print(f"molar_mass: {rust_float(CoolProp.CoolProp.PropsSI('M', fluid), trim=True)},")
         print("cp_over_r: [" + ", ".join(rust_float(v) for v in d) + "],")
         for label, theta in (("viscosity", theta_mu), ("conductivity", theta_k)):
             print(f"{label}: TransportFit {{")

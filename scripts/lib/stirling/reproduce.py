@@ -15,22 +15,25 @@ import math
 import os
 from pathlib import Path
 
-import numpy as np
+from . import cli, paths
 
-from . import cli
-from . import budget, figures, fmu, reproduction as rep, study
-from .figures import COOLING, INPUT, PAPER
+np = cli.lazy("numpy")
+budget = cli.lazy("stirling.budget")
+figures = cli.lazy("stirling.figures")
+fmu = cli.lazy("stirling.fmu")
+rep = cli.lazy("stirling.reproduction")
+study = cli.lazy("stirling.study")
 
 
 def main(argv=None) -> None:
     imported = time.perf_counter() - _IMPORT_STARTED
     parser = cli.parser("scripts/reproduce", __doc__)
-    parser.add_argument("--out", type=Path, default=fmu.ROOT / "report", help="output folder (default report/)")
+    parser.add_argument("--out", type=Path, default=paths.ROOT / "report", help="output folder (default report/)")
     study.engine_arguments(parser)
     parser.add_argument("--dashboard", action="store_true", help="serve the local cluster's dashboard on :8787")
     parser.add_argument("--progress", action=argparse.BooleanOptionalAction, default=None,
                         help="progress bar (default: on a terminal)")
-    parser.add_argument("--fmu", type=Path, default=fmu.FMU_PATH, help="the .fmu (default: $STIRLING_FMU, the linux64 package the verb built, target/fmu/linux64/)")
+    parser.add_argument("--fmu", type=Path, default=paths.FMU_PATH, help="the .fmu (default: $STIRLING_FMU, the linux64 package the verb built, target/fmu/linux64/)")
     args = parser.parse_args(argv)
 
     started = time.perf_counter()
@@ -117,7 +120,7 @@ def _json(x):
 
 def _rel(p: Path) -> str:
     p = p.resolve()
-    return str(p.relative_to(fmu.ROOT)) if p.is_relative_to(fmu.ROOT) else str(p)
+    return str(p.relative_to(paths.ROOT)) if p.is_relative_to(paths.ROOT) else str(p)
 
 
 def write_csv(path: Path, header: list[str], columns: list) -> Path:
@@ -228,7 +231,7 @@ def write_figures(out: Path, data: dict, opt: dict, omega: dict, table: list[dic
 
     def speed_marks(a, a2):
         figures.paper_line(a, 2500, "paper: input power nearly linear\nonly up to 2500 rpm", y=0.88, style=":")
-        a2.axhline(0, color=COOLING, lw=0.7, alpha=0.6)
+        a2.axhline(0, color=figures.COOLING, lw=0.7, alpha=0.6)
 
     standard("speed", "9", "Rotation speed (rpm)", "input and cooling power vs rotation speed", marks=[speed_marks],
              legend_loc="upper left")
@@ -238,8 +241,8 @@ def write_figures(out: Path, data: dict, opt: dict, omega: dict, table: list[dic
     def clearance_marks(a, a2):
         figures.paper_line(a, 160, "paper:\ncooling max\n≈ 160 µm", y=0.40)
         figures.optimum_marker(a2, oc["x"], oc["y"] * 1e3, f"this FMU: max {oc['y'] * 1e3:.1f} mW at {oc['x']:.0f} µm",
-                               COOLING, text_at=(0.62, 0.70))
-        a2.axhline(0, color=COOLING, lw=0.7, alpha=0.6)
+                               figures.COOLING, text_at=(0.62, 0.70))
+        a2.axhline(0, color=figures.COOLING, lw=0.7, alpha=0.6)
 
     standard("clearance", "10", "Displacer clearance size (µm)",
              "input and cooling power vs clearance between displacer and cylinder", marks=[clearance_marks],
@@ -282,12 +285,12 @@ def write_figures(out: Path, data: dict, opt: dict, omega: dict, table: list[dic
     def ratio_inset(a, a2):
         ins = a.inset_axes([0.43, 0.61, 0.40, 0.30])
         m = sw.values <= 3.0
-        ins.plot(sw.values[m], sw.column("cycle.input_power")[m], "-", color=INPUT, lw=1.4)
-        ins.axvline(1.0, color=PAPER, ls="--", lw=1)
-        ins.plot([oi["x"]], [oi["y"]], "*", color=INPUT, mec="k", mew=0.5, ms=11)
+        ins.plot(sw.values[m], sw.column("cycle.input_power")[m], "-", color=figures.INPUT, lw=1.4)
+        ins.axvline(1.0, color=figures.PAPER, ls="--", lw=1)
+        ins.plot([oi["x"]], [oi["y"]], "*", color=figures.INPUT, mec="k", mew=0.5, ms=11)
         ins.annotate(f"this FMU: least {oi['y']:.4f} W\nat {oi['x']:.2f}", (oi["x"], oi["y"]), xytext=(0.62, 0.62),
-                     textcoords="axes fraction", fontsize=7.5, color=INPUT, fontweight="bold", ha="center",
-                     arrowprops=dict(arrowstyle="-|>", color=INPUT, lw=0.7, shrinkB=5))
+                     textcoords="axes fraction", fontsize=7.5, color=figures.INPUT, fontweight="bold", ha="center",
+                     arrowprops=dict(arrowstyle="-|>", color=figures.INPUT, lw=0.7, shrinkB=5))
         ins.set_xlim(0, 3)
         ins.set_title("zoom: input power (W), ratio 0-3", fontsize=8, pad=2)
         ins.tick_params(labelsize=7)

@@ -17,11 +17,13 @@ import math
 import time
 from pathlib import Path
 
-import numpy as np
-
-from . import budget, cli, fmu, units, values
+from . import cli, paths, units, values
 from . import description as desc
 from .errors import UserError
+
+np = cli.lazy("numpy")
+budget = cli.lazy("stirling.budget")
+fmu = cli.lazy("stirling.fmu")
 
 SERIES = ["pressure", "pressure_compression", "pressure_expansion", "volume_compression", "volume_expansion",
           "shaft_torque", "cycle.net_cooling_power", "cycle.input_power", "cycle.COP"]
@@ -42,9 +44,9 @@ def arguments(argv=None):
                    help="the CSV's columns (default: pressures, volumes, torque, main cycle averages; 'all': every variable)")
     p.add_argument("--interval", type=float, metavar="S",
                    help="one CSV row every S seconds (default: every step, at most 20 000 rows)")
-    p.add_argument("--out", type=Path, default=fmu.ROOT / "report" / "run",
+    p.add_argument("--out", type=Path, default=paths.ROOT / "report" / "run",
                    help="folder for the CSV and the PNG (default report/run)")
-    p.add_argument("--fmu", type=Path, default=fmu.FMU_PATH, help="the .fmu (default: $STIRLING_FMU, the linux64 package the verb built, target/fmu/linux64/)")
+    p.add_argument("--fmu", type=Path, default=paths.FMU_PATH, help="the .fmu (default: $STIRLING_FMU, the linux64 package the verb built, target/fmu/linux64/)")
     return p.parse_args(argv)
 
 
@@ -153,7 +155,7 @@ def _cell(x):
 
 def _rel(p: Path) -> str:
     p = p.resolve()
-    return str(p.relative_to(fmu.ROOT)) if p.is_relative_to(fmu.ROOT) else str(p)
+    return str(p.relative_to(paths.ROOT)) if p.is_relative_to(paths.ROOT) else str(p)
 
 
 def pv_diagram(result, period: float, path: Path, preset: str, d: desc.Description) -> None:

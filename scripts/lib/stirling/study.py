@@ -31,11 +31,11 @@ import zipfile
 from dataclasses import dataclass
 from pathlib import Path
 
-import fmpy
-import numpy as np
+from . import cli, paths
 
-from . import cli
-from . import fmu as fmu_module
+fmpy = cli.lazy("fmpy")
+np = cli.lazy("numpy")
+fmu_module = cli.lazy("stirling.fmu")
 
 DEFAULT_OUTPUTS = ["cycle.net_cooling_power", "cycle.input_power", "cycle.COP"]
 
@@ -49,7 +49,7 @@ class Package:
     data: bytes
 
     @classmethod
-    def load(cls, path: Path = fmu_module.FMU_PATH) -> "Package":
+    def load(cls, path: Path = paths.FMU_PATH) -> "Package":
         data = Path(path).read_bytes()
         return cls(hashlib.sha256(data).hexdigest(), data)
 
@@ -152,7 +152,7 @@ def evaluate_batch(package: Package, batch: list[tuple[int, dict]], outputs: lis
 # --- points ------------------------------------------------------------------------------------
 
 def points(preset: str, overrides: list[dict], fixed: dict | None = None,
-           fmu_path: Path = fmu_module.FMU_PATH) -> list[dict]:
+           fmu_path: Path = paths.FMU_PATH) -> list[dict]:
     """The full start values (fmpy form) of each point: the preset, then `fixed`, then the
     point's overrides (enumerations may be given by item name)."""
     return [fmu_module.start_values(preset, {**(fixed or {}), **o}, fmu_path) for o in overrides]
@@ -210,7 +210,7 @@ class Runner:
     would save, exceeds LOCAL_CLUSTER_STARTUP_S."""
 
     def __init__(self, scheduler: str | None = None, workers: int = 2, engine: str = "auto",
-                 fmu_path: Path = fmu_module.FMU_PATH, dashboard: bool = False,
+                 fmu_path: Path = paths.FMU_PATH, dashboard: bool = False,
                  revolutions: int = 2, steps_per_revolution: int = 1, points: int | None = None):
         if engine not in ENGINES:
             raise ValueError(f"engine {engine!r} is not one of {ENGINES}")

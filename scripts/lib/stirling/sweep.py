@@ -24,13 +24,15 @@ import re
 import time
 from pathlib import Path
 
-import numpy as np
-
-from . import cli
+from . import cli, paths
 from .errors import UserError
 from . import description as desc
-from . import figures, fmu, study, units, values
-from .figures import plt
+from . import units, values
+
+np = cli.lazy("numpy")
+figures = cli.lazy("stirling.figures")
+fmu = cli.lazy("stirling.fmu")
+study = cli.lazy("stirling.study")
 
 
 class Axis:
@@ -113,14 +115,14 @@ def main(argv=None) -> None:
                         default=["cycle.net_cooling_power", "cycle.input_power", "cycle.COP"],
                         help="outputs to record (default: net cooling power, input power, COP); without a unit "
                              "each shows in the unit its magnitude suits (mW or W, mm³ or cm³, ...)")
-    parser.add_argument("--out", type=Path, default=fmu.ROOT / "report" / "sweep", help="folder (default report/sweep)")
+    parser.add_argument("--out", type=Path, default=paths.ROOT / "report" / "sweep", help="folder (default report/sweep)")
     parser.add_argument("--name", help="file name stem (default: preset and swept names)")
     study.engine_arguments(parser)
     parser.add_argument("--dashboard", action="store_true", help="serve the local cluster's dashboard on :8787")
     parser.add_argument("--progress", action=argparse.BooleanOptionalAction, default=None,
                         help="progress bar (default: on a terminal, for more than 50 points)")
     parser.add_argument("--revolutions", type=int, default=2, help="revolutions simulated per point (default 2)")
-    parser.add_argument("--fmu", type=Path, default=fmu.FMU_PATH, help="the .fmu (default: $STIRLING_FMU, the linux64 package the verb built, target/fmu/linux64/)")
+    parser.add_argument("--fmu", type=Path, default=paths.FMU_PATH, help="the .fmu (default: $STIRLING_FMU, the linux64 package the verb built, target/fmu/linux64/)")
     args = parser.parse_args(argv)
     if args.revolutions < 1:
         raise UserError("--revolutions must be at least 1")
@@ -169,7 +171,7 @@ def main(argv=None) -> None:
 
     report(xa, ya, outputs, combos, rows)
     wall = time.perf_counter() - started
-    shown = ", ".join(str(p.relative_to(fmu.ROOT) if p.resolve().is_relative_to(fmu.ROOT) else p) for p in [csv_path] + pngs)
+    shown = ", ".join(str(p.relative_to(paths.ROOT) if p.resolve().is_relative_to(paths.ROOT) else p) for p in [csv_path] + pngs)
     print(f"\nwrote {shown}")
     print(f"{len(rows)} FMU simulations {where} in {evaluated:.1f} s; wall time {wall:.1f} s")
 
@@ -206,9 +208,9 @@ def plot(out, stem, xa, ya, outputs, combos, rows, title) -> list[Path]:
     k = len(outputs)
     if ya is None or len(ya.shown) <= 12 or not ya.numeric:
         # lines: one curve per y value (load lines)
-        fig, axs = plt.subplots(k, 1, figsize=(7.8, 2.6 + 2.2 * k), sharex=True, squeeze=False)
+        fig, axs = figures.plt.subplots(k, 1, figsize=(7.8, 2.6 + 2.2 * k), sharex=True, squeeze=False)
         ny = len(ya.shown) if ya else 1
-        colors = plt.cm.viridis(np.linspace(0, 0.9, ny)) if ny > 1 else ["tab:blue"]
+        colors = figures.plt.cm.viridis(np.linspace(0, 0.9, ny)) if ny > 1 else ["tab:blue"]
         for i, (n, u) in enumerate(outputs):
             ax = axs[i, 0]
             for j in range(ny):
@@ -242,12 +244,12 @@ def plot(out, stem, xa, ya, outputs, combos, rows, title) -> list[Path]:
         fig.tight_layout()
         p = out / f"{stem}{'-lines' if ya else ''}.png"
         fig.savefig(p, dpi=figures.DPI)
-        plt.close(fig)
+        figures.plt.close(fig)
         paths.append(p)
     if ya is not None and xa.numeric and ya.numeric and nx >= 2 and len(ya.shown) >= 2:
         # performance map: filled contours with labelled lines, the zero contour in bold
         y, _ = _positions(ya)
-        fig, axs = plt.subplots(1, k, figsize=(5.2 * k, 4.6), squeeze=False)
+        fig, axs = figures.plt.subplots(1, k, figsize=(5.2 * k, 4.6), squeeze=False)
         for i, (n, u) in enumerate(outputs):
             ax = axs[0, i]
             z = data[n].reshape(len(ya.shown), nx)
@@ -267,7 +269,7 @@ def plot(out, stem, xa, ya, outputs, combos, rows, title) -> list[Path]:
         fig.tight_layout()
         p = out / f"{stem}-map.png"
         fig.savefig(p, dpi=figures.DPI)
-        plt.close(fig)
+        figures.plt.close(fig)
         paths.append(p)
     return paths
 

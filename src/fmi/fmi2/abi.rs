@@ -1,7 +1,8 @@
 //! The exported C ABI: every FMI 2.0 function, common, co-simulation and (refusing with
 //! fmi2Error, since the description declares no `<ModelExchange>`) model exchange.
 //!
-//! This is the only `unsafe` code of the crate, with `crate::fmi::handles`. Each function checks
+//! The crate's `unsafe` code is here, in the FMI 3 shell's `abi.rs`, in both shells' C types and
+//! loggers and in `crate::fmi::handles`: the C boundary, nowhere in the model. Each function checks
 //! its pointers (NULL, and a magic number for instance and state handles), turns them into
 //! slices and strings, and calls the safe [`Instance`](crate::fmi::core::instance::Instance) inside `catch_unwind`: no panic crosses
 //! the C boundary. A panic returns fmi2Fatal with a logged message and leaves the instance in the
