@@ -52,10 +52,10 @@ def test_speed_0_runs_and_reports_the_parasitic_leak(tmp_path):
     # the net cooling at rest is minus the conduction leak (the only loss at rest)
     with (tmp_path / "omega.csv").open() as f:
         last = list(csv.DictReader(f))[-1]
-    assert float(last["cycle.input_power"]) == 0.0
-    assert float(last["cycle.net_cooling_power"]) < 0
+    assert float(last["cycle.input_power (W)"]) == 0.0
+    assert float(last["cycle.net_cooling_power (W)"]) < 0
     leak = next(line for line in r.stdout.splitlines() if "solid conduction" in line)
-    assert f"{-1e3 * float(last['cycle.net_cooling_power']):.2f} mW" in leak
+    assert f"{-1e3 * float(last['cycle.net_cooling_power (W)']):.2f} mW" in leak
 
 
 def test_a_value_the_fmu_refuses_is_its_reason_in_one_line(tmp_path):
@@ -91,7 +91,7 @@ def test_a_long_run_writes_what_output_and_interval_choose(tmp_path):
     assert r.returncode == 0, r.stderr
     with (tmp_path / "omega.csv").open() as f:
         rows = list(csv.reader(f))
-    assert rows[0] == ["time", "pressure", "cycle.COP"]
+    assert rows[0] == ["time (s)", "pressure (Pa)", "cycle.COP (-)"]
     assert [float(x[0]) for x in rows[1:]] == pytest.approx([0.1 * k for k in range(21)])
     one_line_error(verb("run", "--output", "no_such_output", out=tmp_path), "no variable 'no_such_output'")
 

@@ -112,8 +112,8 @@ def main(argv=None) -> None:
 
     args.out.mkdir(parents=True, exist_ok=True)
     csv_path = args.out / f"{stem}.csv"
-    rows = write_csv(csv_path, result, columns)
-    written = [f"{_rel(csv_path)} ({rows} rows, {len(columns)} columns, one every {interval * 1e3:.3g} ms)"]
+    rows = write_csv(csv_path, result, columns, d)
+    written = [f"{_rel(csv_path)} ({rows} rows, {len(columns)} columns in SI, one every {duration(interval)})"]
     if not at_rest:
         png = args.out / f"{stem}-pv.png"
         if not fine:
@@ -136,13 +136,27 @@ def csv_columns(requested: list[str] | None, d: desc.Description) -> list[str]:
     return ["time"] + [n for n in requested if n != "time"]
 
 
-def write_csv(path: Path, result, columns: list[str]) -> int:
+def header(columns: list[str], d: desc.Description) -> list[str]:
+    """The CSV's header: each column's name and SI unit, `pressure (Pa)`, `cycle.COP (-)`."""
+    return [units.axis_label(c, units.Unit("s" if c == "time" else d.variable(c).unit)) for c in columns]
+
+
+def write_csv(path: Path, result, columns: list[str], d: desc.Description) -> int:
     with path.open("w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(columns)
+        w.writerow(header(columns, d))
         for r in result:
             w.writerow([_cell(r[c]) for c in columns])
     return len(result)
+
+
+def duration(seconds: float) -> str:
+    """A time for people: '13.9 ms', '1 s', '2.5 min'."""
+    if seconds < 1:
+        return f"{seconds * 1e3:.3g} ms"
+    if seconds < 120:
+        return f"{seconds:.3g} s"
+    return f"{seconds / 60:.3g} min"
 
 
 def _cell(x):

@@ -1,0 +1,81 @@
+"""The Python package as users install it: the wheel that scripts/build-fmu writes beside the FMUs
+goes into a fresh venv in a temporary folder, outside the checkout, and there gives
+stirling.fmu_path() (FMI 2 and 3, the package's own copies), stirling.start_values(...) and the
+verbs as console commands that run from any folder.
+
+The fresh venv is made without pip and gets the wheel through the project venv's pip
+(`pip --python`); its dependencies (fmpy, numpy, matplotlib, ...) come from the project venv's
+site-packages through a .pth line, so that the test installs nothing from the network and takes
+seconds. That folder's .pth files (the checkout's editable install) are not read: the only
+`stirling` the fresh venv can import is the wheel's."""
+
+import os
+import subprocess
+import sys
+import sysconfig
+import zipfile
+from pathlib import Path
+
+import pytest
+
+from support import FMU, ROOT
+
+FMU3 = FMU.parent / "fmi3" / FMU.name
+
+
+@pytest.fixture(scope="module")
+def venv(tmp_path_factory):
+    wheels = sorted(FMU.parent.glob("stirling_fmu_tools-*-py3-none-any.whl"))
+    assert wheels, f"no wheel beside {FMU}: scripts/build-fmu writes it"
+    wheel = wheels[-1]
+    home = tmp_path_factory.mktemp("elsewhere")
+    env_dir = home / "venv"
+    subprocess.run([sys.executable, "-m", "venv", "--without-pip", str(env_dir)], check=True)
+    python = env_dir / "bin" / "python"
+    r = subprocess.run([sys.executable, "-m", "pip", "--python", str(python), "install", "-q", "--no-deps",
+                        "--no-index", str(wheel)], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    site = subprocess.run([str(python), "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
+                          capture_output=True, text=True, check=True).stdout.strip()
+    Path(site, "project-dependencies.pth").write_text(sysconfig.get_paths()["purelib"] + "\n")
+    env = {k: v for k, v in os.environ.items() if k not in ("STIRLING_FMU", "PYTHONPATH", "CARGO_TARGET_DIR")}
+    return {"wheel": wheel, "home": home, "bin": env_dir / "bin", "python": python, "env": env}
+
+
+def in_venv(venv, *cmd):
+    return subprocess.run([str(c) for c in cmd], cwd=venv["home"], env=venv["env"], capture_output=True, text=True,
+                          timeout=300)
+
+
+def test_the_wheel_carries_both_fmus_byte_for_byte(venv):
+    with zipfile.ZipFile(venv["wheel"]) as z:
+        assert z.read("stirling/data/StirlingCryocooler.fmu") == FMU.read_bytes()
+        assert z.read("stirling/data/fmi3/StirlingCryocooler.fmu") == FMU3.read_bytes()
+
+
+def test_fmu_path_and_start_values_from_the_installed_package(venv):
+    r = in_venv(venv, venv["python"], "-c", "import stirling, fmpy\n"
+                "for v in (2, 3):\n"
+                "    p = stirling.fmu_path(v)\n"
+                "    print(p, p.is_file(), fmpy.read_model_description(str(p)).fmiVersion)\n"
+                "print(stirling.__file__)\n"
+                "print(stirling.start_values('ppg102', {'speed[rpm]': 1500})['speed'])")
+    assert r.returncode == 0, r.stderr
+    lines = r.stdout.splitlines()
+    site = str(venv["home"] / "venv")
+    assert lines[0].startswith(site) and lines[0].endswith(" True 2.0"), lines
+    assert lines[1].startswith(site) and lines[1].endswith(" True 3.0"), lines
+    assert lines[2].startswith(site) and str(ROOT) not in lines[2], lines
+    assert float(lines[3]) == pytest.approx(1500 * 3.141592653589793 / 30)
+
+
+def test_run_and_sweep_are_commands_that_work_from_any_folder(venv):
+    r = in_venv(venv, venv["bin"] / "stirling-run", "--stop-time", "0.05")
+    assert r.returncode == 0, r.stderr
+    assert "net cooling power" in r.stdout
+    assert (venv["home"] / "report" / "run" / "omega.csv").stat().st_size > 1000
+    r = in_venv(venv, venv["bin"] / "stirling-sweep", "--x", "T_cold=60,80", "--serial")
+    assert r.returncode == 0, r.stderr
+    assert (venv["home"] / "report" / "sweep" / "omega-T_cold.csv").is_file()
+    r = in_venv(venv, venv["bin"] / "stirling-run", "--set", "T_cold=2000")
+    assert r.returncode != 0 and len(r.stderr.strip().splitlines()) == 1 and "Traceback" not in r.stderr, r.stderr
