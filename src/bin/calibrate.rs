@@ -199,6 +199,8 @@ fn say(text: &str) {
 /// `value ± error unit`-style text of a fitted parameter.
 fn estimate(f: &stirling_fmu::calibration::fit::Fitted) -> String {
     match (f.undetermined, f.error) {
+        // at a bound the curvature says nothing about the error: no error bar
+        _ if f.at_bound => format!("{:.6e} (at a bound of its range: no error bar)", f.value),
         (true, _) => format!("{:.6e} (undetermined by the data)", f.value),
         (false, Some(e)) => format!("{:.6e} ± {:.2e}", f.value, e),
         (false, None) => format!("{:.6e} (no error: no degrees of freedom)", f.value),

@@ -91,6 +91,9 @@ def to_si(data: Path, out: Path) -> dict:
     if not kept:
         raise SystemExit(f"calibrate: {data} is empty")
     rows = [r for _, r in kept]
+    if len(rows[0]) == 1 and ";" in rows[0][0]:
+        raise SystemExit(f"calibrate: {data}: the columns are separated by ';'; write the CSV with ',' "
+                         "(a spreadsheet's 'CSV, comma-separated')")
     types = _types()
     columns = [_column(h) for h in rows[0]]
     shown = {}
@@ -151,8 +154,7 @@ def _fit_spec(spec: str) -> tuple[str, str, units.Unit | None]:
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(prog="scripts/calibrate", description=__doc__,
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = cli.parser("scripts/calibrate", __doc__)
     parser.add_argument("--data", required=True, type=Path, help="the measured operating points (CSV)")
     parser.add_argument("--fit", required=True, help="NAME[UNIT][=LOW:HIGH][,...]: the real parameters to fit "
                         "(bounds: the declared min/max unless given)")
@@ -186,14 +188,79 @@ def main(argv=None) -> int:
         command += ["--set", _si_value(spec, "--set")]
     if args.skip_invalid:
         command.append("--skip-invalid")
-    code = subprocess.run(command).returncode
-    if code != 0:
-        return code
+    # The Rust tool's own table is in SI: shown only when it fails; the summary below is in the
+    # units of the data file and the --fit names.
+    proc = subprocess.run(command, stdout=subprocess.PIPE, text=True)
+    if proc.returncode != 0:
+        sys.stdout.write(proc.stdout)
+        return proc.returncode
     fit = json.loads((report / "fit.json").read_text())
     fit_units = {name: unit for name, _, unit in fits}
-    draw(fit, shown, fit_units, report)
+    print(summary(fit, shown, fit_units))
+    notes = warnings(fit)
+    for line in notes:
+        print(f"warning: {line}")
+    draw(fit, shown, fit_units, report, notes)
+    print(f"wrote {out}")
     print(f"report: {report / 'report.md'}, {report / 'parity.png'}, {report / 'residuals.png'}")
     return 0
+
+
+# When a fit deserves a second look (the terminal and report.md say so).
+MAX_REDUCED_CHI_SQUARE = 3.0
+MAX_CORRELATION = 0.95
+
+
+def warnings(fit: dict) -> list[str]:
+    """A reduced χ² above 3 (with given σ), a correlation above 0.95 and a parameter at its
+    bound, each in a sentence."""
+    out = []
+    chi = fit.get("reduced_chi_square")
+    if fit["sigmas_given"] and chi is not None and chi > MAX_REDUCED_CHI_SQUARE:
+        out.append(f"reduced χ² = {chi:.3g} > {MAX_REDUCED_CHI_SQUARE:g}: the model does not fit the points within "
+                   "their σ (a missing effect, an outlier, or σ too small)")
+    names = [f["name"] for f in fit["fitted"]]
+    for i, row in enumerate(fit["correlation"]):
+        for j in range(i + 1, len(row)):
+            c = row[j]
+            if c is not None and abs(c) > MAX_CORRELATION:
+                out.append(f"{names[i]} and {names[j]} correlate at {c:+.3f}: the data hardly separate them "
+                           "(add points that move them differently)")
+    for f in fit["fitted"]:
+        if f["at_bound"]:
+            out.append(f"{f['name']} ended at a bound of its range: it has no error bar; widen the bound or "
+                       "check the data")
+    return out
+
+
+def _value_and_error(f: dict, u: units.Unit) -> str:
+    if f["at_bound"]:
+        return f"{_fmt(u.show(f['value']))} (at a bound: no error bar)"
+    if f["undetermined"]:
+        return f"{_fmt(u.show(f['value']))} (undetermined by the data)"
+    if f["error"] is None:
+        return f"{_fmt(u.show(f['value']))} (no error: no degrees of freedom)"
+    return f"{_fmt(u.show(f['value']))} ± {_fmt(f['error'] * u.factor)}"
+
+
+def summary(fit: dict, shown: dict, fit_units: dict) -> str:
+    """The fit in the units of the data file and of --fit (µm, mW, ...)."""
+    lines = [f"fit: {fit['reason']} after {fit['iterations']} iterations ({fit['evaluations']} evaluations, "
+             f"{fit['seconds']:.3f} s); reduced χ² {_fmt(fit['reduced_chi_square'])} over "
+             f"{fit['degrees_of_freedom']} degrees of freedom"]
+    for f in fit["fitted"]:
+        u = _display(f["name"], {}, fit_units)
+        lines.append(f"  {f['name']} = {_value_and_error(f, u)}{' ' + u.label if u.label else ''}")
+    lines.append("residuals (model − measured):")
+    points, outputs = fit["points"], fit["outputs"]
+    chi = fit["reduced_chi_square"]
+    spread = 1.0 if fit["sigmas_given"] else math.sqrt(chi if chi is not None else float("nan"))
+    for r in fit["residuals"]:
+        name = outputs[r["output"]]
+        u = _display(name, shown)
+        lines.append(f"  line {points[r['point']]['line']:>3} {name}: measured {_fmt(u.show(r['measured']))}, model "
+                     f"{_fmt(u.show(r['model']))} {u.label} ({(r['model'] - r['measured']) / (r['sigma'] * spread):+.2f} σ)")
+    return "\n".join(lines)
 
 
 def _display(name: str, shown: dict, fallback: dict | None = None) -> units.Unit:
@@ -221,7 +288,7 @@ def _fmt(x: float) -> str:
     return "–" if x is None or not math.isfinite(x) else f"{x:.5g}"
 
 
-def draw(fit: dict, shown: dict, fit_units: dict, report: Path) -> None:
+def draw(fit: dict, shown: dict, fit_units: dict, report: Path, notes: list[str] = ()) -> None:
     """parity.png, residuals.png and report.md from the fit's JSON record."""
     outputs, varied, points = fit["outputs"], fit["varied"], fit["points"]
     residuals = fit["residuals"]
@@ -294,12 +361,14 @@ def draw(fit: dict, shown: dict, fit_units: dict, report: Path) -> None:
              "", "| parameter | start | fitted | standard error | bounds |", "|---|---|---|---|---|"]
     for f in fit["fitted"]:
         u = _display(f["name"], {}, fit_units)
-        err = "undetermined by the data" if f["undetermined"] else (
+        err = "– (at a bound)" if f["at_bound"] else "undetermined by the data" if f["undetermined"] else (
             "– (no degrees of freedom)" if f["error"] is None else _fmt(f["error"] * u.factor))
         bound = " (at a bound)" if f["at_bound"] else ""
         lines.append(f"| `{f['name']}` ({u.label or '-'}) | {_fmt(u.show(f['start']))} | "
                      f"{_fmt(u.show(f['value']))}{bound} | {err} | "
                      f"{_bound(u, f['low'], '−∞')} … {_bound(u, f['high'], '+∞')} |")
+    if notes:
+        lines += ["", "**Warnings:**", ""] + [f"- {n}" for n in notes]
     names = [f["name"] for f in fit["fitted"]]
     lines += ["", "Correlation matrix:", "", "| | " + " | ".join(f"`{n}`" for n in names) + " |",
               "|---|" + "---|" * len(names)]
@@ -320,7 +389,8 @@ def draw(fit: dict, shown: dict, fit_units: dict, report: Path) -> None:
 
 
 def _cli() -> int:
-    """main() with every refusal as one line that names the tool."""
+    """main() with every refusal as one line that names the tool (--debug: the traceback)."""
+    debug = "--debug" in sys.argv[1:]
     try:
         return main()
     except BrokenPipeError:  # `| head`: the reader has what it wanted
@@ -330,6 +400,11 @@ def _cli() -> int:
             print(e.code if e.code.startswith("calibrate:") else f"calibrate: {e.code}", file=sys.stderr)
             return 1
         raise
+    except Exception as e:  # noqa: BLE001 - every failure becomes one line
+        if debug:
+            raise
+        print(f"calibrate: {cli.message_of(e)}", file=sys.stderr)
+        return 2 if isinstance(e, cli.UserError) else 1
 
 
 if __name__ == "__main__":

@@ -1,14 +1,29 @@
-"""./scripts/cooldown: the OMEGA cooler FMU (fmpy) coupled with a model of the detector head it
-cools, from 290 K down to 77 K, with a speed controller that holds 77 K once reached.
+"""./scripts/cooldown: a cooler FMU (fmpy) coupled with a cold mass, from a start temperature down
+to a set point that a speed controller then holds: the time to reach it, the steady state (or that
+it was not reached), the input power it takes, and an energy check.
 
-The cold mass: copper and sapphire with Debye heat capacities, a radiative load from the 290 K
-surroundings and a conductive load through supports and wiring. The coupling is energy-exact: over
-each communication step the cold mass loses the net cooling the FMU delivered in that step (the
-change of its `energy.net_cooling` total) and gains the parasitic load.
+The cold mass: by default the OMEGA detector head (5 g of copper and 2 g of sapphire with Debye
+heat capacities), or `--mass MATERIAL=KG` (copper, sapphire, aluminium, stainless; repeatable), or
+a constant `--heat-capacity J/K`. Its loads: radiation from the surroundings and conduction
+through supports and wiring (the head's parasitics; `--no-parasitics` drops them), plus
+`--load`: a constant heat load in W, or a CSV time table (`time[s],load[W]`, or [min], [h], [mW];
+linear between rows, held after the last). The coupling is energy-exact: over each communication
+step the cold mass loses the net cooling the FMU delivered in that step (the change of its
+`energy.net_cooling` total) and gains the loads.
+
+  scripts/cooldown                                              the OMEGA head from 290 K to 77 K
+  scripts/cooldown --mass copper=0.02 --load 0.05 --setpoint 80 --stop-time 3600
+  scripts/cooldown --heat-capacity 2.5 --load loads.csv --time-resolution cycle_average
+  scripts/cooldown --preset omega-uncalibrated --t-hot 310
+
+The CSV (report/cooldown.csv) has one row per communication step: the cold-mass temperature at
+the row's time t, the speed the controller set for the step from t to t + step, and the FMU's
+outputs read at t (the cycle averages of the last revolution completed before t).
 """
 
 from __future__ import annotations
 
+import argparse
 import math
 import time
 from dataclasses import dataclass, field
@@ -23,6 +38,7 @@ fmu = cli.lazy("stirling.fmu")
 GAS_CONSTANT = 8.314462618  # J/(mol K)
 STEFAN_BOLTZMANN = 5.670374419e-8  # W/(m² K⁴)
 RPM = math.pi / 30.0  # rad/s per rpm
+MAX_TEMPERATURE = 500.0  # K: the top of the cold mass's enthalpy table
 # The verb's communication step (s) in each time resolution. The march resolves the ripple within
 # a revolution (0.1 s is 3 revolutions at full speed). The cycle-averaged model has no ripple and
 # its cost is the master's calls per step, so it takes the longest step that keeps the cooldown
@@ -41,7 +57,7 @@ def debye_heat_capacity(temperature: np.ndarray, debye_temperature: float, atoms
     for k, t in enumerate(temperature):
         upper = debye_temperature / t
         x = np.linspace(1e-9, upper, 2001)
-        integrand = x**4 * np.exp(x) / np.expm1(x) ** 2
+        integrand = x**4 * np.exp(-x) / (-np.expm1(-x)) ** 2  # x⁴eˣ/(eˣ−1)², without overflow at small T
         integral = np.sum(0.5 * (integrand[1:] + integrand[:-1]) * np.diff(x))
         out[k] = 9.0 * atoms * GAS_CONSTANT / molar_mass * (t / debye_temperature) ** 3 * integral
     return out
@@ -62,6 +78,22 @@ class Material:
 
 COPPER = Material("copper", 343.5, 1, 63.546e-3)
 SAPPHIRE = Material("sapphire (Al2O3)", 1047.0, 5, 101.961e-3)
+ALUMINIUM = Material("aluminium", 428.0, 1, 26.9815e-3)
+# Austenitic stainless steel as iron (Debye 470 K) of the alloy's mean molar mass.
+STAINLESS = Material("stainless steel", 470.0, 1, 55.3e-3)
+MATERIALS = {"copper": COPPER, "sapphire": SAPPHIRE, "aluminium": ALUMINIUM, "aluminum": ALUMINIUM,
+             "stainless": STAINLESS}
+
+
+@dataclass
+class ConstantMass:
+    """A cold mass of constant heat capacity [J/K] (what a thermal model's lumped node has)."""
+    name: str
+    capacity: float
+
+    def specific_heat(self, temperature):
+        """[J/K] per unit "mass" 1."""
+        return np.full_like(np.atleast_1d(np.asarray(temperature, dtype=float)), self.capacity)
 
 
 @dataclass
@@ -72,10 +104,11 @@ class DetectorHead:
     emissivity: float = 0.05           # gold-plated cold shield
     radiating_area: float = 4.0e-4     # m²
     support_conductance: float = 5.0e-5  # W/K: supports and wiring to the surroundings
+    parasitics: bool = True            # radiation and conduction from the surroundings
 
     def __post_init__(self):
         # Enthalpy table H(T) = ∫ C dT from 20 K, for exact energy bookkeeping and its inverse.
-        self.grid = np.linspace(20.0, 350.0, 3301)
+        self.grid = np.linspace(1.0, MAX_TEMPERATURE, 4991)
         c = self.heat_capacity(self.grid)
         self.enthalpy_table = np.concatenate(([0.0], np.cumsum(0.5 * (c[1:] + c[:-1]) * np.diff(self.grid))))
 
@@ -84,7 +117,7 @@ class DetectorHead:
         return sum(m * material.specific_heat(temperature) for material, m in self.masses)
 
     def enthalpy(self, temperature: float) -> float:
-        """[J] relative to 20 K."""
+        """[J] relative to 1 K."""
         return float(np.interp(temperature, self.grid, self.enthalpy_table))
 
     def temperature(self, enthalpy: float) -> float:
@@ -93,6 +126,8 @@ class DetectorHead:
 
     def parasitic_load(self, temperature: float) -> float:
         """Heat flowing into the cold mass from the surroundings [W]."""
+        if not self.parasitics:
+            return 0.0
         radiation = self.emissivity * STEFAN_BOLTZMANN * self.radiating_area * (
             self.surroundings**4 - temperature**4)
         conduction = self.support_conductance * (self.surroundings - temperature)
@@ -137,41 +172,45 @@ class SpeedController:
 
 def cooldown(stop_time: float = 1800.0, step: float = 0.1, t_hot: float = 300.0, t_start: float = 290.0,
              head: DetectorHead | None = None, controller: SpeedController | None = None,
-             fmu_path: Path = paths.FMU_PATH, time_resolution: str = "crank_angle") -> dict:
-    """Runs the coupled cooldown; returns the time series, the energy check and the seconds spent
-    in the FMU's calls (`fmu_seconds`: setReal, doStep and getReal of the stepping loop).
-    `time_resolution` is the FMU parameter: `crank_angle` (the march) or `cycle_average`."""
+             fmu_path: Path = paths.FMU_PATH, time_resolution: str = "crank_angle", preset: str = "omega",
+             load=None) -> dict:
+    """Runs the coupled cooldown; returns the time series, the energy check, the FMU's notices
+    and the seconds spent in the FMU's calls (`fmu_seconds`: setReal, doStep and getReal of the
+    stepping loop). `time_resolution` is the FMU parameter: `crank_angle` (the march) or
+    `cycle_average`; `load(t)` an extra heat load on the cold mass [W]."""
+    import fmpy
+
     head = head or DetectorHead()
     controller = controller or SpeedController()
     md = fmu.model_description(fmu_path)
     vr = {v.name: v.valueReference for v in md.modelVariables}
     overrides = {"charge_mode": "fixed_mass", "T_hot": t_hot, "T_cold": t_start, "speed": 0.0}
-    if time_resolution != "crank_angle":  # the default; an FMU before issue 12 runs the march only
+    if time_resolution != "crank_angle":  # the default
         overrides["time_resolution"] = time_resolution
-    values = fmu.start_values("omega", overrides, fmu_path)
-    from fmpy import extract
-    from fmpy.fmi2 import FMU2Slave
-
-    unzipped = extract(str(fmu_path))
-    slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipped,
-                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName="cooldown")
-    slave.instantiate()
-    slave.setupExperiment(startTime=0.0)
-    slave.enterInitializationMode()
-    by_name = {v.name: v for v in md.modelVariables}
-    for name, value in values.items():
-        v = by_name[name]
-        if v.type in ("Integer", "Enumeration"):
-            slave.setInteger([v.valueReference], [int(value)])
-        elif v.type == "Boolean":
-            slave.setBoolean([v.valueReference], [bool(value)])
-        else:
-            slave.setReal([v.valueReference], [float(value)])
-    slave.exitInitializationMode()
+    values = fmu.start_values(preset, overrides, fmu_path)
+    log = cli.FmuLog()
+    unzipped = fmpy.extract(str(fmu_path))
+    slave = fmpy.instantiate_fmu(unzipped, md, "CoSimulation", logger=log)
+    try:
+        slave.setupExperiment(startTime=0.0)
+        slave.enterInitializationMode()
+        by_name = {v.name: v for v in md.modelVariables}
+        for name, value in values.items():
+            v = by_name[name]
+            if v.type in ("Integer", "Enumeration"):
+                slave.setInteger([v.valueReference], [int(value)])
+            elif v.type == "Boolean":
+                slave.setBoolean([v.valueReference], [bool(value)])
+            else:
+                slave.setReal([v.valueReference], [float(value)])
+        slave.exitInitializationMode()
+    except Exception as e:  # noqa: BLE001 - fmpy raises on a refusal; the FMU says why
+        raise log.refusal(e) from None
     names = ["energy.net_cooling", "energy.input", "cycle.net_cooling_power", "cycle.input_power",
              "cycle.mean_pressure"]
     refs = [vr[n] for n in names]
 
+    extra = load
     t, temperature = 0.0, t_start
     enthalpy = head.enthalpy(temperature)
     load_energy = 0.0
@@ -184,10 +223,13 @@ def cooldown(stop_time: float = 1800.0, step: float = 0.1, t_hot: float = 300.0,
         t = k * step
         speed = controller.speed(t, temperature, step)
         rows.append((t, temperature, speed, p_in, q_net, p_mean))
-        load = head.parasitic_load(temperature)
+        load = head.parasitic_load(temperature) + (extra(t) if extra else 0.0)
         started = clock()
         slave.setReal([vr["T_cold"], vr["speed"]], [temperature, speed])
-        slave.doStep(currentCommunicationPoint=t, communicationStepSize=step)
+        try:
+            slave.doStep(currentCommunicationPoint=t, communicationStepSize=step)
+        except Exception as e:  # noqa: BLE001 - fmpy raises on a refused step; the FMU says why
+            raise log.refusal(e) from None
         e_net_next, e_in, q_net, p_in, p_mean = slave.getReal(refs)
         fmu_seconds += clock() - started
         delivered = e_net_next - e_net
@@ -217,6 +259,7 @@ def cooldown(stop_time: float = 1800.0, step: float = 0.1, t_hot: float = 300.0,
         "input_energy": e_in,
         "controller": controller,
         "fmu_seconds": fmu_seconds,
+        "notices": list(dict.fromkeys(log.notices)),
     }
 
 
@@ -242,18 +285,20 @@ def plot(result: dict, path: Path) -> None:
     minutes = s["time"] / 60.0
     fig, (ax1, ax2, ax3) = plt.subplots(3, 1, figsize=(8, 9), sharex=True)
     ax1.plot(minutes, s["T_cold"], color="tab:blue")
-    ax1.axhline(77.0, color="tab:blue", ls=":", lw=1)
+    set_point = result["controller"].set_point
+    ax1.axhline(set_point, color="tab:blue", ls=":", lw=1)
     ax1.set_ylabel("cold-end temperature (K)", color="tab:blue")
-    reached = time_to(s, 80.0)
+    reached = time_to(s, set_point)
     if reached is not None:
         ax1.axvline(reached / 60.0, color="grey", ls="--", lw=1)
-        ax1.annotate(f"80 K at {reached / 60:.1f} min", (reached / 60.0, 120), xytext=(5, 0),
+        ax1.annotate(f"{set_point:g} K at {reached / 60:.1f} min", (reached / 60.0, 0.5 * (set_point + s["T_cold"][0])),
+                     xytext=(5, 0),
                      textcoords="offset points", color="grey")
     twin = ax1.twinx()
     twin.plot(minutes, s["speed"] / RPM, color="tab:orange")
     twin.set_ylabel("speed (rpm)", color="tab:orange")
-    ax1.set_title("OMEGA cooler cooling its detector head (fixed gas charge, T_hot = "
-                  f"{result.get('t_hot', 300):.0f} K)")
+    ax1.set_title(f"{result.get('title', 'cooldown')} (fixed gas charge, T_hot = {result.get('t_hot', 300):.0f} K, "
+                  f"set point {set_point:g} K)", fontsize=10)
     ax2.plot(minutes, s["input_power"], label="input power (W)")
     ax2.plot(minutes, s["net_cooling_power"], label="net cooling power (W)")
     ax2.set_ylabel("power (W)")
@@ -268,49 +313,194 @@ def plot(result: dict, path: Path) -> None:
     plt.close(fig)
 
 
-def main() -> None:
+def load_of(text: str | None):
+    """--load: None, a constant heat load (W) or a CSV time table; returns (load(t) in W or None,
+    a description)."""
+    if text is None:
+        return None, None
+    try:
+        watts = float(text)
+    except ValueError:
+        pass
+    else:
+        if not math.isfinite(watts):
+            raise UserError(f"--load {text}: not a finite heat load (W)")
+        return (lambda t: watts), f"{watts:g} W"
+    return table_load(Path(text))
+
+
+TIME_UNITS = {"s": 1.0, "min": 60.0, "h": 3600.0}
+POWER_UNITS = {"W": 1.0, "mW": 1e-3, "kW": 1e3}
+
+
+def table_load(path: Path):
+    """A load table: a CSV with a header `time[UNIT],load[UNIT]` (time in s, min or h; load in W,
+    mW or kW; `time (s)` works too) and one row per time, increasing."""
+    import csv
+    import re
+
+    if not path.is_file():
+        raise UserError(f"--load {path}: neither a number (W) nor a CSV file")
+    lines = [line for line in path.read_text(encoding="utf-8-sig").splitlines()
+             if line.strip() and not line.lstrip().startswith("#")]
+    if ";" in lines[0] and "," not in lines[0]:
+        raise UserError(f"{path}: columns separated by ';': write the table with ',' (time[s],load[W])")
+    rows = list(csv.reader(lines))
+    header = [re.fullmatch(r"\s*(\w+)\s*(?:\[(.*)\]|\((.*)\))?\s*", h) for h in rows[0]]
+    if len(header) != 2 or not all(header):
+        raise UserError(f"{path}: the header must be two columns, time[s],load[W]; it is {','.join(rows[0])}")
+    (tn, tu1, tu2), (ln, lu1, lu2) = (h.groups() for h in header)
+    tu, lu = tu1 or tu2 or "s", lu1 or lu2 or "W"
+    if tn != "time" or tu not in TIME_UNITS:
+        raise UserError(f"{path}: the first column must be time[s], [min] or [h], not '{rows[0][0]}'")
+    if lu not in POWER_UNITS:
+        raise UserError(f"{path}: unknown unit '{lu}' of '{rows[0][1]}': W, mW or kW")
+    try:
+        data = np.array([[float(a), float(b)] for a, b in (r[:2] for r in rows[1:])])
+    except ValueError as e:
+        raise UserError(f"{path}: {e}") from None
+    if data.size == 0 or np.any(np.diff(data[:, 0]) < 0) or not np.all(np.isfinite(data)):
+        raise UserError(f"{path}: needs rows of finite numbers with increasing times")
+    times, loads = data[:, 0] * TIME_UNITS[tu], data[:, 1] * POWER_UNITS[lu]
+    return (lambda t: float(np.interp(t, times, loads))), f"the table {path.name} ({len(times)} rows)"
+
+
+def head_of(args) -> tuple[DetectorHead, str]:
+    """The cold mass the options give, and its description."""
+    if args.heat_capacity is not None and args.mass:
+        raise UserError("give --heat-capacity or --mass, not both")
+    if args.heat_capacity is not None:
+        if not args.heat_capacity > 0:
+            raise UserError(f"--heat-capacity {args.heat_capacity:g}: a heat capacity is positive (J/K)")
+        masses = [(ConstantMass("constant", args.heat_capacity), 1.0)]
+        text = f"a cold mass of {args.heat_capacity:g} J/K"
+    elif args.mass:
+        masses = []
+        for spec in args.mass:
+            material, sep, kilograms = spec.partition("=")
+            if material.strip().lower() not in MATERIALS or not sep:
+                raise UserError(f"--mass {spec}: give MATERIAL=KG with MATERIAL one of "
+                                f"{', '.join(sorted(set(MATERIALS) - {'aluminum'}))}")
+            try:
+                kg = float(kilograms)
+            except ValueError:
+                raise UserError(f"--mass {spec}: '{kilograms}' is not a mass in kg") from None
+            if not kg > 0:
+                raise UserError(f"--mass {spec}: a mass is positive (kg)")
+            masses.append((MATERIALS[material.strip().lower()], kg))
+        text = " and ".join(f"{1e3 * kg:g} g of {m.name}" for m, kg in masses)
+    else:
+        masses = [(COPPER, 5.0e-3), (SAPPHIRE, 2.0e-3)]
+        text = "the OMEGA detector head (5 g of copper, 2 g of sapphire)"
+    return DetectorHead(masses=masses, parasitics=args.parasitics), text
+
+
+def steady_state(series, set_point: float, window: float = 120.0) -> str | None:
+    """None when the last `window` seconds hold the set point (within 0.1 K, and the speed within
+    2 % of its mean), else why not."""
+    t = series["time"]
+    if t[-1] - t[0] < window:
+        return f"the run is shorter than the {window:g} s the check needs"
+    last = t >= t[-1] - window
+    temperature, speed = series["T_cold"][last], series["speed"][last]
+    if np.max(np.abs(temperature - set_point)) > 0.1:
+        trend = (temperature[-1] - temperature[0]) / window * 60
+        return (f"T_cold is {temperature[-1]:.2f} K at the end, {trend:+.3g} K/min over the last {window:g} s, "
+                f"against the set point {set_point:g} K")
+    if np.ptp(speed) > 0.02 * abs(np.mean(speed)):
+        return f"the speed still moves by {np.ptp(speed) / RPM:.0f} rpm over the last {window:g} s"
+    return None
+
+
+def arguments(argv=None):
     parser = cli.parser("scripts/cooldown", __doc__)
-    parser.add_argument("--stop-time", type=float, default=1800.0, help="simulated time (s), default 1800")
-    parser.add_argument("--step", type=float, default=None,
+    parser.add_argument("--preset", default="omega", help="the cooler: omega (default), omega-uncalibrated, ppg102 or "
+                        "an .ssv file; its gas is charged at its fill pressure and kept (charge_mode = fixed_mass)")
+    parser.add_argument("--mass", action="append", default=[], metavar="MATERIAL=KG",
+                        help="a part of the cold mass, with a Debye heat capacity: copper, sapphire, aluminium or "
+                             "stainless (repeatable; default: 5 g of copper and 2 g of sapphire)")
+    parser.add_argument("--heat-capacity", type=float, metavar="J/K", help="a cold mass of constant heat capacity instead")
+    parser.add_argument("--load", metavar="W|FILE.csv",
+                        help="an extra heat load on the cold mass: constant (W) or a CSV time table time[s],load[W]")
+    parser.add_argument("--parasitics", action=argparse.BooleanOptionalAction, default=True,
+                        help="radiation and conduction from the surroundings at --t-surroundings (default: on)")
+    parser.add_argument("--setpoint", type=float, default=77.0, metavar="K", help="the temperature the controller "
+                        "holds once reached (K, default 77)")
+    parser.add_argument("--t-start", type=float, default=290.0, metavar="K", help="the cold mass at the start (K, default 290)")
+    parser.add_argument("--t-hot", type=float, default=300.0, metavar="K", help="hot-end (radiator) temperature (K, default 300)")
+    parser.add_argument("--t-surroundings", type=float, default=290.0, metavar="K",
+                        help="what the cold mass sees radiatively and through its supports (K, default 290)")
+    parser.add_argument("--stop-time", type=float, default=1800.0, metavar="S", help="simulated time (s), default 1800")
+    parser.add_argument("--step", type=float, default=None, metavar="S",
                         help=f"communication step (s), default {DEFAULT_STEP['crank_angle']:g} with the crank-angle march "
                              f"(the cold mass sees the ripple within a revolution) and "
                              f"{DEFAULT_STEP['cycle_average']:g} with cycle_average (no ripple to resolve; the longest "
                              f"step whose energy totals and time to 80 K stay within 0.1 %% and 1 %% of the march at "
                              f"0.1 s, tests/python/test_cycle_average.py; at 2 s the input energy is 0.19 %% off)")
-    parser.add_argument("--t-hot", type=float, default=300.0, help="hot-end (radiator) temperature (K)")
-    parser.add_argument("--out", type=Path, default=paths.ROOT / "report", help="output folder")
-    parser.add_argument("--fmu", type=Path, default=paths.FMU_PATH, help="the .fmu (default: $STIRLING_FMU, the linux64 package the verb built, target/fmu/linux64/)")
     parser.add_argument("--time-resolution", choices=["crank_angle", "cycle_average"], default="crank_angle",
                         help="the FMU's time_resolution: the crank-angle march (default) or the cycle-averaged model")
-    args = parser.parse_args()
+    parser.add_argument("--out", type=Path, default=paths.ROOT / "report", help="output folder (default report/)")
+    parser.add_argument("--fmu", type=Path, default=paths.FMU_PATH, help="the .fmu (default: $STIRLING_FMU, the linux64 package the verb built, target/fmu/linux64/)")
+    return parser.parse_args(argv)
+
+
+CSV_HEADER = ["time (s)", "T_cold at t (K)", "speed from t to t + step (rpm)", "cycle.input_power at t (W)",
+              "cycle.net_cooling_power at t (W)", "cycle.mean_pressure at t (bar)"]
+
+
+def write_csv(path: Path, series) -> None:
+    columns = [series["time"], series["T_cold"], series["speed"] / RPM, series["input_power"],
+               series["net_cooling_power"], series["mean_pressure"] / 1e5]
+    np.savetxt(path, np.column_stack(columns), delimiter=",", header=",".join(CSV_HEADER), comments="", fmt="%.10g")
+
+
+def main(argv=None) -> None:
+    args = arguments(argv)
     if args.step is None:
         args.step = DEFAULT_STEP[args.time_resolution]
     if not args.stop_time > 0 or not args.step > 0 or args.step > args.stop_time:
         raise UserError("--stop-time and --step must be positive times (s), the step no longer than the run")
+    for name in ("setpoint", "t_start", "t_surroundings"):
+        value = getattr(args, name)
+        if not 1.0 < value < MAX_TEMPERATURE:
+            raise UserError(f"--{name.replace('_', '-')} {value:g}: between 1 and {MAX_TEMPERATURE:g} K")
+    head, what = head_of(args)
+    head.surroundings = args.t_surroundings
+    load, load_text = load_of(args.load)
+    controller = SpeedController(set_point=args.setpoint)
     started = time.perf_counter()
-    result = cooldown(args.stop_time, args.step, args.t_hot, fmu_path=args.fmu, time_resolution=args.time_resolution)
+    result = cooldown(args.stop_time, args.step, args.t_hot, t_start=args.t_start, head=head, controller=controller,
+                      fmu_path=args.fmu, time_resolution=args.time_resolution, preset=args.preset, load=load)
+    preset = Path(args.preset).stem
     result["t_hot"] = args.t_hot
+    result["title"] = f"'{preset}' cooling {what}"
     wall = time.perf_counter() - started
     s = result["series"]
     args.out.mkdir(parents=True, exist_ok=True)
     csv = args.out / "cooldown.csv"
-    header = ",".join(s.dtype.names)
-    np.savetxt(csv, s, delimiter=",", header=header, comments="", fmt="%.10g")
+    write_csv(csv, s)
     png = args.out / "cooldown.png"
     plot(result, png)
 
-    reached = time_to(s, 80.0)
+    reached = time_to(s, args.setpoint)
     balance = result["load_energy"] - result["net_cooling_energy"]
-    error = abs(result["enthalpy_change"] - balance) / abs(result["enthalpy_change"])
-    average_error = abs(result["net_cooling_from_averages"] - result["net_cooling_energy"]) / abs(
-        result["net_cooling_energy"])
-    print(f"cooldown of the OMEGA detector head, {args.stop_time:g} s simulated in {wall:.1f} s wall time "
-          f"({result['fmu_seconds']:.3f} s in the FMU, time_resolution = {args.time_resolution})")
-    print(f"  time to 80 K: {reached:.0f} s ({reached / 60:.1f} min)" if reached is not None
-          else "  80 K not reached")
+    error = abs(result["enthalpy_change"] - balance) / max(abs(result["enthalpy_change"]), 1e-300)
+    average_error = abs(result["net_cooling_from_averages"] - result["net_cooling_energy"]) / max(abs(
+        result["net_cooling_energy"]), 1e-300)
+    print(f"cooldown: preset '{preset}' cooling {what}" + (f", extra load {load_text}" if load_text else "")
+          + f"; {args.stop_time:g} s simulated in {wall:.1f} s wall time ({result['fmu_seconds']:.3f} s in the FMU, "
+          f"time_resolution = {args.time_resolution}, step {args.step:g} s)")
+    for notice in result["notices"]:
+        print(f"FMU notice: {notice}")
+    print(f"  time to {args.setpoint:g} K: {reached:.0f} s ({reached / 60:.1f} min)" if reached is not None
+          else f"  {args.setpoint:g} K not reached in {args.stop_time:g} s (coldest {s['T_cold'].min():.2f} K)")
     print(f"  final T_cold: {s['T_cold'][-1]:.3f} K at {s['speed'][-1] / RPM:.0f} rpm")
-    print(f"  steady-state input power (last 120 s): {steady_input_power(s):.4f} W")
-    print(f"  energy: cold-mass enthalpy change {result['enthalpy_change']:.3f} J = parasitic load "
+    why = steady_state(s, args.setpoint)
+    if why is None:
+        print(f"  steady state: input power {steady_input_power(s):.4f} W (mean of the last 120 s)")
+    else:
+        print(f"  steady state not reached: {why}")
+    print(f"  energy: cold-mass enthalpy change {result['enthalpy_change']:.3f} J = loads "
           f"{result['load_energy']:.3f} J - net cooling {result['net_cooling_energy']:.3f} J "
           f"(closure {error:.2e}); net cooling from the revolution averages "
           f"{result['net_cooling_from_averages']:.3f} J ({average_error:.2e} from the FMU's total)")

@@ -356,7 +356,9 @@ def write_figures(out: Path, data: dict, opt: dict, omega: dict, table: list[dic
                               [paper_groups.get(n, "") for n in names] + [paper_groups["others"]]]))
     figures.table3_plot(png("table3"), table)
     keys = ["term", "this_fmu_W", "li_grosu_W", "difference_percent", "walker_W", "atrey_W", "experiment_W"]
-    written.append(write_csv(out / "table3.csv", keys,
+    header = ["term", "this FMU (W)", "Li & Grosu 2017 (W)", "difference (%)", "Walker (W)", "Atrey (W)",
+              "experiment (W)"]
+    written.append(write_csv(out / "table3.csv", header,
                              [[("" if r[k] is None else r[k]) for r in table] for k in keys]))
     return written
 

@@ -35,6 +35,13 @@ fmu = cli.lazy("stirling.fmu")
 study = cli.lazy("stirling.study")
 
 
+DEFAULT_OUTPUTS = ["cycle.net_cooling_power", "cycle.input_power", "cycle.heat_rejected", "cycle.COP"]
+# Outputs whose minimum means nothing (0 whenever no power goes in, e.g. turning backwards).
+MAXIMUM_ONLY = {"cycle.COP", "cycle.carnot_fraction", "cycle.exergy_efficiency"}
+# What the title names when it is not swept, in this order.
+CONDITIONS = ["T_cold", "T_hot", "speed"]
+
+
 class Axis:
     """A swept variable: its name, unit, shown values and the start values they set."""
 
@@ -111,10 +118,14 @@ def main(argv=None) -> None:
     parser.add_argument("--preset", default="omega", help="omega (default), omega-uncalibrated, ppg102 or an .ssv file")
     parser.add_argument("--set", action="append", default=[], metavar="NAME[UNIT]=VALUE",
                         help="a fixed start value for every point, e.g. --set T_hot=300 --set speed[rpm]=2400")
-    parser.add_argument("--output", nargs="+", metavar="NAME[UNIT]",
-                        default=["cycle.net_cooling_power", "cycle.input_power", "cycle.COP"],
-                        help="outputs to record (default: net cooling power, input power, COP); without a unit "
-                             "each shows in the unit its magnitude suits (mW or W, mm³ or cm³, ...)")
+    parser.add_argument("--charge", choices=["mean_pressure", "fixed_mass"],
+                        help="how the gas is charged: mean_pressure (the cycle-mean pressure is mean_pressure at "
+                             "every point, the paper's convention) or fixed_mass (charged at charge.fill_pressure "
+                             "and charge.fill_temperature and kept: the pressure follows the temperatures, as in a "
+                             "real machine); default: the preset's")
+    parser.add_argument("--output", nargs="+", metavar="NAME[UNIT]", default=DEFAULT_OUTPUTS,
+                        help="outputs to record (default: net cooling power, input power, heat rejected, COP); "
+                             "without a unit each shows in the unit its magnitude suits (mW or W, mm³ or cm³, ...)")
     parser.add_argument("--out", type=Path, default=paths.ROOT / "report" / "sweep", help="folder (default report/sweep)")
     parser.add_argument("--name", help="file name stem (default: preset and swept names)")
     study.engine_arguments(parser)
@@ -130,7 +141,16 @@ def main(argv=None) -> None:
     started = time.perf_counter()
     xa = Axis(args.x, args.fmu)
     ya = Axis(args.y, args.fmu) if args.y else None
+    if ya is not None and ya.name == xa.name:
+        raise UserError(f"--x and --y both sweep {xa.name}: give two different variables")
     fixed = dict(values.assignment(s, args.fmu) for s in args.set)
+    for axis, option in ((xa, "--x"), (ya, "--y")):
+        if axis is not None and axis.name in fixed:
+            raise UserError(f"{axis.name} is swept by {option} and fixed by --set: give it to one of them")
+    if args.charge:
+        if "charge_mode" in fixed or "charge_mode" in (xa.name, ya.name if ya else None):
+            raise UserError("--charge and charge_mode in --set, --x or --y: give it once")
+        fixed["charge_mode"] = args.charge
     d = desc.read(args.fmu)
     wanted = []
     for spec in args.output:
@@ -141,6 +161,8 @@ def main(argv=None) -> None:
             units.unit(name, unit_name, d)  # an unknown unit fails before the study runs
         wanted.append((name, unit_name))
     names = [n for n, _ in wanted]
+    # the map's lines of constant input power, and the direction of rotation, need these
+    recorded = list(dict.fromkeys(names + ["cycle.input_power"]))
 
     combos = [(xv, yv) for yv in (ya.shown if ya else [None]) for xv in xa.shown]
     overrides = []
@@ -156,7 +178,7 @@ def main(argv=None) -> None:
         if runner.dashboard_link:
             print(f"dashboard: {runner.dashboard_link}")
         t0 = time.perf_counter()
-        rows = runner.evaluate(points, names, progress=args.progress, desc="sweep")
+        rows = runner.evaluate(points, recorded, progress=args.progress, desc="sweep")
         evaluated = time.perf_counter() - t0
         where = runner.description
     outputs = [(n, units.variable_unit(n, [r[n] for r in rows], u, d)) for n, u in wanted]
@@ -165,11 +187,13 @@ def main(argv=None) -> None:
     args.out.mkdir(parents=True, exist_ok=True)
     csv_path = args.out / f"{stem}.csv"
     write_csv(csv_path, xa, ya, outputs, combos, rows)
-    title = f"StirlingCryocooler.fmu, preset '{Path(args.preset).stem}'" + "".join(
-        f", {k} = {_shown(k, v, d)}" for k, v in fixed.items())
-    pngs = plot(args.out, stem, xa, ya, outputs, combos, rows, title)
+    title = title_of(args.preset, points[0], xa, ya, fixed, d, args.fmu)
+    reversed_ = [float(values.resolved(p, fmu=args.fmu)["speed"]) < 0 for p in points]
+    power_unit = units.variable_unit("cycle.input_power", [r["cycle.input_power"] for r in rows], None, d)
+    pngs = plot(args.out, stem, xa, ya, outputs, combos, rows, title, reversed_, power_unit)
 
-    report(xa, ya, outputs, combos, rows)
+    print(f"sweep: {title}")
+    report(xa, ya, outputs, combos, rows, reversed_)
     wall = time.perf_counter() - started
     shown = ", ".join(str(p.relative_to(paths.ROOT) if p.resolve().is_relative_to(paths.ROOT) else p) for p in [csv_path] + pngs)
     print(f"\nwrote {shown}")
@@ -200,8 +224,10 @@ def _positions(axis):
                                                                       [str(v) for v in axis.shown])
 
 
-def plot(out, stem, xa, ya, outputs, combos, rows, title) -> list[Path]:
+def plot(out, stem, xa, ya, outputs, combos, rows, title, reversed_=None, power_unit=None) -> list[Path]:
     nx = len(xa.shown)
+    reversed_ = np.array(reversed_ if reversed_ is not None else [False] * len(rows))
+    out_of_range = np.array([any(is_range_notice(m) for m in r.get("notices", ())) for r in rows]) & ~reversed_
     data = {n: np.array([u.show(r[n]) for r in rows], float) for n, u in outputs}
     x, xticks = _positions(xa)
     paths = []
@@ -220,22 +246,28 @@ def plot(out, stem, xa, ya, outputs, combos, rows, title) -> list[Path]:
             ax.set_ylabel(units.axis_label(units.short(n), u))
             if np.nanmin(data[n]) < 0 < np.nanmax(data[n]):
                 ax.axhline(0, color="0.3", lw=0.8)
-            warned = np.array(["notices" in r for r in rows])
-            if warned.any():
-                xs = np.tile(x, ny)[warned]
-                ax.plot(xs, data[n][warned], "o", mfc="none", mec="tab:orange", ms=8, mew=1.3,
+            xs = np.tile(x, ny)
+            if out_of_range.any():
+                ax.plot(xs[out_of_range], data[n][out_of_range], "o", mfc="none", mec="tab:orange", ms=8, mew=1.3,
                         label="FMU notice: outside a correlation's range" if i == 0 else None)
-            if ya is None and xa.numeric and len(x) >= 5:
-                for kind in ("max", "min"):
-                    e = study.extremum(x, data[n], kind)
+            if reversed_.any():
+                ax.plot(xs[reversed_], data[n][reversed_], "x", color="0.35", ms=6, mew=1.2,
+                        label="reversed rotation (speed < 0)" if i == 0 else None)
+            if ya is None and xa.numeric and (~reversed_).sum() >= 5:
+                forward = ~reversed_
+                kinds = ("max",) if n in MAXIMUM_ONLY else ("max", "min")
+                for kind in kinds:
+                    e = study.extremum(x[forward], data[n][forward], kind)
                     if not e["at_edge"]:
                         ax.plot([e["x"]], [e["y"]], "*", ms=12, color="tab:red", mec="k", mew=0.5, zorder=5)
-                        ax.annotate(f"{kind} {e['y']:.4g} at {e['x']:.4g}", (e["x"], e["y"]), xytext=(0, -16 if kind == "max" else 10),
-                                    textcoords="offset points", ha="center", fontsize=8, color="tab:red")
+                        ax.annotate(f"{kind} {e['y']:.4g} at {e['x']:.4g}", (e["x"], e["y"]),
+                                    xytext=(6, 8 if kind == "max" else -14), textcoords="offset points", ha="left",
+                                    fontsize=8, color="tab:red",
+                                    bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.8})
         if ya is not None:
             axs[0, 0].legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, title=units.short(ya.name),
                              title_fontsize=8)
-        elif any("notices" in r for r in rows):
+        elif out_of_range.any() or reversed_.any():
             axs[0, 0].legend(loc="best", fontsize=8)
         axs[-1, 0].set_xlabel(xa.plot_label)
         if xticks:
@@ -255,23 +287,69 @@ def plot(out, stem, xa, ya, outputs, combos, rows, title) -> list[Path]:
             z = data[n].reshape(len(ya.shown), nx)
             cf = ax.contourf(x, y, z, levels=14, cmap="viridis")
             cs = ax.contour(x, y, z, levels=cf.levels, colors="k", linewidths=0.4, alpha=0.6)
-            ax.clabel(cs, cs.levels[::2], fontsize=7, fmt="%.3g")
+            ax.clabel(cs, cs.levels[::3], fontsize=7, fmt=_contour_label(u), inline=True, inline_spacing=4)
             if np.nanmin(z) < 0 < np.nanmax(z):
                 zero = ax.contour(x, y, z, levels=[0.0], colors="red", linewidths=1.8)
                 ax.clabel(zero, fmt={0.0: "0"}, fontsize=8)
+            if n == "cycle.net_cooling_power" and power_unit is not None:
+                p_in = np.array([power_unit.show(r["cycle.input_power"]) for r in rows], float).reshape(z.shape)
+                if np.nanmax(p_in) > np.nanmin(p_in):
+                    lines = ax.contour(x, y, p_in, levels=6, colors="w", linewidths=0.9, linestyles="--")
+                    ax.clabel(lines, fontsize=7, fmt=_contour_label(power_unit), inline=True, inline_spacing=4)
             fig.colorbar(cf, ax=ax)
             ax.plot(*np.meshgrid(x, y), ".", color="w", ms=1.5, alpha=0.5)
             ax.set_xlabel(xa.plot_label)
             ax.set_ylabel(ya.plot_label)
             ax.set_title(units.axis_label(units.short(n), u), fontsize=10)
             ax.grid(False)
-        fig.suptitle(title + "; red line: zero; white dots: the evaluated points", fontsize=10)
+        fig.suptitle(title + "\nred line: zero; white dashes: constant input power; dots: the evaluated points",
+                     fontsize=10)
         fig.tight_layout()
         p = out / f"{stem}-map.png"
         fig.savefig(p, dpi=figures.DPI)
         figures.plt.close(fig)
         paths.append(p)
     return paths
+
+
+def title_of(preset, point: dict, xa, ya, fixed: dict, d, fmu_path) -> str:
+    """The plot title: the preset, the pressure mode and every fixed condition (T_cold, T_hot,
+    speed, the pressure or the fill) that is not swept, in display units."""
+    full = values.resolved(point, fmu=fmu_path)
+    swept = {xa.name} | ({ya.name} if ya else set())
+    mode = full.get("charge_mode")
+    fixed_mass = mode in (2, "fixed_mass")
+    parts = [f"'{Path(preset).stem}'"]
+    if fixed_mass:
+        parts.append("fixed gas charge" + ("" if {"charge.fill_pressure", "charge.fill_temperature"} & swept else
+                     f" {_shown('charge.fill_pressure', float(full['charge.fill_pressure']), d)} at "
+                     f"{_shown('charge.fill_temperature', float(full['charge.fill_temperature']), d)}"))
+    elif "mean_pressure" not in swept:
+        parts.append(f"mean pressure {_shown('mean_pressure', float(full['mean_pressure']), d)}")
+    for name in CONDITIONS:
+        if name not in swept:
+            parts.append(f"{name} = {_shown(name, float(full[name]), d)}")
+    others = [k for k in fixed if k not in CONDITIONS and k not in ("charge_mode", "mean_pressure") and k not in swept]
+    parts += [f"{k} = {_shown(k, fixed[k], d)}" for k in others]
+    return ", ".join(parts)
+
+
+def is_range_notice(message: str) -> bool:
+    """A notice that a correlation's or a fit's range was left (not a regime: reversed rotation,
+    T_cold at or above T_hot)."""
+    return "range" in message
+
+
+def _contour_label(u):
+    """Contour labels in the unit shown, without exponents: '2400 mW' stays '2.4 W'."""
+    def label(v):
+        if u.name == "mW" and abs(v) >= 1000:
+            return f"{v / 1000:.3g} W"
+        if u.name == "W" and 0 < abs(v) < 1:
+            return f"{v * 1000:.3g} mW"
+        text = np.format_float_positional(v, precision=3, unique=True, fractional=False, trim="-")
+        return f"{text} {u.label}".rstrip()
+    return label
 
 
 def _shown(name, value, d) -> str:
@@ -286,7 +364,7 @@ def _fmt(v):
     return f"{v:.4g}" if isinstance(v, float) else str(v)
 
 
-def report(xa, ya, outputs, combos, rows):
+def report(xa, ya, outputs, combos, rows, reversed_=None):
     errors = [(c, r["error"]) for c, r in zip(combos, rows) if "error" in r]
     if len(rows) <= 60:
         head = [xa.label] + ([ya.label] if ya else []) + [units.axis_label(n, u) for n, u in outputs]
@@ -295,11 +373,13 @@ def report(xa, ya, outputs, combos, rows):
         for (xv, yv), r in zip(combos, rows):
             cells = [_fmt(xv)] + ([_fmt(yv)] if ya else []) + [f"{u.show(r[n]):.5g}" for n, u in outputs]
             print("  ".join(c.rjust(w) for c, w in zip(cells, widths)))
-    if ya is None and xa.numeric and len(xa.shown) >= 5:
+    forward = [not r for r in (reversed_ or [False] * len(rows))]
+    if ya is None and xa.numeric and sum(forward) >= 5:
+        xs = [x for x, f in zip(xa.shown, forward) if f]
         for n, u in outputs:
-            y = [u.show(r[n]) for r in rows]
-            for kind in ("max", "min"):
-                e = study.extremum(xa.shown, y, kind)
+            y = [u.show(r[n]) for r, f in zip(rows, forward) if f]
+            for kind in (("max",) if n in MAXIMUM_ONLY else ("max", "min")):
+                e = study.extremum(xs, y, kind)
                 if not e["at_edge"]:
                     print(f"{kind} of {n}: {e['y']:.5g}{' ' + u.label if u.label else ''} at {xa.name} = "
                           f"{e['x']:.5g}{' ' + xa.unit.label if xa.unit.label else ''}"
