@@ -390,8 +390,8 @@ def documentation_rows(fmu):
     import re
     with zipfile.ZipFile(fmu) as z:
         page = z.read("documentation/index.html").decode()
-    rows = re.findall(r"<tr><td><code>([^<]+)</code></td><td>(\d+)</td><td>[^<]*</td><td>[^<]*</td><td>([^<]+)</td>", page)
-    return page, {name: (int(vr), kind.split()[0]) for name, vr, kind in rows}
+    rows = re.findall(r'<tr><td><code>(.+?)</code><br><span class="meta">vr (\d+), [^,<]+, [^,<]+, ([^<]+)</span>', page)
+    return page, {name.replace("<wbr>", ""): (int(vr), kind.split()[0]) for name, vr, kind in rows}
 
 
 def test_each_fmus_documentation_names_its_own_references_and_types(tmp_path):

@@ -160,13 +160,16 @@ def code_blocks(page: str) -> list[str]:
     return [html.unescape(c) for c in re.findall(r"<pre><code[^>]*>(.*?)</code></pre>", page, re.S)]
 
 
-def test_the_first_example_needs_only_fmpy_and_the_examples_run_as_printed(tmp_path):
-    """The page's Python examples, with the FMU beside them as StirlingCryocooler.fmu, in a
-    folder outside the repository and without the project's package on the path."""
-    blocks = [c for c in code_blocks(page_of(FMU)) if "import fmpy" in c or "from fmpy" in c]
+@pytest.mark.parametrize("fmu", [FMU, FMU3], ids=["fmi2", "fmi3"])
+def test_the_first_example_needs_only_fmpy_and_the_examples_run_as_printed(fmu, tmp_path):
+    """The page's Python examples (the quick start and the energy-exact coupling, in the FMU's own
+    standard), with the FMU beside them as StirlingCryocooler.fmu, in a folder outside the
+    repository; none imports the project's package."""
+    blocks = [c for c in code_blocks(page_of(fmu)) if "import fmpy" in c or "from fmpy" in c]
     assert len(blocks) >= 2
     assert "stirling" not in blocks[0] and "output_interval=" in blocks[0]
-    shutil.copy(FMU, tmp_path / "StirlingCryocooler.fmu")
+    assert ("FMU3Slave" if fmu == FMU3 else "FMU2Slave") in blocks[1]
+    shutil.copy(fmu, tmp_path / "StirlingCryocooler.fmu")
     for k, code in enumerate(blocks[:2]):
         script = tmp_path / f"example{k}.py"
         script.write_text(code)

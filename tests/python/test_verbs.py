@@ -127,7 +127,7 @@ def test_help_names_the_verb_and_does_not_build_the_fmu(tmp_path):
     (fake / "cargo").write_text(f"#!/bin/sh\ntouch {mark}\nexit 1\n")
     (fake / "cargo").chmod(stat.S_IRWXU)
     env = dict(os.environ, PATH=f"{fake}:{os.environ['PATH']}")
-    for name in ("run", "sweep", "reproduce", "cooldown"):
+    for name in ("run", "sweep", "reproduce", "cooldown", "calibrate", "docs"):
         r = subprocess.run([str(ROOT / "scripts" / name), "--help"], capture_output=True, text=True, env=env,
                            cwd=ROOT, timeout=300)
         assert r.returncode == 0, r.stderr

@@ -27,6 +27,28 @@ from .paths import DOCUMENTATION, PRESETS, TARGET
 MODEL_REFERENCE = DOCUMENTATION / "model.md"
 GUIDE = DOCUMENTATION / "guide.md"
 COUPLING_MARK = "<!-- coupling-table -->"
+# The guide is written in FMI 2's names; the FMI 3 FMU's page says them in FMI 3's (its example
+# with fmpy's FMU3Slave), so that it names nothing of FMI 2.
+FMI3_WORDS = [
+    ("from fmpy.fmi2 import FMU2Slave", "from fmpy.fmi3 import FMU3Slave"), ("FMU2Slave(", "FMU3Slave("),
+    ("fmu.setupExperiment(startTime=0.0)\nfmu.enterInitializationMode()", "fmu.enterInitializationMode(startTime=0.0)"),
+    ("fmu.setInteger(", "fmu.setInt64("), ("fmu.setReal(", "fmu.setFloat64("), ("fmu.getReal(", "fmu.getFloat64("),
+    ("<code>fmi2GetRealStatus(fmi2LastSuccessfulTime)</code> gives the time reached",
+     "<code>fmi3DoStep</code>'s <code>lastSuccessfulTime</code> is the time reached"),
+    ("fmi2GetFMUstate", "fmi3GetFMUState"), ("fmi2SetFMUstate", "fmi3SetFMUState"),
+    ("fmi2DeSerializeFMUstate", "fmi3DeserializeFMUState"), ("fmi2GetReal", "fmi3GetFloat64"),
+    ("fmi2DoStep", "fmi3DoStep"), ("fmi2ExitInitializationMode", "fmi3ExitInitializationMode"),
+    ("fmi2Reset", "fmi3Reset"), ("in both standards", "as in FMI 2"),
+]
+
+
+def fmi3_guide(page: str) -> str:
+    """The rendered guide in FMI 3's names (FMI3_WORDS, then the statuses)."""
+    for fmi2, fmi3_words in FMI3_WORDS:
+        if fmi2 not in page:
+            raise ValueError(f"the guide no longer says {fmi2!r}: update docs.FMI3_WORDS")
+        page = page.replace(fmi2, fmi3_words)
+    return fmi3.fmi3_text(page)
 
 # Readable at 1280 px and on a phone: the body is at most 64em wide, tables wrap their cells
 # (variable names after their dots and underscores) instead of scrolling, code blocks scroll within themselves.
@@ -109,7 +131,8 @@ def index_html(d: desc.Description, model_reference: Path = MODEL_REFERENCE, pre
     guide = render_markdown(GUIDE.read_text(), GUIDE.parent)
     if COUPLING_MARK not in guide:
         raise ValueError(f"{GUIDE} has no {COUPLING_MARK} for the coupling table")
-    parts.append(guide.replace(COUPLING_MARK, coupling_table(d, v3)))
+    guide = guide.replace(COUPLING_MARK, coupling_table(d, v3))
+    parts.append(fmi3_guide(guide) if v3 else guide)
     if v3:
         parts.append(
             "<p>Reading the pV arrays from fmpy (value references "
