@@ -51,6 +51,8 @@ def test_the_wheel_carries_both_fmus_byte_for_byte(venv):
     with zipfile.ZipFile(venv["wheel"]) as z:
         assert z.read("stirling/data/StirlingCryocooler.fmu") == FMU.read_bytes()
         assert z.read("stirling/data/fmi3/StirlingCryocooler.fmu") == FMU3.read_bytes()
+        assert z.read("stirling/data/reference/omega/StirlingCryocooler_ref.opt") == \
+            (ROOT / "modelDescription" / "reference" / "omega" / "StirlingCryocooler_ref.opt").read_bytes()
 
 
 def test_fmu_path_and_start_values_from_the_installed_package(venv):

@@ -53,9 +53,9 @@ def write(out_dir: Path, fmus: dict[str, bytes], description: bytes, zip_time: t
     files.append(("stirling/data/modelDescription.xml", description))
     model = CHECKOUT / "modelDescription"
     for folder in ("presets", "documentation", "reference"):
-        for path in sorted((model / folder).glob("*")):
+        for path in sorted((model / folder).rglob("*")):
             if path.is_file():
-                files.append((f"stirling/data/{folder}/{path.name}", path.read_bytes()))
+                files.append((f"stirling/data/{folder}/{path.relative_to(model / folder).as_posix()}", path.read_bytes()))
     scripts = project.get("scripts", {})
     entry_points = "[console_scripts]\n" + "".join(f"{k} = {v}\n" for k, v in sorted(scripts.items()))
     files += [
