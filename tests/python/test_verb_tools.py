@@ -133,3 +133,17 @@ def test_calibrate_shows_display_units_and_warns(tmp_path):
     assert "**Warnings:**" in report and "– (at a bound)" in report
     ssv = (tmp_path / "c.ssv").read_text()
     assert "1.800000e0 (at a bound of its range: no error bar)" in ssv and "by scripts/calibrate" in ssv
+
+
+def test_sweep_plots_drop_overlapping_labels():
+    from stirling.figures import plt
+    from stirling.sweep import declutter
+
+    fig, ax = plt.subplots(figsize=(4, 3))
+    ax.plot([0, 1], [0, 1])
+    ax.annotate("max 1.234 at 0.5", (0.5, 0.5))
+    ax.annotate("min 1.230 at 0.5", (0.51, 0.5))  # on top of the first
+    ax.annotate("apart", (0.1, 0.9))
+    assert declutter(fig) == 1
+    assert [t.get_text() for t in ax.texts] == ["max 1.234 at 0.5", "apart"]
+    plt.close(fig)

@@ -274,6 +274,7 @@ def plot(out, stem, xa, ya, outputs, combos, rows, title, reversed_=None, power_
             axs[-1, 0].set_xticks(x, xticks)
         axs[0, 0].set_title(title, fontsize=10)
         fig.tight_layout()
+        declutter(fig)
         p = out / f"{stem}{'-lines' if ya else ''}.png"
         fig.savefig(p, dpi=figures.DPI)
         figures.plt.close(fig)
@@ -305,6 +306,7 @@ def plot(out, stem, xa, ya, outputs, combos, rows, title, reversed_=None, power_
         fig.suptitle(title + "\nred line: zero; white dashes: constant input power; dots: the evaluated points",
                      fontsize=10)
         fig.tight_layout()
+        declutter(fig)
         p = out / f"{stem}-map.png"
         fig.savefig(p, dpi=figures.DPI)
         figures.plt.close(fig)
@@ -350,6 +352,28 @@ def _contour_label(u):
         text = np.format_float_positional(v, precision=3, unique=True, fractional=False, trim="-")
         return f"{text} {u.label}".rstrip()
     return label
+
+
+def declutter(fig) -> int:
+    """Drops every label (annotation, contour label) that would overlap one drawn before it on
+    the same axes, or leave the axes; returns how many it dropped."""
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    dropped = 0
+    for ax in fig.axes:
+        frame = ax.get_window_extent(renderer)
+        kept = []
+        for t in list(ax.texts):
+            if not t.get_visible() or not t.get_text():
+                continue
+            box = t.get_window_extent(renderer).expanded(1.05, 1.1)
+            inside = frame.x0 - 1 <= box.x0 and box.x1 <= frame.x1 + 1 and frame.y0 - 1 <= box.y0 and box.y1 <= frame.y1 + 1
+            if not inside or any(box.overlaps(k) for k in kept):
+                t.remove()
+                dropped += 1
+            else:
+                kept.append(box)
+    return dropped
 
 
 def _shown(name, value, d) -> str:
