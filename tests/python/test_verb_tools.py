@@ -147,3 +147,13 @@ def test_sweep_plots_drop_overlapping_labels():
     assert declutter(fig) == 1
     assert [t.get_text() for t in ax.texts] == ["max 1.234 at 0.5", "apart"]
     plt.close(fig)
+
+
+def test_run_prints_no_trailing_spaces_and_plain_intervals(tmp_path):
+    r = verb("run", "--preset", "ppg102", "--stop-time", "2", "--interval", "1", out=tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert [line for line in r.stdout.splitlines() if line != line.rstrip()] == []
+    assert "one every 1 s)" in r.stdout and "e+" not in r.stdout.split("wrote")[-1], r.stdout
+    from stirling.run import duration
+
+    assert [duration(x) for x in (0.000463, 1.0, 90.0, 600.0)] == ["0.463 ms", "1 s", "90 s", "10 min"]

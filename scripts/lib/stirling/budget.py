@@ -27,7 +27,7 @@ def energy_budget(row, d: desc.Description | None = None, fmu_path=fmu.FMU_PATH)
     width = max(len(d.loss_label(n)) for n in work + heat) + 2
 
     def line(sign, text, name):
-        return f"  {sign}{text:<{width}} {_cell(u, row[name])}"
+        return f"  {sign}{text:<{width}} {_cell(u, row[name])}".rstrip()
 
     over = "the rates at rest" if row["cycle.indicated_power"] == 0 == row["cycle.input_power"] else \
         "averages over the last revolution"
