@@ -55,7 +55,7 @@ def fmi3_guide(page: str) -> str:
 STYLE = """
 body{font-family:system-ui,sans-serif;max-width:64em;margin:auto;padding:1em 1.5em;line-height:1.45;color:#222}
 table{border-collapse:collapse;font-size:90%;margin:.6em 0;width:100%}
-td,th{border:1px solid #bbb;padding:2px 6px;vertical-align:top;text-align:left;overflow-wrap:anywhere}td code{overflow-wrap:normal}
+td,th{border:1px solid #bbb;padding:2px 6px;vertical-align:top;text-align:left;overflow-wrap:anywhere}td code,th{overflow-wrap:normal}
 th{background:#eee}code{background:#f4f4f4;padding:0 2px}pre{background:#f6f6f6;border-left:3px solid #9ab;
 padding:.5em .8em;overflow-x:auto;line-height:1.35;max-width:100%}pre code{background:none}.cal{background:#fff3c4;font-weight:bold}
 h1{border-bottom:2px solid #9ab}h2{border-bottom:1px solid #ccc;margin-top:1.6em}figure{margin:1em 0;text-align:center}
