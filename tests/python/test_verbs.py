@@ -52,10 +52,10 @@ def test_speed_0_runs_and_reports_the_parasitic_leak(tmp_path):
     # the net cooling at rest is minus the conduction leak (the only loss at rest)
     with (tmp_path / "omega.csv").open() as f:
         last = list(csv.DictReader(f))[-1]
-    assert float(last["cycle.input_power"]) == 0.0
-    assert float(last["cycle.net_cooling_power"]) < 0
+    assert float(last["cycle.input_power (W)"]) == 0.0
+    assert float(last["cycle.net_cooling_power (W)"]) < 0
     leak = next(line for line in r.stdout.splitlines() if "solid conduction" in line)
-    assert f"{-1e3 * float(last['cycle.net_cooling_power']):.2f} mW" in leak
+    assert f"{-1e3 * float(last['cycle.net_cooling_power (W)']):.2f} mW" in leak
 
 
 def test_a_negative_speed_runs_backwards_like_any_other_run(tmp_path):
@@ -103,7 +103,7 @@ def test_a_long_run_writes_what_output_and_interval_choose(tmp_path):
     assert r.returncode == 0, r.stderr
     with (tmp_path / "omega.csv").open() as f:
         rows = list(csv.reader(f))
-    assert rows[0] == ["time", "pressure", "cycle.COP"]
+    assert rows[0] == ["time (s)", "pressure (Pa)", "cycle.COP (-)"]
     assert [float(x[0]) for x in rows[1:]] == pytest.approx([0.1 * k for k in range(21)])
     one_line_error(verb("run", "--output", "no_such_output", out=tmp_path), "no variable 'no_such_output'")
 
@@ -139,7 +139,7 @@ def test_help_names_the_verb_and_does_not_build_the_fmu(tmp_path):
     (fake / "cargo").write_text(f"#!/bin/sh\ntouch {mark}\nexit 1\n")
     (fake / "cargo").chmod(stat.S_IRWXU)
     env = dict(os.environ, PATH=f"{fake}:{os.environ['PATH']}")
-    for name in ("run", "sweep", "reproduce", "cooldown"):
+    for name in ("run", "sweep", "reproduce", "cooldown", "calibrate", "docs"):
         r = subprocess.run([str(ROOT / "scripts" / name), "--help"], capture_output=True, text=True, env=env,
                            cwd=ROOT, timeout=300)
         assert r.returncode == 0, r.stderr

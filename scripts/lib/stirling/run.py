@@ -17,11 +17,13 @@ import math
 import time
 from pathlib import Path
 
-import numpy as np
-
-from . import budget, cli, fmu, units, values
+from . import cli, paths, units, values
 from . import description as desc
 from .errors import UserError
+
+np = cli.lazy("numpy")
+budget = cli.lazy("stirling.budget")
+fmu = cli.lazy("stirling.fmu")
 
 SERIES = ["pressure", "pressure_compression", "pressure_expansion", "volume_compression", "volume_expansion",
           "shaft_torque", "cycle.net_cooling_power", "cycle.input_power", "cycle.COP"]
@@ -42,9 +44,9 @@ def arguments(argv=None):
                    help="the CSV's columns (default: pressures, volumes, torque, main cycle averages; 'all': every variable)")
     p.add_argument("--interval", type=float, metavar="S",
                    help="one CSV row every S seconds (default: every step, at most 20 000 rows)")
-    p.add_argument("--out", type=Path, default=fmu.ROOT / "report" / "run",
+    p.add_argument("--out", type=Path, default=paths.ROOT / "report" / "run",
                    help="folder for the CSV and the PNG (default report/run)")
-    p.add_argument("--fmu", type=Path, default=fmu.FMU_PATH, help="the .fmu (default: $STIRLING_FMU, the linux64 package the verb built, target/fmu/linux64/)")
+    p.add_argument("--fmu", type=Path, default=paths.FMU_PATH, help="the .fmu (default: $STIRLING_FMU, the linux64 package the verb built, target/fmu/linux64/)")
     return p.parse_args(argv)
 
 
@@ -110,8 +112,8 @@ def main(argv=None) -> None:
 
     args.out.mkdir(parents=True, exist_ok=True)
     csv_path = args.out / f"{stem}.csv"
-    rows = write_csv(csv_path, result, columns)
-    written = [f"{_rel(csv_path)} ({rows} rows, {len(columns)} columns, one every {interval * 1e3:.3g} ms)"]
+    rows = write_csv(csv_path, result, columns, d)
+    written = [f"{_rel(csv_path)} ({rows} rows, {len(columns)} columns in SI, one every {duration(interval)})"]
     if not at_rest:
         png = args.out / f"{stem}-pv.png"
         if not fine:
@@ -134,13 +136,27 @@ def csv_columns(requested: list[str] | None, d: desc.Description) -> list[str]:
     return ["time"] + [n for n in requested if n != "time"]
 
 
-def write_csv(path: Path, result, columns: list[str]) -> int:
+def header(columns: list[str], d: desc.Description) -> list[str]:
+    """The CSV's header: each column's name and SI unit, `pressure (Pa)`, `cycle.COP (-)`."""
+    return [units.axis_label(c, units.Unit("s" if c == "time" else d.variable(c).unit)) for c in columns]
+
+
+def write_csv(path: Path, result, columns: list[str], d: desc.Description) -> int:
     with path.open("w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(columns)
+        w.writerow(header(columns, d))
         for r in result:
             w.writerow([_cell(r[c]) for c in columns])
     return len(result)
+
+
+def duration(seconds: float) -> str:
+    """A time for people: '13.9 ms', '1 s', '2.5 min'."""
+    if seconds < 1:
+        return f"{seconds * 1e3:.3g} ms"
+    if seconds < 120:
+        return f"{seconds:.3g} s"
+    return f"{seconds / 60:.3g} min"
 
 
 def _cell(x):
@@ -153,7 +169,7 @@ def _cell(x):
 
 def _rel(p: Path) -> str:
     p = p.resolve()
-    return str(p.relative_to(fmu.ROOT)) if p.is_relative_to(fmu.ROOT) else str(p)
+    return str(p.relative_to(paths.ROOT)) if p.is_relative_to(paths.ROOT) else str(p)
 
 
 def pv_diagram(result, period: float, path: Path, preset: str, d: desc.Description) -> None:
