@@ -34,6 +34,9 @@ const PARAMETER_GROUPS: &[(&str, &str)] = &[
     ("exergy", "Exergy"),
     ("options", "Options"),
     ("losses", "LossSwitches"),
+    ("drive", "Drive"),
+    ("drive.core", "CoreLoss"),
+    ("drive.electronics", "Electronics"),
 ];
 const INPUT_GROUPS: &[(&str, &str)] = &[("", "Inputs")];
 const OUTPUT_GROUPS: &[(&str, &str)] = &[
@@ -43,6 +46,9 @@ const OUTPUT_GROUPS: &[(&str, &str)] = &[
     ("cycle.loss", "LossSet"),
     ("cycle.exergy_loss", "LossSet"),
     ("energy", "EnergyTotals"),
+    ("drive", "DriveOutputs"),
+    ("drive.loss", "DriveLosses"),
+    ("cycle.drive_loss", "DriveLosses"),
 ];
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

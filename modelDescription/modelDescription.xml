@@ -89,6 +89,27 @@
     <Unit name="s">
       <BaseUnit s="1"/>
     </Unit>
+    <Unit name="A">
+      <BaseUnit A="1"/>
+    </Unit>
+    <Unit name="V">
+      <BaseUnit kg="1" m="2" s="-3" A="-1"/>
+    </Unit>
+    <Unit name="Ohm">
+      <BaseUnit kg="1" m="2" s="-3" A="-2"/>
+    </Unit>
+    <Unit name="W/A">
+      <BaseUnit kg="1" m="2" s="-3" A="-1"/>
+    </Unit>
+    <Unit name="N.m/A">
+      <BaseUnit kg="1" m="2" s="-2" A="-1"/>
+    </Unit>
+    <Unit name="N.m.s">
+      <BaseUnit kg="1" m="2" s="-1"/>
+    </Unit>
+    <Unit name="1/K">
+      <BaseUnit K="-1"/>
+    </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
     <!-- The loss registry: every losses.* switch has one of these two types, which say what its
@@ -193,6 +214,18 @@
       <Enumeration>
         <Item name="crank_angle" value="1" description="March the crank angle on the substep grid; whole revolutions at constant inputs come from one cached revolution"/>
         <Item name="cycle_average" value="2" description="Quasi-steady: never march; cycle.* is the steady cycle at the inputs, energy.* integrates its powers (trapezoidal in the inputs), the instantaneous outputs are those of the steady cycle at the step end's crank angle"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="DriveModel">
+      <Enumeration>
+        <Item name="none" value="1" description="No drive: the model stops at the shaft; every drive output is 0"/>
+        <Item name="bldc" value="2" description="Brushless DC motor and its drive electronics (model reference §15)"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="Regeneration">
+      <Enumeration>
+        <Item name="returned" value="1" description="Power the motor generates is returned to the bus"/>
+        <Item name="dissipated" value="2" description="Power the motor generates is burned in the electronics (counted in drive.loss.electronics)"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -727,6 +760,126 @@
     <ScalarVariable name="time_resolution" valueReference="200" description="Crank-angle march (default) or the cycle-averaged (quasi-steady) model for long thermal simulations" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="TimeResolution" start="1"/>
     </ScalarVariable>
+    <!-- index 130 -->
+    <ScalarVariable name="drive.model" valueReference="300" description="Electrical drive: none (default; the model stops at the shaft) or bldc, a brushless DC motor with its electronics" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="DriveModel" start="1"/>
+    </ScalarVariable>
+    <!-- index 131 -->
+    <ScalarVariable name="drive.torque_constant" valueReference="300" description="Motor torque constant k_t, equal to the back-EMF constant k_e in V s/rad" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/A" min="1e-6" max="100" start="0.02"/>
+    </ScalarVariable>
+    <!-- index 132 -->
+    <ScalarVariable name="drive.resistance" valueReference="301" description="Winding resistance R_20 at 293.15 K, as the DC side sees it" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Ohm" min="0" max="1000" start="2.0"/>
+    </ScalarVariable>
+    <!-- index 133 -->
+    <ScalarVariable name="drive.resistance_temperature_coefficient" valueReference="302" description="Temperature coefficient alpha of the winding resistance, R(T) = R_20 (1 + alpha (T - 293.15 K)); copper 0.00393" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/K" min="0" max="0.01" start="0.00393"/>
+    </ScalarVariable>
+    <!-- index 134 -->
+    <ScalarVariable name="drive.winding_temperature" valueReference="303" description="Winding temperature; 0 (default): at T_hot" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" min="0" max="1000" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 135 -->
+    <ScalarVariable name="drive.core.hysteresis" valueReference="304" description="Core hysteresis coefficient k_h: loss power k_h |omega|, a constant torque opposing the motion" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" max="1000" start="0.0002"/>
+    </ScalarVariable>
+    <!-- index 136 -->
+    <ScalarVariable name="drive.core.eddy" valueReference="305" description="Core eddy-current and windage coefficient k_ed: loss power k_ed omega^2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s" min="0" max="1000" start="5e-7"/>
+    </ScalarVariable>
+    <!-- index 137 -->
+    <ScalarVariable name="drive.electronics.standby" valueReference="306" description="Drive electronics standby loss a of a + b |i| + c i^2 (i: motor current)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="W" min="0" max="1e6" start="0.5"/>
+    </ScalarVariable>
+    <!-- index 138 -->
+    <ScalarVariable name="drive.electronics.proportional" valueReference="307" description="Drive electronics loss per ampere b of a + b |i| + c i^2 (switching, diode drops)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="W/A" min="0" max="1e4" start="0.5"/>
+    </ScalarVariable>
+    <!-- index 139 -->
+    <ScalarVariable name="drive.electronics.resistive" valueReference="308" description="Drive electronics resistive loss coefficient c of a + b |i| + c i^2 (on-resistance, shunts)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Ohm" min="0" max="1000" start="0.5"/>
+    </ScalarVariable>
+    <!-- index 140 -->
+    <ScalarVariable name="drive.flywheel" valueReference="300" description="Large-flywheel limit: the motor current follows the revolution's mean torque instead of the shaft torque T(theta)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 141 -->
+    <ScalarVariable name="drive.regeneration" valueReference="301" description="What the converter does with power the motor generates: returned to the bus (default) or dissipated in the electronics" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Regeneration" start="1"/>
+    </ScalarVariable>
+    <!-- index 142 -->
+    <ScalarVariable name="drive.current" valueReference="320" description="Motor current i = (shaft_torque + core-loss torque) / k_t" causality="output" variability="continuous">
+      <Real unit="A"/>
+    </ScalarVariable>
+    <!-- index 143 -->
+    <ScalarVariable name="drive.voltage" valueReference="321" description="Motor terminal voltage v = k_t omega + R i" causality="output" variability="continuous">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <!-- index 144 -->
+    <ScalarVariable name="drive.bus_power" valueReference="322" description="Power drawn from the bus: v i + drive.loss.electronics (negative: regenerated power returned)" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <!-- index 145 -->
+    <ScalarVariable name="drive.loss.copper" valueReference="323" description="Instantaneous winding copper loss R i^2" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 146 -->
+    <ScalarVariable name="drive.loss.core" valueReference="324" description="Instantaneous motor core and windage loss k_h |omega| + k_ed omega^2" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 147 -->
+    <ScalarVariable name="drive.loss.electronics" valueReference="325" description="Instantaneous drive electronics loss a + b |i| + c i^2, plus regenerated power dissipated" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 148 -->
+    <ScalarVariable name="cycle.bus_power" valueReference="326" description="Mean power drawn from the bus: input power + copper + core + electronics losses (0 with drive.model = none)" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <!-- index 149 -->
+    <ScalarVariable name="cycle.COP_bus" valueReference="327" description="Net cooling / bus power (0 unless the bus power is &gt; 0)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 150 -->
+    <ScalarVariable name="cycle.exergy_efficiency_bus" valueReference="328" description="Cooling exergy / bus power (0 unless the bus power is &gt; 0)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 151 -->
+    <ScalarVariable name="cycle.heat_rejected_total" valueReference="329" description="Everything the warm side rejects: heat_rejected + motor heat + electronics heat = bus power + net cooling" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <!-- index 152 -->
+    <ScalarVariable name="cycle.motor_heat" valueReference="330" description="Heat dissipated in the motor: copper and core loss" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <!-- index 153 -->
+    <ScalarVariable name="cycle.electronics_heat" valueReference="331" description="Heat dissipated in the drive electronics" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <!-- index 154 -->
+    <ScalarVariable name="cycle.current_mean" valueReference="332" description="Mean motor current" causality="output" variability="continuous">
+      <Real unit="A"/>
+    </ScalarVariable>
+    <!-- index 155 -->
+    <ScalarVariable name="cycle.current_rms" valueReference="333" description="RMS motor current sqrt(mean(i^2)); above the mean when the current follows the torque ripple" causality="output" variability="continuous">
+      <Real unit="A"/>
+    </ScalarVariable>
+    <!-- index 156 -->
+    <ScalarVariable name="cycle.drive_loss.copper" valueReference="334" description="Mean winding copper loss R mean(i^2)" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 157 -->
+    <ScalarVariable name="cycle.drive_loss.core" valueReference="335" description="Mean motor core and windage loss" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 158 -->
+    <ScalarVariable name="cycle.drive_loss.electronics" valueReference="336" description="Mean drive electronics loss, with regenerated power dissipated" causality="output" variability="continuous">
+      <Real unit="W" displayUnit="mW"/>
+    </ScalarVariable>
+    <!-- index 159 -->
+    <ScalarVariable name="energy.bus" valueReference="337" description="Energy drawn from the bus since the start (0 with drive.model = none)" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -785,6 +938,24 @@
       <Unknown index="125"/>
       <Unknown index="126"/>
       <Unknown index="127"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="73"/>
@@ -842,6 +1013,24 @@
       <Unknown index="125"/>
       <Unknown index="126"/>
       <Unknown index="127"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -146,6 +146,8 @@ pub fn averages(e: &Energies, p: &Parameters, op: &Inputs) -> (CycleAverages, Ba
         exergy_efficiency: ratio(cooling_exergy, input_power),
         loss,
         exergy_loss,
+        // The drive's terms are the drive's ([`super::drive`]): 0 here.
+        ..CycleAverages::default()
     };
     let balance = Balance {
         energy_residual: input_power + net_cooling_power - heat_rejected,

@@ -1,6 +1,7 @@
 //! What the model reports: field paths equal the FMU's structured output names
 //! (`cycle.loss.shuttle` is `Outputs::cycle.loss.shuttle`).
 
+pub use super::drive::{DriveLosses, DriveOutputs};
 pub use super::losses::{Loss, LossSet};
 use serde::{Deserialize, Serialize};
 
@@ -31,6 +32,25 @@ pub struct CycleAverages {
     pub loss: LossSet,
     /// Exergy destroyed by each loss (§9) \[W\].
     pub exergy_loss: LossSet,
+    /// Mean power drawn from the bus \[W\] (0 with `drive.model = none`, as every drive term).
+    pub bus_power: f64,
+    /// Net cooling / bus power \[1\] (0 unless the bus power is > 0).
+    pub COP_bus: f64,
+    /// Cooling exergy / bus power \[1\] (0 unless the bus power is > 0).
+    pub exergy_efficiency_bus: f64,
+    /// Everything the warm side rejects: the cold head's heat plus the motor's and the
+    /// electronics' \[W\].
+    pub heat_rejected_total: f64,
+    /// Heat dissipated in the motor (copper and core loss) \[W\].
+    pub motor_heat: f64,
+    /// Heat dissipated in the drive electronics \[W\].
+    pub electronics_heat: f64,
+    /// Mean motor current \[A\].
+    pub current_mean: f64,
+    /// RMS motor current √mean(i²) \[A\].
+    pub current_rms: f64,
+    /// The drive's mean loss rates \[W\].
+    pub drive_loss: DriveLosses,
 }
 
 /// Running totals since the start of the simulation.
@@ -40,6 +60,8 @@ pub struct EnergyTotals {
     pub input: f64,
     /// Net heat taken from the cold end \[J\].
     pub net_cooling: f64,
+    /// Energy drawn from the bus \[J\] (0 with `drive.model = none`).
+    pub bus: f64,
 }
 
 /// Everything the model reports at one instant.
@@ -69,6 +91,8 @@ pub struct Outputs {
     pub cycle: CycleAverages,
     /// Running totals.
     pub energy: EnergyTotals,
+    /// The electrical drive's instantaneous outputs (0 with `drive.model = none`).
+    pub drive: DriveOutputs,
     /// Shaft revolutions since the start \[1\].
     pub revolutions: f64,
     /// Working-gas mass m_t \[kg\].
@@ -91,8 +115,25 @@ impl CycleAverages {
             exergy_efficiency,
             loss,
             exergy_loss,
+            bus_power,
+            COP_bus,
+            exergy_efficiency_bus,
+            heat_rejected_total,
+            motor_heat,
+            electronics_heat,
+            current_mean,
+            current_rms,
+            drive_loss,
         } = *self;
         [
+            bus_power,
+            COP_bus,
+            exergy_efficiency_bus,
+            heat_rejected_total,
+            motor_heat,
+            electronics_heat,
+            current_mean,
+            current_rms,
             input_power,
             net_cooling_power,
             indicated_power,
@@ -107,6 +148,7 @@ impl CycleAverages {
         .all(|x| x.is_finite())
             && loss.all_finite()
             && exergy_loss.all_finite()
+            && drive_loss.all_finite()
     }
 }
 
@@ -128,11 +170,27 @@ impl Outputs {
             shaft_torque,
             loss,
             cycle,
-            energy: EnergyTotals { input, net_cooling },
+            energy:
+                EnergyTotals {
+                    input,
+                    net_cooling,
+                    bus,
+                },
+            drive:
+                DriveOutputs {
+                    current,
+                    voltage,
+                    bus_power,
+                    loss: drive_loss,
+                },
             revolutions,
             gas_mass,
         } = *self;
         [
+            bus,
+            current,
+            voltage,
+            bus_power,
             pressure,
             pressure_compression,
             pressure_expansion,
@@ -151,6 +209,7 @@ impl Outputs {
         .all(|x| x.is_finite())
             && loss.all_finite()
             && cycle.all_finite()
+            && drive_loss.all_finite()
     }
 }
 
@@ -186,14 +245,33 @@ mod tests {
             Box::new(|o| o.cycle.COP = f64::NAN),
             Box::new(|o| o.cycle.carnot_fraction = f64::NAN),
             Box::new(|o| o.cycle.exergy_efficiency = f64::INFINITY),
+            Box::new(|o| o.cycle.bus_power = f64::NAN),
+            Box::new(|o| o.cycle.COP_bus = f64::NAN),
+            Box::new(|o| o.cycle.exergy_efficiency_bus = f64::NAN),
+            Box::new(|o| o.cycle.heat_rejected_total = f64::NAN),
+            Box::new(|o| o.cycle.motor_heat = f64::NAN),
+            Box::new(|o| o.cycle.electronics_heat = f64::NAN),
+            Box::new(|o| o.cycle.current_mean = f64::NAN),
+            Box::new(|o| o.cycle.current_rms = f64::NAN),
+            Box::new(|o| o.cycle.drive_loss.copper = f64::NAN),
+            Box::new(|o| o.cycle.drive_loss.core = f64::NAN),
+            Box::new(|o| o.cycle.drive_loss.electronics = f64::NAN),
+            Box::new(|o| o.energy.bus = f64::NAN),
+            Box::new(|o| o.drive.current = f64::NAN),
+            Box::new(|o| o.drive.voltage = f64::NAN),
+            Box::new(|o| o.drive.bus_power = f64::NAN),
+            Box::new(|o| o.drive.loss.copper = f64::NAN),
+            Box::new(|o| o.drive.loss.core = f64::NAN),
+            Box::new(|o| o.drive.loss.electronics = f64::INFINITY),
         ];
         for l in Loss::ALL {
             cases.push(Box::new(move |o| o.loss[l] = f64::NAN));
             cases.push(Box::new(move |o| o.cycle.loss[l] = f64::NAN));
             cases.push(Box::new(move |o| o.cycle.exergy_loss[l] = f64::NAN));
         }
-        // Every Real output of the description is one of these fields (22 and three per loss).
-        assert_eq!(cases.len(), 22 + 3 * Loss::COUNT);
+        // Every Real output of the description is one of these fields (22, three per loss and
+        // the drive's 18).
+        assert_eq!(cases.len(), 22 + 18 + 3 * Loss::COUNT);
         for (k, f) in cases.iter().enumerate() {
             let mut o = Outputs::default();
             f(&mut o);

@@ -3,6 +3,7 @@
 //! Field paths mirror the FMU's structured variable names: `regenerator.porosity` here is the
 //! FMU parameter `regenerator.porosity`.
 
+pub use super::drive::{CoreLoss, Drive, DriveModel, Electronics, Regeneration};
 pub use super::gas::Species;
 pub use super::losses::{Loss, LossSwitches};
 use serde::{Deserialize, Serialize};
@@ -318,6 +319,8 @@ pub struct Parameters {
     pub exergy: Exergy,
     pub options: Options,
     pub losses: LossSwitches,
+    /// The electrical drive (model reference §15); `drive.model = none` by default.
+    pub drive: Drive,
     /// Substeps per revolution of the crank-angle integration (grid of the cycle constants) \[1\].
     pub substeps: i32,
     /// Where the crank angle comes from.
@@ -434,6 +437,15 @@ pub const PARAMETER_RANGES: &[(&str, f64, f64)] = &[
     ("pump.mass_flow_factor", 0.0, 100.0),
     ("exergy.reference_temperature", 1.0, 1000.0),
     ("substeps", 4.0, 1000000.0),
+    ("drive.torque_constant", 1e-6, 100.0),
+    ("drive.resistance", 0.0, 1000.0),
+    ("drive.resistance_temperature_coefficient", 0.0, 0.01),
+    ("drive.winding_temperature", 0.0, 1000.0),
+    ("drive.core.hysteresis", 0.0, 1000.0),
+    ("drive.core.eddy", 0.0, 1000.0),
+    ("drive.electronics.standby", 0.0, 1e6),
+    ("drive.electronics.proportional", 0.0, 1e4),
+    ("drive.electronics.resistive", 0.0, 1000.0),
 ];
 
 /// The declared range of a parameter in [`PARAMETER_RANGES`].
@@ -488,8 +500,9 @@ impl Parameters {
     }
 
     /// Every numeric parameter by its name, in the order of [`PARAMETER_RANGES`].
-    pub fn numeric_values(&self) -> [(&'static str, f64); 41] {
+    pub fn numeric_values(&self) -> [(&'static str, f64); 50] {
         let (d, r, k) = (&self.displacer, &self.regenerator, &self.conduction);
+        let m = &self.drive;
         let v = &self.dead_volume;
         [
             ("phase_shift", self.phase_shift),
@@ -539,6 +552,18 @@ impl Parameters {
                 self.exergy.reference_temperature,
             ),
             ("substeps", self.substeps as f64),
+            ("drive.torque_constant", m.torque_constant),
+            ("drive.resistance", m.resistance),
+            (
+                "drive.resistance_temperature_coefficient",
+                m.resistance_temperature_coefficient,
+            ),
+            ("drive.winding_temperature", m.winding_temperature),
+            ("drive.core.hysteresis", m.core.hysteresis),
+            ("drive.core.eddy", m.core.eddy),
+            ("drive.electronics.standby", m.electronics.standby),
+            ("drive.electronics.proportional", m.electronics.proportional),
+            ("drive.electronics.resistive", m.electronics.resistive),
         ]
     }
 

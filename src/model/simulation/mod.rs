@@ -19,6 +19,7 @@ use serde::{Deserialize, Serialize};
 use std::collections::BTreeSet;
 use std::f64::consts::PI;
 
+mod electrical;
 mod march;
 mod pv_record;
 mod revolution;
@@ -57,6 +58,9 @@ struct State {
     /// Which inputs were in force along the revolution shown by the pV outputs and along the
     /// one under way, if that began at a boundary (then it is a whole one when it closes).
     pv: PvRecord,
+    /// The electrical drive's losses integrated since the start \[J\] (energy.bus − energy.input;
+    /// 0 without a drive).
+    drive_energy: CompensatedSum,
 }
 
 impl State {
@@ -94,10 +98,12 @@ impl State {
         self.totals = EnergyTotals {
             input: input.sum,
             net_cooling: net_cooling.sum,
+            ..EnergyTotals::default()
         };
         self.totals_compensation = EnergyTotals {
             input: input.compensation,
             net_cooling: net_cooling.compensation,
+            ..EnergyTotals::default()
         };
     }
 
@@ -149,6 +155,8 @@ pub struct Simulation {
     use_revolution_cache: bool,
     /// The pV loop of the revolution shown, with the segments it was evaluated for (derived).
     pv_loop: Option<(Vec<Segment>, PvLoop)>,
+    /// The drive's torque ripple and the operating point it is for (derived; `electrical`).
+    drive_ripple: Option<(Inputs, crate::model::drive::TorqueRipple)>,
 }
 
 impl From<Simulation> for State {
@@ -181,6 +189,7 @@ impl Simulation {
             revolution_cache: None,
             use_revolution_cache: true,
             pv_loop: None,
+            drive_ripple: None,
         };
         s.refresh_outputs();
         s
@@ -227,6 +236,7 @@ impl Simulation {
             warned: BTreeSet::new(),
             pending_notices: Vec::new(),
             pv: PvRecord::new(inputs, on_boundary),
+            drive_energy: CompensatedSum::default(),
         };
         let mut s = Simulation::assemble(state, model, constants);
         s.check_envelope();
@@ -409,6 +419,7 @@ impl Simulation {
         let omega = self.state.inputs.speed;
         self.check_step(self.step_start_angle(), omega, h)?;
         let averaged = self.state.parameters.time_resolution == TimeResolution::CycleAverage;
+        let drive_before = self.drive_loss_rate();
         let theta0 = self.continue_angle(self.step_start_angle());
         // The instant at the step start is usually the one the last step ended on.
         let start = if theta0.to_bits() == self.instant_theta.to_bits() {
@@ -425,6 +436,7 @@ impl Simulation {
         }
         self.state.time += h;
         self.refresh_outputs();
+        self.integrate_drive(drive_before, h);
         Ok(())
     }
 
@@ -569,10 +581,13 @@ impl Simulation {
             energy: EnergyTotals {
                 input: self.state.input_total().value(),
                 net_cooling: self.state.net_cooling_total().value(),
+                bus: 0.0,
             },
+            drive: Default::default(),
             revolutions: self.state.turned / (2.0 * PI),
             gas_mass: self.constants.gas_mass,
         };
+        self.apply_drive();
     }
 }
 
@@ -620,7 +635,12 @@ impl Simulation {
         if !s.averages.all_finite() {
             return Err("the cycle averages are not finite".into());
         }
-        if !(s.totals.input.is_finite() && s.totals.net_cooling.is_finite()) {
+        let drive = s.drive_energy;
+        if !(s.totals.input.is_finite()
+            && s.totals.net_cooling.is_finite()
+            && drive.sum.is_finite()
+            && drive.compensation.is_finite())
+        {
             return Err("the energy totals are not finite".into());
         }
         if !self.outputs.all_finite() {
