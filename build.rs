@@ -37,6 +37,7 @@ const PARAMETER_GROUPS: &[(&str, &str)] = &[
     ("drive", "Drive"),
     ("drive.core", "CoreLoss"),
     ("drive.electronics", "Electronics"),
+    ("control", "Control"),
 ];
 const INPUT_GROUPS: &[(&str, &str)] = &[("", "Inputs")];
 const OUTPUT_GROUPS: &[(&str, &str)] = &[
@@ -49,6 +50,7 @@ const OUTPUT_GROUPS: &[(&str, &str)] = &[
     ("drive", "DriveOutputs"),
     ("drive.loss", "DriveLosses"),
     ("cycle.drive_loss", "DriveLosses"),
+    ("control", "ControlOutputs"),
 ];
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -641,13 +643,13 @@ fn generate_accessors(o: &mut String, variables: &[Variable]) {
     }
     let _ = writeln!(o, "    _ => return Err(SetError::Unknown) }} Ok(()) }}");
     // Booleans
-    let _ = writeln!(o, "/// The value of a Boolean variable.\npub fn get_boolean(vr: u32, p: &Parameters) -> Option<bool> {{ Some(match vr {{");
+    let _ = writeln!(o, "/// The value of a Boolean variable (parameters and outputs).\n#[allow(unused_variables)]\npub fn get_boolean(vr: u32, p: &Parameters, o: &Outputs) -> Option<bool> {{ Some(match vr {{");
     for v in vars(&[Base::Boolean]) {
         let _ = writeln!(o, "    {} => {},", v.vr, place(v));
     }
     let _ = writeln!(o, "    _ => return None }}) }}");
     let _ = writeln!(o, "/// Sets a Boolean parameter.\npub fn set_boolean(vr: u32, p: &mut Parameters, value: bool) -> Option<()> {{ match vr {{");
-    for v in vars(&[Base::Boolean]) {
+    for v in vars(&[Base::Boolean]).filter(|v| v.causality == "parameter") {
         let _ = writeln!(o, "    {} => {} = value,", v.vr, place(v));
     }
     let _ = writeln!(o, "    _ => return None }} Some(()) }}");

@@ -107,6 +107,15 @@
     <Unit name="N.m.s">
       <BaseUnit kg="1" m="2" s="-1"/>
     </Unit>
+    <Unit name="rad/s/K">
+      <BaseUnit s="-1" K="-1" rad="1"/>
+    </Unit>
+    <Unit name="rad/s2/K">
+      <BaseUnit s="-2" K="-1" rad="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
     <Unit name="1/K">
       <BaseUnit K="-1"/>
     </Unit>
@@ -226,6 +235,13 @@
       <Enumeration>
         <Item name="returned" value="1" description="Power the motor generates is returned to the bus"/>
         <Item name="dissipated" value="2" description="Power the motor generates is burned in the electronics (counted in drive.loss.electronics)"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="ControlMode">
+      <Enumeration>
+        <Item name="speed" value="1" description="The speed input sets the speed (default)"/>
+        <Item name="cold_temperature" value="2" description="A PI controller sets the speed so that T_cold follows T_setpoint (the speed input is ignored)"/>
+        <Item name="bus_power" value="3" description="The speed is solved so that cycle.bus_power equals bus_power_demand (needs drive.model = bldc; the speed input is ignored)"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -880,6 +896,50 @@
     <ScalarVariable name="energy.bus" valueReference="337" description="Energy drawn from the bus since the start (0 with drive.model = none)" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
+    <!-- index 160 -->
+    <ScalarVariable name="control.mode" valueReference="302" description="What sets the speed: speed (default, the speed input), cold_temperature (PI control of T_cold to T_setpoint) or bus_power (cycle.bus_power = bus_power_demand)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="ControlMode" start="1"/>
+    </ScalarVariable>
+    <!-- index 161 -->
+    <ScalarVariable name="control.proportional_gain" valueReference="340" description="PI controller proportional gain K_p: speed per kelvin of T_cold above T_setpoint" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s/K" min="0" max="1e6" start="150.0"/>
+    </ScalarVariable>
+    <!-- index 162 -->
+    <ScalarVariable name="control.integral_gain" valueReference="341" description="PI controller integral gain K_i" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2/K" min="0" max="1e6" start="8.0"/>
+    </ScalarVariable>
+    <!-- index 163 -->
+    <ScalarVariable name="control.speed_min" valueReference="342" description="Lowest speed the regulating modes command" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="0" max="1000" start="50.0"/>
+    </ScalarVariable>
+    <!-- index 164 -->
+    <ScalarVariable name="control.speed_max" valueReference="343" description="Highest speed the regulating modes command (the limit at which control.saturated becomes true)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="0" max="1000" start="450.0"/>
+    </ScalarVariable>
+    <!-- index 165 -->
+    <ScalarVariable name="control.slew_rate" valueReference="344" description="Largest rate of change of the speed command in cold_temperature mode" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" min="1e-3" max="1e9" start="100.0"/>
+    </ScalarVariable>
+    <!-- index 166 -->
+    <ScalarVariable name="control.period" valueReference="345" description="Internal control period: the command is updated at startTime + k period, whatever the communication step" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1e-4" max="100" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 167 -->
+    <ScalarVariable name="T_setpoint" valueReference="350" description="Cold-tip set point of control.mode = cold_temperature" causality="input" variability="continuous">
+      <Real unit="K" min="1" max="1000" start="80.0"/>
+    </ScalarVariable>
+    <!-- index 168 -->
+    <ScalarVariable name="bus_power_demand" valueReference="351" description="Commanded bus power of control.mode = bus_power" causality="input" variability="continuous">
+      <Real unit="W" min="0" max="1e6" start="3.0"/>
+    </ScalarVariable>
+    <!-- index 169 -->
+    <ScalarVariable name="speed_command" valueReference="352" description="Speed the shaft turns at: the speed input, or the speed the regulating mode commands" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <!-- index 170 -->
+    <ScalarVariable name="control.saturated" valueReference="301" description="True when the speed limits bind in a regulating mode (the load exceeds what the cooler lifts at full speed, or the demand is out of reach)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -956,6 +1016,8 @@
       <Unknown index="157"/>
       <Unknown index="158"/>
       <Unknown index="159"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="73"/>
@@ -1031,6 +1093,8 @@
       <Unknown index="157"/>
       <Unknown index="158"/>
       <Unknown index="159"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -2,7 +2,9 @@
 //! value references, start values, get/set dispatch and enumeration conversions.
 
 use crate::model::losses::Loss;
-use crate::model::outputs::{CycleAverages, DriveLosses, DriveOutputs, EnergyTotals, Outputs};
+use crate::model::outputs::{
+    ControlOutputs, CycleAverages, DriveLosses, DriveOutputs, EnergyTotals, Outputs,
+};
 use crate::model::params::*;
 
 /// Base type of a variable.

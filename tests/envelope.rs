@@ -36,6 +36,7 @@ fn inputs(t_cold: f64, t_hot: f64, speed: f64, crank_angle: f64) -> Inputs {
         T_hot: t_hot,
         speed,
         crank_angle,
+        ..stirling_fmu::variables::start_inputs()
     }
 }
 

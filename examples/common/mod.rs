@@ -60,7 +60,9 @@ pub fn start_values(preset: &Preset) -> Vec<(&'static str, u32, Start)> {
                 }
                 BaseType::Integer => Start::Integer(variables::get_integer(r, p).unwrap()),
                 BaseType::Enumeration => Start::Enumeration(variables::get_integer(r, p).unwrap()),
-                BaseType::Boolean => Start::Boolean(variables::get_boolean(r, p).unwrap()),
+                BaseType::Boolean => {
+                    Start::Boolean(variables::get_boolean(r, p, &Outputs::default()).unwrap())
+                }
             };
             (v.name, r, value)
         })

@@ -2,11 +2,13 @@
 //!
 //! - [`gas`]: working gases; [`kinematics`]: volumes; [`cycle`]: the isothermal cycle and every
 //!   instantaneous quantity; [`losses`]: one file per loss; [`balance`]: energy and exergy;
-//!   [`drive`]: the motor and electronics that turn the shaft from the bus;
+//!   [`drive`]: the motor and electronics that turn the shaft from the bus; [`control`]: what
+//!   sets the speed;
 //!   [`simulation`]: time marching for the FMU. The `.ssv` machines are read by
 //!   `crate::presets`, outside this module: the model knows nothing of the FMU.
 
 pub mod balance;
+pub mod control;
 pub mod cycle;
 pub mod drive;
 pub mod envelope;

@@ -1,6 +1,7 @@
 //! What the model reports: field paths equal the FMU's structured output names
 //! (`cycle.loss.shuttle` is `Outputs::cycle.loss.shuttle`).
 
+pub use super::control::ControlOutputs;
 pub use super::drive::{DriveLosses, DriveOutputs};
 pub use super::losses::{Loss, LossSet};
 use serde::{Deserialize, Serialize};
@@ -93,6 +94,10 @@ pub struct Outputs {
     pub energy: EnergyTotals,
     /// The electrical drive's instantaneous outputs (0 with `drive.model = none`).
     pub drive: DriveOutputs,
+    /// The speed the shaft turns at: the `speed` input, or the controller's command [rad/s].
+    pub speed_command: f64,
+    /// The controller's outputs.
+    pub control: ControlOutputs,
     /// Shaft revolutions since the start \[1\].
     pub revolutions: f64,
     /// Working-gas mass m_t \[kg\].
@@ -183,10 +188,13 @@ impl Outputs {
                     bus_power,
                     loss: drive_loss,
                 },
+            speed_command,
+            control: _,
             revolutions,
             gas_mass,
         } = *self;
         [
+            speed_command,
             bus,
             current,
             voltage,
@@ -263,15 +271,16 @@ mod tests {
             Box::new(|o| o.drive.loss.copper = f64::NAN),
             Box::new(|o| o.drive.loss.core = f64::NAN),
             Box::new(|o| o.drive.loss.electronics = f64::INFINITY),
+            Box::new(|o| o.speed_command = f64::NAN),
         ];
         for l in Loss::ALL {
             cases.push(Box::new(move |o| o.loss[l] = f64::NAN));
             cases.push(Box::new(move |o| o.cycle.loss[l] = f64::NAN));
             cases.push(Box::new(move |o| o.cycle.exergy_loss[l] = f64::NAN));
         }
-        // Every Real output of the description is one of these fields (22, three per loss and
-        // the drive's 18).
-        assert_eq!(cases.len(), 22 + 18 + 3 * Loss::COUNT);
+        // Every Real output of the description is one of these fields (22, three per loss, the
+        // drive's 18 and speed_command).
+        assert_eq!(cases.len(), 22 + 18 + 1 + 3 * Loss::COUNT);
         for (k, f) in cases.iter().enumerate() {
             let mut o = Outputs::default();
             f(&mut o);

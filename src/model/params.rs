@@ -3,6 +3,7 @@
 //! Field paths mirror the FMU's structured variable names: `regenerator.porosity` here is the
 //! FMU parameter `regenerator.porosity`.
 
+pub use super::control::{Control, ControlMode};
 pub use super::drive::{CoreLoss, Drive, DriveModel, Electronics, Regeneration};
 pub use super::gas::Species;
 pub use super::losses::{Loss, LossSwitches};
@@ -321,6 +322,8 @@ pub struct Parameters {
     pub losses: LossSwitches,
     /// The electrical drive (model reference §15); `drive.model = none` by default.
     pub drive: Drive,
+    /// What sets the speed (model reference §16); `control.mode = speed` by default.
+    pub control: Control,
     /// Substeps per revolution of the crank-angle integration (grid of the cycle constants) \[1\].
     pub substeps: i32,
     /// Where the crank angle comes from.
@@ -345,6 +348,10 @@ pub struct Inputs {
     pub T_cold: f64,
     /// Compression-space (hot-end) temperature \[K\].
     pub T_hot: f64,
+    /// Cold-tip set point of `control.mode = cold_temperature` \[K\].
+    pub T_setpoint: f64,
+    /// Commanded bus power of `control.mode = bus_power` \[W\].
+    pub bus_power_demand: f64,
 }
 
 impl Inputs {
@@ -446,6 +453,12 @@ pub const PARAMETER_RANGES: &[(&str, f64, f64)] = &[
     ("drive.electronics.standby", 0.0, 1e6),
     ("drive.electronics.proportional", 0.0, 1e4),
     ("drive.electronics.resistive", 0.0, 1000.0),
+    ("control.proportional_gain", 0.0, 1e6),
+    ("control.integral_gain", 0.0, 1e6),
+    ("control.speed_min", 0.0, 1000.0),
+    ("control.speed_max", 0.0, 1000.0),
+    ("control.slew_rate", 1e-3, 1e9),
+    ("control.period", 1e-4, 100.0),
 ];
 
 /// The declared range of a parameter in [`PARAMETER_RANGES`].
@@ -496,11 +509,32 @@ impl Parameters {
             self.conduction.outer_diameter,
             "conduction.outer_diameter",
         )?;
+        self.check_control()
+    }
+
+    fn check_control(&self) -> Result<(), ParameterError> {
+        let c = &self.control;
+        require(
+            c.speed_min <= c.speed_max,
+            "control.speed_min",
+            c.speed_min,
+            || format!("<= control.speed_max ({} rad/s)", c.speed_max),
+        )?;
+        let bus = c.mode == ControlMode::BusPower;
+        require(
+            !bus || self.drive.model == DriveModel::Bldc,
+            "control.mode",
+            3.0, // the item's value in the description
+            || {
+                "bus_power only with drive.model = bldc (without a drive there is no bus power)"
+                    .into()
+            },
+        )?;
         Ok(())
     }
 
     /// Every numeric parameter by its name, in the order of [`PARAMETER_RANGES`].
-    pub fn numeric_values(&self) -> [(&'static str, f64); 50] {
+    pub fn numeric_values(&self) -> [(&'static str, f64); 56] {
         let (d, r, k) = (&self.displacer, &self.regenerator, &self.conduction);
         let m = &self.drive;
         let v = &self.dead_volume;
@@ -564,6 +598,12 @@ impl Parameters {
             ("drive.electronics.standby", m.electronics.standby),
             ("drive.electronics.proportional", m.electronics.proportional),
             ("drive.electronics.resistive", m.electronics.resistive),
+            ("control.proportional_gain", self.control.proportional_gain),
+            ("control.integral_gain", self.control.integral_gain),
+            ("control.speed_min", self.control.speed_min),
+            ("control.speed_max", self.control.speed_max),
+            ("control.slew_rate", self.control.slew_rate),
+            ("control.period", self.control.period),
         ]
     }
 
@@ -603,6 +643,8 @@ pub const TEMPERATURE_RANGE: (f64, f64) = (1.0, 1000.0);
 /// backwards): ±1000 rad/s, about ±9549 rpm or ±159 Hz, above the drive frequency of any rotary or
 /// linear Stirling cryocooler (tens of hertz).
 pub const SPEED_RANGE: (f64, f64) = (-1000.0, 1000.0);
+/// Declared range of the `bus_power_demand` input (W), inclusive.
+pub const BUS_POWER_RANGE: (f64, f64) = (0.0, 1e6);
 /// Declared range of the `crank_angle` input (rad), inclusive: ±1e9 rad (about 1.6e8
 /// revolutions). At its ends the spacing of doubles is 1.2e-7 rad, a fiftieth of the finest
 /// substep (2π/1e6); the grid index stays below 1.6e14, exact in a double and far from `i64`'s
@@ -628,6 +670,13 @@ impl Inputs {
     pub fn validate_operating_point(&self) -> Result<(), ParameterError> {
         within("T_cold", self.T_cold, TEMPERATURE_RANGE, "K")?;
         within("T_hot", self.T_hot, TEMPERATURE_RANGE, "K")?;
+        within("T_setpoint", self.T_setpoint, TEMPERATURE_RANGE, "K")?;
+        within(
+            "bus_power_demand",
+            self.bus_power_demand,
+            BUS_POWER_RANGE,
+            "W",
+        )?;
         within("speed", self.speed, SPEED_RANGE, "rad/s")
     }
 

@@ -93,6 +93,7 @@ mod tests {
             speed: 2.0 * PI * 50.0,
             T_cold: 80.0,
             T_hot: 300.0,
+            ..crate::variables::start_inputs()
         };
         let c = model.cycle_constants(inputs).unwrap();
         let pv = model.pv_loop(&c, 360);

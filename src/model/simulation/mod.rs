@@ -19,6 +19,7 @@ use serde::{Deserialize, Serialize};
 use std::collections::BTreeSet;
 use std::f64::consts::PI;
 
+mod controlled;
 mod electrical;
 mod march;
 mod pv_record;
@@ -61,6 +62,8 @@ struct State {
     /// The electrical drive's losses integrated since the start \[J\] (energy.bus − energy.input;
     /// 0 without a drive).
     drive_energy: CompensatedSum,
+    /// The regulating modes' controller (its speed is the speed input in `speed` mode).
+    control: crate::model::control::Controller,
 }
 
 impl State {
@@ -237,6 +240,11 @@ impl Simulation {
             pending_notices: Vec::new(),
             pv: PvRecord::new(inputs, on_boundary),
             drive_energy: CompensatedSum::default(),
+            control: crate::model::control::Controller::new(
+                &parameters.control,
+                inputs.speed,
+                start_time,
+            ),
         };
         let mut s = Simulation::assemble(state, model, constants);
         s.check_envelope();
@@ -301,6 +309,9 @@ impl Simulation {
     /// the step are both checked before either takes effect (what an FMU's step needs, so that a
     /// refused step leaves no trace).
     pub fn advance(&mut self, inputs: Inputs, h: f64) -> Result<(), ModelError> {
+        if self.controlled() {
+            return self.advance_controlled(inputs, h);
+        }
         inputs.validate()?;
         let start = match self.state.parameters.crank_angle_source {
             CrankAngleSource::Input => inputs.crank_angle,
@@ -584,6 +595,10 @@ impl Simulation {
                 bus: 0.0,
             },
             drive: Default::default(),
+            speed_command: self.state.inputs.speed,
+            control: crate::model::outputs::ControlOutputs {
+                saturated: self.state.control.saturated,
+            },
             revolutions: self.state.turned / (2.0 * PI),
             gas_mass: self.constants.gas_mass,
         };

@@ -126,14 +126,32 @@ impl Instance {
         )
     }
 
-    /// `fmi2GetBoolean`: writes exactly 0 or 1.
+    /// `fmi2GetBoolean`: writes exactly 0 or 1 (parameters, and the outputs such as
+    /// `control.saturated`).
     pub fn get_boolean(&mut self, vr: &[u32], value: &mut [i32]) -> Status {
+        let wants_outputs = vr.iter().any(|&r| {
+            variables::lookup(BaseType::Boolean, r)
+                .is_some_and(|v| v.causality == Causality::Output)
+        });
+        if wants_outputs {
+            if let Err(s) = self.allowed(Operation::GetBoolean) {
+                return s;
+            }
+            let f = self.called(Operation::GetBoolean);
+            if let Err(s) = self.ensure_outputs(f) {
+                return s;
+            }
+        }
+        let outputs = match (&self.state.simulation, &self.provisional) {
+            (Some(s), _) | (None, Some(s)) => *s.outputs(),
+            (None, None) => Outputs::default(),
+        };
         self.get_each(
             Operation::GetBoolean,
             BaseType::Boolean,
             vr,
             value,
-            |r, p| variables::get_boolean(r, p).map(i32::from),
+            |r, p| variables::get_boolean(r, p, &outputs).map(i32::from),
         )
     }
 
