@@ -77,7 +77,10 @@ fn unpack(path: &str) -> Fmi3Import {
             Some((head, rest)) if k > 0 => {
                 format!(
                     "{}/>{rest}",
-                    format!(" {head}").replace(" K=", " k=").trim_start()
+                    format!(" {head}")
+                        .replace(" K=", " k=")
+                        .replace(" A=", " a=")
+                        .trim_start()
                 )
             }
             _ => part.to_string(),

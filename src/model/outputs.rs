@@ -2,7 +2,7 @@
 //! (`cycle.loss.shuttle` is `Outputs::cycle.loss.shuttle`).
 
 pub use super::control::ControlOutputs;
-pub use super::drive::{DriveLosses, DriveOutputs};
+pub use super::drive::quantities::{DriveLosses, DriveOutputs};
 pub use super::losses::{Loss, LossSet};
 use serde::{Deserialize, Serialize};
 

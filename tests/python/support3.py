@@ -15,8 +15,10 @@ from support import FMU
 FMU3 = FMU.parent / "fmi3" / FMU.name
 MD3 = read_model_description(str(FMU3))
 VARS3 = {v.name: v for v in MD3.modelVariables}
-OUTPUTS3 = [v.name for v in MD3.modelVariables if v.causality == "output"]
-assert all(VARS3[n].type == "Float64" for n in OUTPUTS3), "outputs() reads Float64 only"
+# The Float64 outputs (outputs() reads them in one call); the Boolean ones (control.saturated) apart.
+OUTPUTS3 = [v.name for v in MD3.modelVariables if v.causality == "output" and v.type == "Float64"]
+BOOLEAN_OUTPUTS3 = [v.name for v in MD3.modelVariables if v.causality == "output" and v.type == "Boolean"]
+assert all(VARS3[v.name].type in ("Float64", "Boolean") for v in MD3.modelVariables if v.causality == "output")
 OK, WARNING, DISCARD, ERROR = range(4)
 PV = ["pv.crank_angle", "pv.pressure", "pv.compression_volume", "pv.expansion_volume"]
 
@@ -79,14 +81,17 @@ class Slave3:
         return self.status(self.fmu.doStep, t, h)
 
     def outputs(self):
-        """Every output by name (all Float64), the pV-loop arrays as numpy arrays, in one
-        fmi3GetFloat64 call."""
+        """Every Float64 output by name, the pV-loop arrays as numpy arrays, in one
+        fmi3GetFloat64 call, and the Boolean outputs."""
         sizes = [int(VARS3[n].dimensions[0].start) if VARS3[n].dimensions else 1 for n in OUTPUTS3]
         values = self.fmu.getFloat64([VARS3[n].valueReference for n in OUTPUTS3], nValues=sum(sizes))
         out, at = {}, 0
         for name, n in zip(OUTPUTS3, sizes):
             out[name] = np.array(values[at:at + n]) if VARS3[name].dimensions else values[at]
             at += n
+        if BOOLEAN_OUTPUTS3:
+            flags = self.fmu.getBoolean([VARS3[n].valueReference for n in BOOLEAN_OUTPUTS3])
+            out.update(zip(BOOLEAN_OUTPUTS3, (bool(x) for x in flags)))
         return out
 
     def free(self):
