@@ -44,6 +44,26 @@ def energy_budget(row, d: desc.Description | None = None, fmu_path=fmu.FMU_PATH)
     return "\n".join(lines)
 
 
+def bus_budget(row) -> str:
+    """The electrical drive's budget (model reference §15), when there is one (drive.model = bldc):
+    from the bus to the shaft, where each loss becomes heat, and what the warm side rejects."""
+    u = units.for_magnitude("W", [row["cycle.bus_power"]])
+    rows = [("  ", "input (shaft) power", "cycle.input_power"),
+            ("+ ", "copper loss R mean(i^2)", "cycle.drive_loss.copper"),
+            ("+ ", "core and windage loss", "cycle.drive_loss.core"),
+            ("+ ", "drive electronics loss", "cycle.drive_loss.electronics"),
+            ("= ", "bus power", "cycle.bus_power"),
+            ("  ", "heat in the motor", "cycle.motor_heat"),
+            ("  ", "heat in the electronics", "cycle.electronics_heat"),
+            ("  ", "heat rejected in total", "cycle.heat_rejected_total")]
+    width = max(len(text) for _, text, _ in rows) + 2
+    lines = [f"Bus-power budget (averages over the last revolution, {u.label})"]
+    lines += [f"  {sign}{text:<{width}} {_cell(u, row[name])}" for sign, text, name in rows]
+    lines.append(f"  COP_bus {row['cycle.COP_bus']:.4f}   bus exergy efficiency {row['cycle.exergy_efficiency_bus']:.4f}"
+                 f"   motor current mean {row['cycle.current_mean']:.4g} A, rms {row['cycle.current_rms']:.4g} A")
+    return "\n".join(lines)
+
+
 def exergy_shares(row, d: desc.Description | None = None) -> dict[str, float]:
     """Share of the input exergy (%) of the cooling and of each loss."""
     total = row["cycle.input_power"]

@@ -104,6 +104,9 @@ def main(argv=None) -> None:
     if not at_rest:
         print()
         print(budget.exergy_budget(last, d))
+    if "cycle.bus_power" in last.dtype.names and last["cycle.bus_power"] != 0.0:
+        print()
+        print(budget.bus_budget(last))
     if stem == "ppg102":
         print()
         print(budget.table3(last))
