@@ -298,3 +298,44 @@ fn the_omega_fit_is_independent_of_the_start() {
     assert!((fits[0][0] / shipped.regenerator.wire_diameter - 1.0).abs() < 5e-4);
     assert!((fits[0][1] / shipped.friction.multiplier - 1.0).abs() < 5e-4);
 }
+
+/// Drive parameters from a measured `cycle.bus_power` column (model reference §15.4): synthetic
+/// exact data of the OMEGA preset with its BLDC drive at known R₂₀, standby loss and hysteresis
+/// coefficient, over speeds and cold-end temperatures, fitted from the preset's values: the true
+/// values to 1e-6. (R₂₀ and the electronics' resistive coefficient c both multiply mean(i²):
+/// only one of them can be fitted from the bus power.)
+#[test]
+fn drive_parameters_fit_from_the_bus_power() {
+    use stirling_fmu::model::drive::DriveModel;
+    let mut base = presets::built_in("omega").unwrap();
+    base.parameters.drive.model = DriveModel::Bldc;
+    let truth_values = [
+        ("drive.resistance", 2.6),
+        ("drive.electronics.standby", 0.8),
+        ("drive.core.hysteresis", 3e-4),
+    ];
+    let mut truth = base.parameters;
+    truth.drive.resistance = truth_values[0].1;
+    truth.drive.electronics.standby = truth_values[1].1;
+    truth.drive.core.hysteresis = truth_values[2].1;
+    let measure = [Measure::parse("cycle.bus_power").unwrap()];
+    let mut csv = String::from("T_cold,speed,cycle.bus_power\n");
+    for (t_cold, speed) in operating_points() {
+        let mut inputs = base.inputs;
+        inputs.T_cold = t_cold;
+        inputs.speed = speed;
+        let y = evaluate(&truth, &inputs, &measure).unwrap();
+        csv.push_str(&format!("{t_cold},{speed},{:e}\n", y[0]));
+    }
+    let names: Vec<&str> = truth_values.iter().map(|(n, _)| *n).collect();
+    let specs: Vec<FitSpec> = names.iter().map(|n| FitSpec::parse(n).unwrap()).collect();
+    let (problem, skipped) =
+        data::problem(&csv, base.parameters, base.inputs, &specs, false).unwrap();
+    assert!(skipped.is_empty());
+    let c = calibrate(&problem, &Settings::default());
+    assert!(c.converged, "{}", c.reason);
+    for (f, (name, truth)) in c.fitted.iter().zip(truth_values) {
+        assert_eq!(f.name, name);
+        assert!((f.value / truth - 1.0).abs() < 1e-6, "{name}: {}", f.value);
+    }
+}

@@ -5,11 +5,9 @@
 
 use super::march::steady_cycle;
 use super::{ModelError, Simulation};
-use crate::model::balance;
 use crate::model::control::{self, ControlMode};
-use crate::model::drive::TorqueRipple;
+use crate::model::drive;
 use crate::model::envelope::Category;
-use crate::model::outputs::Outputs;
 use crate::model::params::Inputs;
 
 impl Simulation {
@@ -82,18 +80,6 @@ impl Simulation {
     pub fn steady_bus_power(&self, inputs: &Inputs) -> Result<f64, ModelError> {
         let constants = self.model.cycle_constants(*inputs)?;
         let (_, averages, _) = steady_cycle(&self.model, &constants);
-        let n = self.model.substeps();
-        let ripple = TorqueRipple::new(
-            (0..n).map(|k| self.model.instant_on_grid(&constants, k).shaft_torque),
-        );
-        let p = &self.state.parameters;
-        let carnot_factor = balance::reference_temperature(p, inputs) / inputs.T_cold - 1.0;
-        let mut o = Outputs {
-            cycle: averages,
-            ..Outputs::default()
-        };
-        p.drive
-            .apply(&mut o, &ripple, inputs.speed, inputs.T_hot, carnot_factor);
-        Ok(o.cycle.bus_power)
+        Ok(drive::steady_cycle_with_drive(&self.model, &constants, averages).bus_power)
     }
 }
