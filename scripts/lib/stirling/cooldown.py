@@ -1,5 +1,9 @@
 """./scripts/cooldown: the OMEGA cooler FMU (fmpy) coupled with a model of the detector head it
-cools, from 290 K down to 77 K, with a speed controller that holds 77 K once reached.
+cools, from 290 K down to 77 K, with a speed controller that holds 77 K once reached: by default
+the one written here in Python; with --control cold_temperature --setpoint K the FMU's own
+(control.mode = cold_temperature, model reference §16), with --control bus_power --power W the
+FMU run at a commanded bus power. With the FMU's control the electrical drive is on
+(drive.model = bldc) and the plot shows the bus power and when the speed limits bind.
 
 The cold mass: copper and sapphire with Debye heat capacities, a radiative load from the 290 K
 surroundings and a conductive load through supports and wiring. The coupling is energy-exact: over
@@ -137,17 +141,37 @@ class SpeedController:
         return min(self.max_speed, max(self.min_speed, command))
 
 
+def fmu_control(mode: str, setpoint: float, power: float, controller: SpeedController) -> dict:
+    """The FMU's values of a regulating mode (none for the Python controller): the same speed
+    limits and start-up slew as the Python controller, the drive on."""
+    if mode == "python":
+        return {}
+    values = {"control.mode": mode, "drive.model": "bldc", "control.speed_max": controller.max_speed,
+              "control.speed_min": controller.min_speed,
+              "control.slew_rate": controller.max_speed / controller.ramp_time}
+    if mode == "cold_temperature":
+        values["T_setpoint"] = setpoint
+    else:
+        values["bus_power_demand"] = power
+    return values
+
+
 def cooldown(stop_time: float = 1800.0, step: float = 0.1, t_hot: float = 300.0, t_start: float = 290.0,
              head: DetectorHead | None = None, controller: SpeedController | None = None,
-             fmu_path: Path = fmu.FMU_PATH, time_resolution: str = "crank_angle") -> dict:
+             fmu_path: Path = fmu.FMU_PATH, time_resolution: str = "crank_angle", control: str = "python",
+             setpoint: float = 77.0, power: float = 3.0) -> dict:
     """Runs the coupled cooldown; returns the time series, the energy check and the seconds spent
     in the FMU's calls (`fmu_seconds`: setReal, doStep and getReal of the stepping loop).
-    `time_resolution` is the FMU parameter: `crank_angle` (the march) or `cycle_average`."""
+    `time_resolution` is the FMU parameter: `crank_angle` (the march) or `cycle_average`.
+    `control`: `python` (the SpeedController here), or the FMU's `cold_temperature` (at
+    `setpoint` K) or `bus_power` (at `power` W)."""
     head = head or DetectorHead()
     controller = controller or SpeedController()
     md = fmu.model_description(fmu_path)
     vr = {v.name: v.valueReference for v in md.modelVariables}
     overrides = {"charge_mode": "fixed_mass", "T_hot": t_hot, "T_cold": t_start, "speed": 0.0}
+    overrides.update(fmu_control(control, setpoint, power, controller))
+    own = control != "python"
     if time_resolution != "crank_angle":  # the default; an FMU before issue 12 runs the march only
         overrides["time_resolution"] = time_resolution
     values = fmu.start_values("omega", overrides, fmu_path)
@@ -169,25 +193,36 @@ def cooldown(stop_time: float = 1800.0, step: float = 0.1, t_hot: float = 300.0,
     slave.exitInitializationMode()
     names = ["energy.net_cooling", "energy.input", "cycle.net_cooling_power", "cycle.input_power",
              "cycle.mean_pressure"]
+    if own:
+        names += ["speed_command", "cycle.bus_power"]
     refs = [vr[n] for n in names]
+    saturated_ref = vr.get("control.saturated")
 
     t, temperature = 0.0, t_start
     enthalpy = head.enthalpy(temperature)
     load_energy = 0.0
     rows = []
-    e_net, e_in, q_net, p_in, p_mean = slave.getReal(refs)
+    e_net, e_in, q_net, p_in, p_mean, *drive = slave.getReal(refs)
+    command, bus = drive if own else (0.0, 0.0)
+    saturated = False
     n_steps = int(round(stop_time / step))
     clock = time.perf_counter
     fmu_seconds = 0.0
     for k in range(n_steps):
         t = k * step
-        speed = controller.speed(t, temperature, step)
-        rows.append((t, temperature, speed, p_in, q_net, p_mean))
+        speed = command if own else controller.speed(t, temperature, step)
+        rows.append((t, temperature, speed, p_in, q_net, p_mean, bus, saturated))
         load = head.parasitic_load(temperature)
         started = clock()
-        slave.setReal([vr["T_cold"], vr["speed"]], [temperature, speed])
+        if own:  # the FMU sets the speed itself
+            slave.setReal([vr["T_cold"]], [temperature])
+        else:
+            slave.setReal([vr["T_cold"], vr["speed"]], [temperature, speed])
         slave.doStep(currentCommunicationPoint=t, communicationStepSize=step)
-        e_net_next, e_in, q_net, p_in, p_mean = slave.getReal(refs)
+        e_net_next, e_in, q_net, p_in, p_mean, *drive = slave.getReal(refs)
+        if own:
+            command, bus = drive
+            saturated = bool(slave.getBoolean([saturated_ref])[0])
         fmu_seconds += clock() - started
         delivered = e_net_next - e_net
         e_net = e_net_next
@@ -195,13 +230,13 @@ def cooldown(stop_time: float = 1800.0, step: float = 0.1, t_hot: float = 300.0,
         enthalpy += load * step - delivered
         temperature = head.temperature(enthalpy)
     t = n_steps * step
-    rows.append((t, temperature, rows[-1][2], p_in, q_net, p_mean))
+    rows.append((t, temperature, command if own else rows[-1][2], p_in, q_net, p_mean, bus, saturated))
     slave.terminate()
     slave.freeInstance()
 
     series = np.array(rows, dtype=[("time", float), ("T_cold", float), ("speed", float),
                                    ("input_power", float), ("net_cooling_power", float),
-                                   ("mean_pressure", float)])
+                                   ("mean_pressure", float), ("bus_power", float), ("saturated", bool)])
     enthalpy_change = head.enthalpy(temperature) - head.enthalpy(t_start)
     # The same energy along another route: the revolution averages the FMU reports, integrated by
     # the master, against the enthalpy change of the cold mass computed from its heat capacity.
@@ -215,6 +250,8 @@ def cooldown(stop_time: float = 1800.0, step: float = 0.1, t_hot: float = 300.0,
         "net_cooling_from_averages": cooling_from_averages,
         "input_energy": e_in,
         "controller": controller,
+        "control": control,
+        "setpoint": setpoint if control == "cold_temperature" else 77.0,
         "fmu_seconds": fmu_seconds,
     }
 
@@ -239,9 +276,10 @@ def plot(result: dict, path: Path) -> None:
 
     s = result["series"]
     minutes = s["time"] / 60.0
+    own = result.get("control", "python") != "python"
     fig, (ax1, ax2, ax3) = plt.subplots(3, 1, figsize=(8, 9), sharex=True)
     ax1.plot(minutes, s["T_cold"], color="tab:blue")
-    ax1.axhline(77.0, color="tab:blue", ls=":", lw=1)
+    ax1.axhline(result.get("setpoint", 77.0), color="tab:blue", ls=":", lw=1)
     ax1.set_ylabel("cold-end temperature (K)", color="tab:blue")
     reached = time_to(s, 80.0)
     if reached is not None:
@@ -251,8 +289,16 @@ def plot(result: dict, path: Path) -> None:
     twin = ax1.twinx()
     twin.plot(minutes, s["speed"] / RPM, color="tab:orange")
     twin.set_ylabel("speed (rpm)", color="tab:orange")
+    how = {"python": "", "cold_temperature": ", the FMU's own T_cold control",
+           "bus_power": ", the FMU at a commanded bus power"}[result.get("control", "python")]
     ax1.set_title("OMEGA cooler cooling its detector head (fixed gas charge, T_hot = "
-                  f"{result.get('t_hot', 300):.0f} K)")
+                  f"{result.get('t_hot', 300):.0f} K{how})", fontsize=10)
+    if own:
+        bound = s["saturated"]
+        twin.fill_between(minutes, 0, 1, where=bound, transform=twin.get_xaxis_transform(), color="tab:red",
+                          alpha=0.12, lw=0, label="control.saturated (speed limit binds)")
+        twin.legend(loc="upper right")
+        ax2.plot(minutes, s["bus_power"], label="bus power (W)")
     ax2.plot(minutes, s["input_power"], label="input power (W)")
     ax2.plot(minutes, s["net_cooling_power"], label="net cooling power (W)")
     ax2.set_ylabel("power (W)")
@@ -281,13 +327,22 @@ def main() -> None:
     parser.add_argument("--fmu", type=Path, default=fmu.FMU_PATH, help="the .fmu (default: $STIRLING_FMU, the linux64 package the verb built, target/fmu/linux64/)")
     parser.add_argument("--time-resolution", choices=["crank_angle", "cycle_average"], default="crank_angle",
                         help="the FMU's time_resolution: the crank-angle march (default) or the cycle-averaged model")
+    parser.add_argument("--control", choices=["python", "cold_temperature", "bus_power"], default="python",
+                        help="who sets the speed: the Python controller of this verb (default), the FMU's own PI "
+                             "controller on T_cold (cold_temperature, with --setpoint) or the FMU at a commanded "
+                             "bus power (bus_power, with --power); the last two switch the drive on")
+    parser.add_argument("--setpoint", type=float, default=77.0, help="cold-end set point (K) of --control cold_temperature")
+    parser.add_argument("--power", type=float, default=3.0, help="bus power (W) of --control bus_power")
     args = parser.parse_args()
     if args.step is None:
         args.step = DEFAULT_STEP[args.time_resolution]
     if not args.stop_time > 0 or not args.step > 0 or args.step > args.stop_time:
         raise UserError("--stop-time and --step must be positive times (s), the step no longer than the run")
     started = time.perf_counter()
-    result = cooldown(args.stop_time, args.step, args.t_hot, fmu_path=args.fmu, time_resolution=args.time_resolution)
+    if not 1.0 <= args.setpoint <= 1000.0 or not 0.0 <= args.power <= 1e6:
+        raise UserError("--setpoint must be within [1, 1000] K and --power within [0, 1e6] W (the FMU's ranges)")
+    result = cooldown(args.stop_time, args.step, args.t_hot, fmu_path=args.fmu, time_resolution=args.time_resolution,
+                      control=args.control, setpoint=args.setpoint, power=args.power)
     result["t_hot"] = args.t_hot
     wall = time.perf_counter() - started
     s = result["series"]
@@ -309,6 +364,14 @@ def main() -> None:
           else "  80 K not reached")
     print(f"  final T_cold: {s['T_cold'][-1]:.3f} K at {s['speed'][-1] / RPM:.0f} rpm")
     print(f"  steady-state input power (last 120 s): {steady_input_power(s):.4f} W")
+    if args.control == "cold_temperature":
+        near = time_to(s, args.setpoint + 0.05)
+        print(f"  time to within 0.05 K of the {args.setpoint:g} K set point: {near:.0f} s" if near is not None
+              else f"  the {args.setpoint:g} K set point not reached")
+    if args.control != "python":
+        last = s["time"] >= s["time"][-1] - 120.0
+        print(f"  steady-state bus power (last 120 s): {float(np.mean(s['bus_power'][last])):.4f} W; speed limits "
+              f"bound {100 * float(np.mean(s['saturated'])):.0f} % of the run (control.saturated)")
     print(f"  energy: cold-mass enthalpy change {result['enthalpy_change']:.3f} J = parasitic load "
           f"{result['load_energy']:.3f} J - net cooling {result['net_cooling_energy']:.3f} J "
           f"(closure {error:.2e}); net cooling from the revolution averages "
