@@ -251,6 +251,51 @@ def long_steps(fmu: Fmu, steps: int = 300) -> None:
     out("us_per_dostep_1s_constant_cycle_average", f"{averaged_constant:.2f}")
 
 
+def control_modes(fmu: Fmu, steps: int = 200) -> None:
+    """Issue 22: a 1 s doStep with T_cold changed before each step (fmi2SetReal, outside the
+    timing), in each control mode (model reference §16) and time resolution, OMEGA with its drive
+    on: `speed` is the speed input (the drive adds its outputs); `cold_temperature` and
+    `bus_power` choose the speed at each 0.05 s control period (20 operating points a step; the
+    bus-power solve evaluates the steady cycle about ten times each). Medians over `steps`."""
+    if "control.mode" not in fmu.vr:
+        out("us_per_dostep_1s_changing_control", "n/a (no control.mode in this FMU)")
+        return
+    enums = {v.name: {i.name: int(i.value) for i in v.declaredType.items}
+             for v in fmu.description.modelVariables if v.name in ("control.mode", "time_resolution", "drive.model")}
+
+    def median_us(mode: str, resolution: str) -> float:
+        slave = fmu.slave()
+        slave.instantiate()
+        slave.setupExperiment(startTime=0.0)
+        slave.enterInitializationMode()
+        for name, item in (("control.mode", mode), ("time_resolution", resolution), ("drive.model", "bldc")):
+            slave.setInteger([fmu.vr[name]], [enums[name][item]])
+        slave.exitInitializationMode()
+        t_cold = [fmu.vr["T_cold"]]
+        base = float(fmu.start["T_cold"])
+        clock = time.perf_counter_ns
+        t, times = 0.0, []
+        gc.disable()
+        try:
+            for k in range(steps + 5):
+                slave.setReal(t_cold, [base + 0.01 * (k % 7)])
+                t0 = clock()
+                slave.doStep(t, 1.0)
+                t1 = clock()
+                t += 1.0
+                if k >= 5:
+                    times.append(t1 - t0)
+        finally:
+            gc.enable()
+        slave.terminate()
+        slave.freeInstance()
+        return statistics.median(times) / 1e3
+
+    for resolution in ("crank_angle", "cycle_average"):
+        for mode in ("speed", "cold_temperature", "bus_power"):
+            out(f"us_per_dostep_1s_changing_{mode}_{resolution}", f"{median_us(mode, resolution):.2f}")
+
+
 def cooldown_fmu(fmu: Fmu) -> None:
     """cooldown_fmu_s: the seconds spent in the FMU's calls (setReal, doStep, getReal) during
     scripts/cooldown's run (OMEGA, 1800 s, 0.1 s steps), per time resolution, and in
@@ -407,6 +452,7 @@ def main() -> None:
         dostep_overhead(fmu)
         realtime(fmu)
         long_steps(fmu)
+        control_modes(fmu)
         cooldown_fmu(fmu)
         state_size(fmu)
         instance_memory(fmu)

@@ -62,12 +62,15 @@ pub struct Controller {
     pub updates: u64,
     /// Whether the speed limits bound at the last update.
     pub saturated: bool,
+    /// The `speed` input at the start [rad/s]: a later different one is ignored with a notice.
+    pub start_input: f64,
 }
 
 impl Controller {
     /// A controller that starts at `speed` [rad/s] (clipped to the limits: the start is bumpless
     /// from there) at `origin` \[s\].
     pub fn new(c: &Control, speed: f64, origin: f64) -> Controller {
+        let speed_input = speed;
         let speed = match c.mode {
             ControlMode::Speed => speed,
             _ => speed.clamp(c.speed_min, c.speed_max),
@@ -78,6 +81,7 @@ impl Controller {
             origin,
             updates: 0,
             saturated: false,
+            start_input: speed_input,
         }
     }
 
@@ -135,16 +139,64 @@ impl Controller {
 }
 
 /// The speed in [speed_min, speed_max] at which `bus_power(ω)` \[W\] equals `demand` \[W\], and
-/// whether a limit binds (the demand is out of reach: the nearer limit). Regula falsi with the
-/// Illinois modification on the bracket of the limits: superlinear, and it keeps a bracket,
-/// converging to |P − demand| ≤ 1e-12 × demand or a bracket of 1e-14 ω (at most 200
-/// evaluations, typically 8 to 12).
+/// whether a limit binds (the demand is out of reach: the nearer limit), starting from `guess`
+/// [rad/s] (the speed in force: between control instants the demand and the temperatures move
+/// little). Secant steps from the guess while they stay within the limits and shrink (typically
+/// 3 or 4 evaluations); otherwise regula falsi with the Illinois modification on the bracket of
+/// the limits, which cannot fail on a monotonic curve. Converged at |P − demand| ≤ 1e-12 ×
+/// demand or a step of 1e-14 ω.
 pub fn solve_speed<E>(
     c: &Control,
     demand: f64,
+    guess: f64,
     mut bus_power: impl FnMut(f64) -> Result<f64, E>,
 ) -> Result<(f64, bool), E> {
-    let (mut a, mut b) = (c.speed_min, c.speed_max);
+    let tolerance = 1e-12 * demand.abs().max(1e-300);
+    let (lo, hi) = (c.speed_min, c.speed_max);
+    let x0 = guess.clamp(lo, hi);
+    let mut f0 = bus_power(x0)? - demand;
+    if f0.abs() <= tolerance {
+        return Ok((x0, false));
+    }
+    let mut x1 = if x0 < hi {
+        x0 + 1e-3 * x0.max(1.0)
+    } else {
+        x0 - 1e-3 * x0.max(1.0)
+    };
+    x1 = x1.clamp(lo, hi);
+    let mut f1 = bus_power(x1)? - demand;
+    let mut x0 = x0;
+    for _ in 0..8 {
+        if f1.abs() <= tolerance {
+            return Ok((x1, false));
+        }
+        if f1 == f0 {
+            break;
+        }
+        let x2 = x1 - f1 * (x1 - x0) / (f1 - f0);
+        if !(x2 > lo && x2 < hi) || (x2 - x1).abs() > (x1 - x0).abs().max(1e-3 * x1) {
+            break;
+        }
+        if (x2 - x1).abs() <= 1e-14 * x2 {
+            return Ok((x2, false));
+        }
+        (x0, f0) = (x1, f1);
+        x1 = x2;
+        f1 = bus_power(x1)? - demand;
+    }
+    bracketed(lo, hi, demand, tolerance, bus_power)
+}
+
+/// Regula falsi with the Illinois modification on [lo, hi]; the nearer limit when the demand is
+/// out of reach (and true).
+fn bracketed<E>(
+    lo: f64,
+    hi: f64,
+    demand: f64,
+    tolerance: f64,
+    mut bus_power: impl FnMut(f64) -> Result<f64, E>,
+) -> Result<(f64, bool), E> {
+    let (mut a, mut b) = (lo, hi);
     let mut fa = bus_power(a)? - demand;
     if fa >= 0.0 {
         return Ok((a, fa > 0.0));
@@ -153,7 +205,6 @@ pub fn solve_speed<E>(
     if fb <= 0.0 {
         return Ok((b, fb < 0.0));
     }
-    let tolerance = 1e-12 * demand.abs().max(1e-300);
     let mut side = 0;
     for _ in 0..200 {
         let x = (a * fb - b * fa) / (fb - fa);
@@ -237,9 +288,11 @@ mod tests {
     fn solve_finds_the_demand_or_clips() {
         let c = control();
         let p = |w: f64| -> Result<f64, ()> { Ok(0.5 + 1e-3 * w + 2e-5 * w * w) };
-        let (w, sat) = solve_speed(&c, 2.0, p).unwrap();
-        assert!(!sat && (p(w).unwrap() / 2.0 - 1.0).abs() < 1e-12);
-        assert_eq!(solve_speed(&c, 0.1, p).unwrap(), (50.0, true));
-        assert_eq!(solve_speed(&c, 100.0, p).unwrap(), (400.0, true));
+        for guess in [50.0, 188.0, 400.0] {
+            let (w, sat) = solve_speed(&c, 2.0, guess, p).unwrap();
+            assert!(!sat && (p(w).unwrap() / 2.0 - 1.0).abs() < 1e-12);
+            assert_eq!(solve_speed(&c, 0.1, guess, p).unwrap(), (50.0, true));
+            assert_eq!(solve_speed(&c, 100.0, guess, p).unwrap(), (400.0, true));
+        }
     }
 }

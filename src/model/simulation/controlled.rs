@@ -17,7 +17,7 @@ impl Simulation {
     }
 
     /// [`Simulation::advance`] in a regulating mode: `inputs.speed` is ignored (a notice the
-    /// first time it differs from the command).
+    /// first time it differs from its value at the start).
     pub(super) fn advance_controlled(&mut self, inputs: Inputs, h: f64) -> Result<(), ModelError> {
         inputs.validate()?;
         if !(h.is_finite() && h > 0.0) {
@@ -25,7 +25,7 @@ impl Simulation {
                 "step size {h} s is invalid: allowed a finite value > 0"
             )));
         }
-        if inputs.speed.to_bits() != self.state.control.speed.to_bits() {
+        if inputs.speed.to_bits() != self.state.control.start_input.to_bits() {
             let mode = self.state.parameters.control.mode;
             self.state.notice(Category::Input, "speed_ignored", || format!(
                 "the speed input is ignored with control.mode = {}: the controller sets the speed (output speed_command); set control.mode = speed to drive it",
@@ -64,8 +64,9 @@ impl Simulation {
                 Ok(())
             }
             ControlMode::BusPower => {
+                let guess = self.state.control.speed;
                 let (speed, saturated) =
-                    control::solve_speed(&c, inputs.bus_power_demand, |omega| {
+                    control::solve_speed(&c, inputs.bus_power_demand, guess, |omega| {
                         let mut at = *inputs;
                         at.speed = omega;
                         self.steady_bus_power(&at)
