@@ -24,6 +24,8 @@ fn flat(sim: &Simulation) -> Vec<(String, f64)> {
                 }
             }
             Value::Number(x) => out.push((prefix.to_string(), x.as_f64().unwrap())),
+            // A Boolean output (control.saturated) as 0 or 1: equal or 100 % off.
+            Value::Bool(b) => out.push((prefix.to_string(), f64::from(u8::from(*b)))),
             other => panic!("{prefix}: {other}"),
         }
     }
