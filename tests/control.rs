@@ -140,3 +140,21 @@ fn bus_power_follows_the_demand() {
     }
     assert!(saturated_seen);
 }
+
+/// The regulating modes are refused where they cannot work: bus_power without a drive, either
+/// with a driven crank angle, and speed limits the wrong way round.
+#[test]
+fn inconsistent_control_parameters_are_refused() {
+    use stirling_fmu::model::params::CrankAngleSource;
+    let (p, i) = preset("omega");
+    let mut bus = p;
+    bus.control.mode = ControlMode::BusPower;
+    assert!(Simulation::new(bus, i, 0.0).is_err());
+    bus.drive.model = DriveModel::Bldc;
+    assert!(Simulation::new(bus, i, 0.0).is_ok());
+    bus.crank_angle_source = CrankAngleSource::Input;
+    assert!(Simulation::new(bus, i, 0.0).is_err());
+    let mut limits = omega_controlled();
+    limits.control.speed_min = 500.0;
+    assert!(Simulation::new(limits, i, 0.0).is_err());
+}

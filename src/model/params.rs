@@ -530,6 +530,15 @@ impl Parameters {
                     .into()
             },
         )?;
+        // A regulating mode sets the speed, so the shaft angle follows from it.
+        require(
+            c.mode == ControlMode::Speed || self.crank_angle_source == CrankAngleSource::Integrated,
+            "control.mode",
+            if bus { 3.0 } else { 2.0 }, // the item's value in the description
+            || {
+                "cold_temperature and bus_power only with crank_angle_source = integrated (they set the speed; the angle follows from it)".into()
+            },
+        )?;
         Ok(())
     }
 
