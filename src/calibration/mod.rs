@@ -187,7 +187,9 @@ pub fn evaluate(
     let constants = model.cycle_constants(*inputs).map_err(|e| e.to_string())?;
     let (_, averages, _) = steady_cycle(&model, &constants);
     let o = Outputs {
-        cycle: crate::model::drive::steady_cycle_with_drive(&model, &constants, averages),
+        cycle: crate::model::simulation::electrical::steady_cycle_with_drive(
+            &model, &constants, averages,
+        ),
         ..Outputs::default()
     };
     let values: Vec<f64> = outputs

@@ -24,8 +24,6 @@ pub mod quantities;
 
 pub use quantities::{DriveLosses, DriveOutputs};
 
-use super::balance;
-use super::cycle::{CycleConstants, Model};
 use super::outputs::{CycleAverages, Outputs};
 use serde::{Deserialize, Serialize};
 
@@ -241,32 +239,6 @@ impl Drive {
         c.current_mean = mean_i;
         c.current_rms = i2.sqrt();
     }
-}
-
-/// The averages of a steady cycle (`averages`, at `constants`) with the drive's cycle terms
-/// added from the ripple of that cycle: what `cycle_average` shows, what the bus-power mode
-/// solves on and what a calibration compares with. Unchanged without a drive.
-pub fn steady_cycle_with_drive(
-    model: &Model,
-    constants: &CycleConstants,
-    averages: CycleAverages,
-) -> CycleAverages {
-    let p = &model.parameters;
-    if p.drive.model == DriveModel::None {
-        return averages;
-    }
-    let op = &constants.operating_point;
-    let ripple = TorqueRipple::new(
-        (0..model.substeps()).map(|k| model.instant_on_grid(constants, k).shaft_torque),
-    );
-    let carnot_factor = balance::reference_temperature(p, op) / op.T_cold - 1.0;
-    let mut o = Outputs {
-        cycle: averages,
-        ..Outputs::default()
-    };
-    p.drive
-        .apply(&mut o, &ripple, op.speed, op.T_hot, carnot_factor);
-    o.cycle
 }
 
 #[cfg(test)]

@@ -3,10 +3,10 @@
 //! t₀ + k Δ that fall inside it; at each instant the controller sets the speed from the inputs
 //! of the step. With `control.mode = speed` nothing here runs.
 
+use super::electrical::steady_cycle_with_drive;
 use super::march::steady_cycle;
 use super::{ModelError, Simulation};
 use crate::model::control::{self, ControlMode};
-use crate::model::drive;
 use crate::model::envelope::Category;
 use crate::model::params::Inputs;
 
@@ -81,6 +81,6 @@ impl Simulation {
     pub fn steady_bus_power(&self, inputs: &Inputs) -> Result<f64, ModelError> {
         let constants = self.model.cycle_constants(*inputs)?;
         let (_, averages, _) = steady_cycle(&self.model, &constants);
-        Ok(drive::steady_cycle_with_drive(&self.model, &constants, averages).bus_power)
+        Ok(steady_cycle_with_drive(&self.model, &constants, averages).bus_power)
     }
 }

@@ -7,7 +7,9 @@
 
 use super::Simulation;
 use crate::model::balance;
+use crate::model::cycle::{CycleConstants, Model};
 use crate::model::drive::{DriveModel, TorqueRipple};
+use crate::model::outputs::{CycleAverages, Outputs};
 
 impl Simulation {
     fn has_drive(&self) -> bool {
@@ -57,4 +59,30 @@ impl Simulation {
         self.state.drive_energy.add(0.5 * h * (before + after));
         self.outputs.energy.bus = self.outputs.energy.input + self.state.drive_energy.value();
     }
+}
+
+/// The averages of a steady cycle (`averages`, at `constants`) with the drive's cycle terms
+/// added from the ripple of that cycle: what `cycle_average` shows, what the bus-power mode
+/// solves on and what a calibration compares with. Unchanged without a drive.
+pub fn steady_cycle_with_drive(
+    model: &Model,
+    constants: &CycleConstants,
+    averages: CycleAverages,
+) -> CycleAverages {
+    let p = &model.parameters;
+    if p.drive.model == DriveModel::None {
+        return averages;
+    }
+    let op = &constants.operating_point;
+    let ripple = TorqueRipple::new(
+        (0..model.substeps()).map(|k| model.instant_on_grid(constants, k).shaft_torque),
+    );
+    let carnot_factor = balance::reference_temperature(p, op) / op.T_cold - 1.0;
+    let mut o = Outputs {
+        cycle: averages,
+        ..Outputs::default()
+    };
+    p.drive
+        .apply(&mut o, &ripple, op.speed, op.T_hot, carnot_factor);
+    o.cycle
 }

@@ -20,7 +20,7 @@ use std::collections::BTreeSet;
 use std::f64::consts::PI;
 
 mod controlled;
-mod electrical;
+pub mod electrical;
 mod march;
 mod pv_record;
 mod revolution;
