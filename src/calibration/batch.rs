@@ -223,7 +223,9 @@ pub fn steady_outputs(
     let constants = model.cycle_constants(*inputs).map_err(|e| e.to_string())?;
     let (_, averages, _) = steady_cycle(&model, &constants);
     let outputs = Outputs {
-        cycle: averages,
+        cycle: crate::model::simulation::electrical::steady_cycle_with_drive(
+            &model, &constants, averages,
+        ),
         ..Outputs::default()
     };
     Ok((model, constants, outputs))

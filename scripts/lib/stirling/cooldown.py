@@ -1,6 +1,10 @@
 """./scripts/cooldown: a cooler FMU (fmpy) coupled with a cold mass, from a start temperature down
 to a set point that a speed controller then holds: the time to reach it, the steady state (or that
-it was not reached), the input power it takes, and an energy check.
+it was not reached), the input power it takes, and an energy check. The speed controller is by
+default the one written here in Python; with --control cold_temperature it is the FMU's own
+(control.mode = cold_temperature, model reference §16) at --setpoint, and with --control bus_power
+--power W the FMU runs at a commanded bus power. With the FMU's control the electrical drive is on
+(drive.model = bldc) and the plot shows the bus power and when the speed limits bind.
 
 The cold mass: by default the OMEGA detector head (5 g of copper and 2 g of sapphire with Debye
 heat capacities), or `--mass MATERIAL=KG` (copper, sapphire, aluminium, stainless; repeatable), or
@@ -170,14 +174,31 @@ class SpeedController:
         return min(self.max_speed, max(self.min_speed, command))
 
 
+def fmu_control(mode: str, power: float, controller: SpeedController) -> dict:
+    """The FMU's values of a regulating mode (none for the Python controller): the same speed
+    limits, start-up slew and set point as the Python controller, the drive on."""
+    if mode == "python":
+        return {}
+    values = {"control.mode": mode, "drive.model": "bldc", "control.speed_max": controller.max_speed,
+              "control.speed_min": controller.min_speed,
+              "control.slew_rate": controller.max_speed / controller.ramp_time}
+    if mode == "cold_temperature":
+        values["T_setpoint"] = controller.set_point
+    else:
+        values["bus_power_demand"] = power
+    return values
+
+
 def cooldown(stop_time: float = 1800.0, step: float = 0.1, t_hot: float = 300.0, t_start: float = 290.0,
              head: DetectorHead | None = None, controller: SpeedController | None = None,
              fmu_path: Path = paths.FMU_PATH, time_resolution: str = "crank_angle", preset: str = "omega",
-             load=None) -> dict:
+             load=None, control: str = "python", power: float = 3.0) -> dict:
     """Runs the coupled cooldown; returns the time series, the energy check, the FMU's notices
     and the seconds spent in the FMU's calls (`fmu_seconds`: setReal, doStep and getReal of the
     stepping loop). `time_resolution` is the FMU parameter: `crank_angle` (the march) or
-    `cycle_average`; `load(t)` an extra heat load on the cold mass [W]."""
+    `cycle_average`; `load(t)` an extra heat load on the cold mass [W]. `control`: `python` (the
+    SpeedController here), or the FMU's `cold_temperature` (at the controller's set point) or
+    `bus_power` (at `power` W)."""
     import fmpy
 
     head = head or DetectorHead()
@@ -185,6 +206,8 @@ def cooldown(stop_time: float = 1800.0, step: float = 0.1, t_hot: float = 300.0,
     md = fmu.model_description(fmu_path)
     vr = {v.name: v.valueReference for v in md.modelVariables}
     overrides = {"charge_mode": "fixed_mass", "T_hot": t_hot, "T_cold": t_start, "speed": 0.0}
+    overrides.update(fmu_control(control, power, controller))
+    own = control != "python"
     if time_resolution != "crank_angle":  # the default
         overrides["time_resolution"] = time_resolution
     values = fmu.start_values(preset, overrides, fmu_path)
@@ -208,29 +231,40 @@ def cooldown(stop_time: float = 1800.0, step: float = 0.1, t_hot: float = 300.0,
         raise log.refusal(e) from None
     names = ["energy.net_cooling", "energy.input", "cycle.net_cooling_power", "cycle.input_power",
              "cycle.mean_pressure"]
+    if own:
+        names += ["speed_command", "cycle.bus_power"]
     refs = [vr[n] for n in names]
+    saturated_ref = vr.get("control.saturated")
 
     extra = load
     t, temperature = 0.0, t_start
     enthalpy = head.enthalpy(temperature)
     load_energy = 0.0
     rows = []
-    e_net, e_in, q_net, p_in, p_mean = slave.getReal(refs)
+    e_net, e_in, q_net, p_in, p_mean, *drive = slave.getReal(refs)
+    command, bus = drive if own else (0.0, 0.0)
+    saturated = False
     n_steps = int(round(stop_time / step))
     clock = time.perf_counter
     fmu_seconds = 0.0
     for k in range(n_steps):
         t = k * step
-        speed = controller.speed(t, temperature, step)
-        rows.append((t, temperature, speed, p_in, q_net, p_mean))
+        speed = command if own else controller.speed(t, temperature, step)
+        rows.append((t, temperature, speed, p_in, q_net, p_mean, bus, saturated))
         load = head.parasitic_load(temperature) + (extra(t) if extra else 0.0)
         started = clock()
-        slave.setReal([vr["T_cold"], vr["speed"]], [temperature, speed])
+        if own:  # the FMU sets the speed itself
+            slave.setReal([vr["T_cold"]], [temperature])
+        else:
+            slave.setReal([vr["T_cold"], vr["speed"]], [temperature, speed])
         try:
             slave.doStep(currentCommunicationPoint=t, communicationStepSize=step)
         except Exception as e:  # noqa: BLE001 - fmpy raises on a refused step; the FMU says why
             raise log.refusal(e) from None
-        e_net_next, e_in, q_net, p_in, p_mean = slave.getReal(refs)
+        e_net_next, e_in, q_net, p_in, p_mean, *drive = slave.getReal(refs)
+        if own:
+            command, bus = drive
+            saturated = bool(slave.getBoolean([saturated_ref])[0])
         fmu_seconds += clock() - started
         delivered = e_net_next - e_net
         e_net = e_net_next
@@ -238,13 +272,13 @@ def cooldown(stop_time: float = 1800.0, step: float = 0.1, t_hot: float = 300.0,
         enthalpy += load * step - delivered
         temperature = head.temperature(enthalpy)
     t = n_steps * step
-    rows.append((t, temperature, rows[-1][2], p_in, q_net, p_mean))
+    rows.append((t, temperature, command if own else rows[-1][2], p_in, q_net, p_mean, bus, saturated))
     slave.terminate()
     slave.freeInstance()
 
     series = np.array(rows, dtype=[("time", float), ("T_cold", float), ("speed", float),
                                    ("input_power", float), ("net_cooling_power", float),
-                                   ("mean_pressure", float)])
+                                   ("mean_pressure", float), ("bus_power", float), ("saturated", bool)])
     enthalpy_change = head.enthalpy(temperature) - head.enthalpy(t_start)
     # The same energy along another route: the revolution averages the FMU reports, integrated by
     # the master, against the enthalpy change of the cold mass computed from its heat capacity.
@@ -258,6 +292,7 @@ def cooldown(stop_time: float = 1800.0, step: float = 0.1, t_hot: float = 300.0,
         "net_cooling_from_averages": cooling_from_averages,
         "input_energy": e_in,
         "controller": controller,
+        "control": control,
         "fmu_seconds": fmu_seconds,
         "notices": list(dict.fromkeys(log.notices)),
     }
@@ -297,8 +332,16 @@ def plot(result: dict, path: Path) -> None:
     twin = ax1.twinx()
     twin.plot(minutes, s["speed"] / RPM, color="tab:orange")
     twin.set_ylabel("speed (rpm)", color="tab:orange")
+    control = result.get("control", "python")
+    how = {"python": "", "cold_temperature": ", the FMU's own T_cold control",
+           "bus_power": ", the FMU at a commanded bus power"}[control]
     ax1.set_title(f"{result.get('title', 'cooldown')} (fixed gas charge, T_hot = {result.get('t_hot', 300):.0f} K, "
-                  f"set point {set_point:g} K)", fontsize=10)
+                  f"set point {set_point:g} K{how})", fontsize=10)
+    if control != "python":
+        twin.fill_between(minutes, 0, 1, where=s["saturated"], transform=twin.get_xaxis_transform(),
+                          color="tab:red", alpha=0.12, lw=0, label="control.saturated (speed limit binds)")
+        twin.legend(loc="upper right")
+        ax2.plot(minutes, s["bus_power"], label="bus power (W)")
     ax2.plot(minutes, s["input_power"], label="input power (W)")
     ax2.plot(minutes, s["net_cooling_power"], label="net cooling power (W)")
     ax2.set_ylabel("power (W)")
@@ -439,6 +482,12 @@ def arguments(argv=None):
                              f"0.1 s, tests/python/test_cycle_average.py; at 2 s the input energy is 0.19 %% off)")
     parser.add_argument("--time-resolution", choices=["crank_angle", "cycle_average"], default="crank_angle",
                         help="the FMU's time_resolution: the crank-angle march (default) or the cycle-averaged model")
+    parser.add_argument("--control", choices=["python", "cold_temperature", "bus_power"], default="python",
+                        help="who sets the speed: the Python controller of this verb (default), the FMU's own PI "
+                             "controller on T_cold at --setpoint (cold_temperature) or the FMU at a commanded "
+                             "bus power (bus_power, with --power); the last two switch the drive on")
+    parser.add_argument("--power", type=float, default=3.0, metavar="W",
+                        help="bus power (W) of --control bus_power, default 3")
     parser.add_argument("--out", type=Path, default=paths.ROOT / "report", help="output folder (default report/)")
     parser.add_argument("--fmu", type=Path, default=paths.FMU_PATH, help="the .fmu (default: $STIRLING_FMU, the linux64 package the verb built, target/fmu/linux64/)")
     return parser.parse_args(argv)
@@ -448,10 +497,17 @@ CSV_HEADER = ["time (s)", "T_cold at t (K)", "speed from t to t + step (rpm)", "
               "cycle.net_cooling_power at t (W)", "cycle.mean_pressure at t (bar)"]
 
 
-def write_csv(path: Path, series) -> None:
+CONTROL_HEADER = ["cycle.bus_power at t (W)", "control.saturated in the step before t (1 = a limit binds)"]
+
+
+def write_csv(path: Path, series, own_control: bool = False) -> None:
     columns = [series["time"], series["T_cold"], series["speed"] / RPM, series["input_power"],
                series["net_cooling_power"], series["mean_pressure"] / 1e5]
-    np.savetxt(path, np.column_stack(columns), delimiter=",", header=",".join(CSV_HEADER), comments="", fmt="%.10g")
+    header = CSV_HEADER
+    if own_control:
+        columns += [series["bus_power"], series["saturated"].astype(float)]
+        header = CSV_HEADER + CONTROL_HEADER
+    np.savetxt(path, np.column_stack(columns), delimiter=",", header=",".join(header), comments="", fmt="%.10g")
 
 
 def main(argv=None) -> None:
@@ -460,6 +516,8 @@ def main(argv=None) -> None:
         args.step = DEFAULT_STEP[args.time_resolution]
     if not args.stop_time > 0 or not args.step > 0 or args.step > args.stop_time:
         raise UserError("--stop-time and --step must be positive times (s), the step no longer than the run")
+    if not 0.0 <= args.power <= 1e6:
+        raise UserError(f"--power {args.power:g}: within [0, 1e6] W (the FMU's range of bus_power_demand)")
     for name in ("setpoint", "t_start", "t_surroundings"):
         value = getattr(args, name)
         if not 1.0 < value < MAX_TEMPERATURE:
@@ -470,7 +528,8 @@ def main(argv=None) -> None:
     controller = SpeedController(set_point=args.setpoint)
     started = time.perf_counter()
     result = cooldown(args.stop_time, args.step, args.t_hot, t_start=args.t_start, head=head, controller=controller,
-                      fmu_path=args.fmu, time_resolution=args.time_resolution, preset=args.preset, load=load)
+                      fmu_path=args.fmu, time_resolution=args.time_resolution, preset=args.preset, load=load,
+                      control=args.control, power=args.power)
     preset = Path(args.preset).stem
     result["t_hot"] = args.t_hot
     result["title"] = f"'{preset}' cooling {what}"
@@ -478,7 +537,7 @@ def main(argv=None) -> None:
     s = result["series"]
     args.out.mkdir(parents=True, exist_ok=True)
     csv = args.out / "cooldown.csv"
-    write_csv(csv, s)
+    write_csv(csv, s, own_control=args.control != "python")
     png = args.out / "cooldown.png"
     plot(result, png)
 
@@ -500,6 +559,10 @@ def main(argv=None) -> None:
         print(f"  steady state: input power {steady_input_power(s):.4f} W (mean of the last 120 s)")
     else:
         print(f"  steady state not reached: {why}")
+    if args.control != "python":
+        last = s["time"] >= s["time"][-1] - 120.0
+        print(f"  bus power (mean of the last 120 s): {float(np.mean(s['bus_power'][last])):.4f} W; the speed limits "
+              f"bound {100 * float(np.mean(s['saturated'])):.0f} % of the run (control.saturated)")
     print(f"  energy: cold-mass enthalpy change {result['enthalpy_change']:.3f} J = loads "
           f"{result['load_energy']:.3f} J - net cooling {result['net_cooling_energy']:.3f} J "
           f"(closure {error:.2e}); net cooling from the revolution averages "

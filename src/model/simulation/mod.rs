@@ -18,6 +18,8 @@ use shaft::Turned;
 use std::collections::BTreeSet;
 use std::f64::consts::PI;
 
+mod controlled;
+pub mod electrical;
 mod march;
 mod pv_record;
 mod revolution;
@@ -58,6 +60,11 @@ struct State {
     /// Which inputs were in force along the revolution shown by the pV outputs and along the
     /// one under way, if that began at a boundary (then it is a whole one when it closes).
     pv: PvRecord,
+    /// The electrical drive's losses integrated since the start \[J\] (energy.bus − energy.input;
+    /// 0 without a drive).
+    drive_energy: CompensatedSum,
+    /// The regulating modes' controller (its speed is the speed input in `speed` mode).
+    control: crate::model::control::Controller,
 }
 
 impl State {
@@ -95,10 +102,12 @@ impl State {
         self.totals = EnergyTotals {
             input: input.sum,
             net_cooling: net_cooling.sum,
+            ..EnergyTotals::default()
         };
         self.totals_compensation = EnergyTotals {
             input: input.compensation,
             net_cooling: net_cooling.compensation,
+            ..EnergyTotals::default()
         };
     }
 
@@ -150,6 +159,8 @@ pub struct Simulation {
     use_revolution_cache: bool,
     /// The pV loop of the revolution shown, with the segments it was evaluated for (derived).
     pv_loop: Option<(Vec<Segment>, PvLoop)>,
+    /// The drive's torque ripple and the operating point it is for (derived; `electrical`).
+    drive_ripple: Option<(Inputs, crate::model::drive::TorqueRipple)>,
 }
 
 impl From<Simulation> for State {
@@ -182,6 +193,7 @@ impl Simulation {
             revolution_cache: None,
             use_revolution_cache: true,
             pv_loop: None,
+            drive_ripple: None,
         };
         s.refresh_outputs();
         s
@@ -247,6 +259,12 @@ impl Simulation {
             warned: BTreeSet::new(),
             pending_notices: Vec::new(),
             pv: PvRecord::new(inputs, on_boundary),
+            drive_energy: CompensatedSum::default(),
+            control: crate::model::control::Controller::new(
+                &parameters.control,
+                inputs.speed,
+                start_time,
+            ),
         };
         let mut s = Simulation::assemble(state, model, constants);
         s.check_envelope();
@@ -311,6 +329,9 @@ impl Simulation {
     /// the step are both checked before either takes effect (what an FMU's step needs, so that a
     /// refused step leaves no trace).
     pub fn advance(&mut self, inputs: Inputs, h: f64) -> Result<(), ModelError> {
+        if self.controlled() {
+            return self.advance_controlled(inputs, h);
+        }
         inputs.validate()?;
         let (start, _) = self.start_for(&inputs);
         self.check_step(start, inputs.speed, h)?;
@@ -452,6 +473,7 @@ impl Simulation {
         let omega = self.state.inputs.speed;
         let to = self.check_step(self.step_start().0, omega, h)?;
         let averaged = self.state.parameters.time_resolution == TimeResolution::CycleAverage;
+        let drive_before = self.drive_loss_rate();
         let from = self.continue_angle();
         // The instant at the step start is usually the one the last step ended on.
         let start = if from == self.instant_at {
@@ -468,6 +490,7 @@ impl Simulation {
         }
         self.state.time += h;
         self.refresh_outputs();
+        self.integrate_drive(drive_before, h);
         Ok(())
     }
 
@@ -609,10 +632,17 @@ impl Simulation {
             energy: EnergyTotals {
                 input: self.state.input_total().value(),
                 net_cooling: self.state.net_cooling_total().value(),
+                bus: 0.0,
+            },
+            drive: Default::default(),
+            speed_command: self.state.inputs.speed,
+            control: crate::model::outputs::ControlOutputs {
+                saturated: self.state.control.saturated,
             },
             revolutions: self.state.turned.revolutions(self.constants.substeps),
             gas_mass: self.constants.gas_mass,
         };
+        self.apply_drive();
     }
 }
 
@@ -660,7 +690,12 @@ impl Simulation {
         if !s.averages.all_finite() {
             return Err("the cycle averages are not finite".into());
         }
-        if !(s.totals.input.is_finite() && s.totals.net_cooling.is_finite()) {
+        let drive = s.drive_energy;
+        if !(s.totals.input.is_finite()
+            && s.totals.net_cooling.is_finite()
+            && drive.sum.is_finite()
+            && drive.compensation.is_finite())
+        {
             return Err("the energy totals are not finite".into());
         }
         if !self.outputs.all_finite() {

@@ -116,7 +116,7 @@ impl ShaftPosition {
     }
 
     /// `substeps` (ω h over the substep, either sign) further on: the step's end, snapped to the
-    /// grid within [`SNAP`] or its own round-off. None beyond [`MAX_GRID_INDEX`] or not finite.
+    /// grid within `SNAP` or its own round-off. None beyond [`MAX_GRID_INDEX`] or not finite.
     pub fn advanced(self, substeps: f64) -> Option<ShaftPosition> {
         let t = self.fraction + substeps;
         let tolerance = SNAP.max(END_SNAP_ULPS * f64::EPSILON * t.abs());
