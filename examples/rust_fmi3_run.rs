@@ -23,8 +23,8 @@
 use fmi::fmi3::import::Fmi3Import;
 use fmi::fmi3::{CoSimulation, Common, Fmi3Error, Fmi3Model, Fmi3Res, GetSet};
 use fmi::traits::FmiImport;
-use stirling_fmu::fmi::fmi3::abi::{BOOLEAN_OFFSET, INTEGER_OFFSET, PV_LOOP_NAMES, PV_LOOP_VR};
 use stirling_fmu::model::cycle::pv_loop::PV_LOOP_POINTS;
+use stirling_fmu::variables::{ARRAYS, BOOLEAN_OFFSET, INTEGER_OFFSET};
 
 mod common;
 use common::{start_values, Run, Start};
@@ -147,19 +147,17 @@ fn main() {
         );
         rows.push(values);
     }
-    let vrs: Vec<u32> = (0..PV_LOOP_NAMES.len() as u32)
-        .map(|k| PV_LOOP_VR + k)
-        .collect();
+    let vrs: Vec<u32> = ARRAYS.iter().map(|a| a.value_reference).collect();
     let mut pv = vec![0.0; vrs.len() * PV_LOOP_POINTS];
     note(
         &mut statuses,
         "get_float64 (pV loop)",
         inst.get_float64(&vrs, &mut pv),
     );
-    let pv: serde_json::Map<String, serde_json::Value> = PV_LOOP_NAMES
+    let pv: serde_json::Map<String, serde_json::Value> = ARRAYS
         .iter()
         .zip(pv.chunks(PV_LOOP_POINTS))
-        .map(|(name, values)| (name.to_string(), serde_json::json!(values)))
+        .map(|(a, values)| (a.name.to_string(), serde_json::json!(values)))
         .collect();
     note(&mut statuses, "terminate", inst.terminate());
     let json = serde_json::json!({ "rows": rows, "pv": pv, "statuses": statuses });

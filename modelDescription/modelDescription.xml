@@ -1,6 +1,10 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- The one source of the FMU's variables. build.rs generates the Rust side from this file and
-     replaces the guid placeholder with a name-based UUID of this content. -->
+<!-- The one source of the FMU's variables, in FMI 2.0's form without a ModelStructure. build.rs
+     generates from it the Rust side, the FMI 2.0 and FMI 3.0 modelDescription.xml and their
+     ModelStructure (numbered from the variables, so no index is written by hand), and fills in
+     the guid (a name-based UUID of this content). Source-only attributes, written to neither
+     description: fmi3Description (an element's FMI 3 wording) and label (a loss's short name).
+     An FMI 3-only array is a ScalarVariable with a <Dimension>. -->
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="StirlingCryocooler"
@@ -197,7 +201,7 @@
     </SimpleType>
   </TypeDefinitions>
   <LogCategories>
-    <Category name="logStatusWarning" description="Warnings: fmi2EnterInitializationMode without fmi2SetupExperiment, and notices when notice_status = warning"/>
+    <Category name="logStatusWarning" description="Warnings: fmi2EnterInitializationMode without fmi2SetupExperiment, and notices when notice_status = warning" fmi3Description="Warnings: notices when notice_status = warning"/>
     <Category name="logStatusDiscard" description="Discards: a value outside its declared min/max or enumeration, refused"/>
     <Category name="logStatusError" description="Errors: refused calls and invalid values"/>
     <Category name="logStatusFatal" description="Fatal errors: a caught panic"/>
@@ -211,637 +215,419 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="1" stepSize="0.01"/>
   <ModelVariables>
-    <!-- index 1 -->
+    <!-- Declared ranges (min, max: inclusive; the set call refuses a value outside, and
+         Parameters::validate enforces the same, generated from here). crank_angle: about 1.6e8
+         revolutions; at its ends the spacing of doubles is 1.2e-7 rad, a fiftieth of the finest
+         substep, and the grid index stays exact in a double. speed: about 9549 rpm either way,
+         above any cryocooler's drive. Temperatures: from a few kelvin to well above ambient (the
+         fits and correlations hold on narrower ranges; leaving those is a notice). Lengths stop at
+         10 m and volumes at 1 m3 so that no derived quantity overflows; strictly positive
+         quantities start at a small positive value because FMI bounds are inclusive. -->
     <ScalarVariable name="time" valueReference="0" description="Simulation time" causality="independent">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 2 -->
     <ScalarVariable name="crank_angle" valueReference="1" description="Unwrapped shaft angle theta, 0 with the displacer at top dead centre; over a step the shaft turns as theta(t) + speed (tau - t)" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" min="-1e9" max="1e9" start="0.0"/>
     </ScalarVariable>
-    <!-- index 3 -->
     <ScalarVariable name="speed" valueReference="2" description="Shaft speed omega (0: at rest; negative: the machine turns backwards)" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm" min="-1000" max="1000" start="188.49555921538757"/>
     </ScalarVariable>
-    <!-- index 4 -->
     <ScalarVariable name="T_cold" valueReference="3" description="Expansion-space (cold-end) temperature T_c" causality="input" variability="continuous">
       <Real unit="K" min="1" max="1000" start="77.0"/>
     </ScalarVariable>
-    <!-- index 5 -->
     <ScalarVariable name="T_hot" valueReference="4" description="Compression-space (hot-end) temperature T_h" causality="input" variability="continuous">
       <Real unit="K" min="1" max="1000" start="290.0"/>
     </ScalarVariable>
-    <!-- index 6 -->
     <ScalarVariable name="gas" valueReference="0" description="Working gas" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Species" start="1"/>
     </ScalarVariable>
-    <!-- index 7 -->
     <ScalarVariable name="kinematics" valueReference="1" description="Volume laws of the piston and displacer (model reference §2)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Kinematics" start="1"/>
     </ScalarVariable>
-    <!-- index 8 -->
     <ScalarVariable name="phase_shift" valueReference="5" description="Phase by which the displacer (expansion volume) leads the piston" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="1.5707963267948966"/>
     </ScalarVariable>
-    <!-- index 9 -->
     <ScalarVariable name="mean_pressure" valueReference="6" description="Cycle-mean working-gas pressure (charge_mode = mean_pressure)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" displayUnit="bar" min="1000" max="1e8" start="600000.0"/>
     </ScalarVariable>
-    <!-- index 10 -->
     <ScalarVariable name="charge_mode" valueReference="2" description="How the gas mass is set" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="ChargeMode" start="1"/>
     </ScalarVariable>
-    <!-- index 11 -->
     <ScalarVariable name="charge.fill_pressure" valueReference="7" description="Fill pressure of the whole machine at charge.fill_temperature (charge_mode = fixed_mass)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" displayUnit="bar" min="1000" max="1e8" start="960000.0"/>
     </ScalarVariable>
-    <!-- index 12 -->
     <ScalarVariable name="charge.fill_temperature" valueReference="8" description="Uniform machine temperature at filling (charge_mode = fixed_mass)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="K" min="1" max="1000" start="290.0"/>
     </ScalarVariable>
-    <!-- index 13 -->
     <ScalarVariable name="piston.diameter" valueReference="9" description="Piston bore D_p" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-4" max="10" start="0.014"/>
     </ScalarVariable>
-    <!-- index 14 -->
     <ScalarVariable name="piston.stroke" valueReference="10" description="Full piston stroke Z_p (twice the crank radius for crank kinematics)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-4" max="10" start="0.002"/>
     </ScalarVariable>
-    <!-- index 15 -->
     <ScalarVariable name="displacer.diameter" valueReference="11" description="Displacer diameter D_d" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-4" max="10" start="0.006"/>
     </ScalarVariable>
-    <!-- index 16 -->
     <ScalarVariable name="displacer.stroke" valueReference="12" description="Full displacer stroke Z_d" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-4" max="10" start="0.002"/>
     </ScalarVariable>
-    <!-- index 17 -->
     <ScalarVariable name="displacer.length" valueReference="13" description="Displacer length L_d (the gap length)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-4" max="10" start="0.0476"/>
     </ScalarVariable>
-    <!-- index 18 -->
     <ScalarVariable name="displacer.gap" valueReference="14" description="Radial displacer-cylinder gap (clearance) g_d" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="µm" min="1e-7" max="0.1" start="0.00016"/>
     </ScalarVariable>
-    <!-- index 19 -->
     <ScalarVariable name="displacer.rod_diameter" valueReference="15" description="Displacer rod diameter (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0" max="10" start="0.0"/>
     </ScalarVariable>
-    <!-- index 20 -->
     <ScalarVariable name="crank.rod_length" valueReference="16" description="Connecting-rod length (crank kinematics only)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-4" max="100" start="0.01"/>
     </ScalarVariable>
-    <!-- index 21 -->
     <ScalarVariable name="dead_volume.compression" valueReference="17" description="Compression-space dead volume V_dc" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3" displayUnit="mm3" min="0" max="1" start="6.41e-08"/>
     </ScalarVariable>
-    <!-- index 22 -->
     <ScalarVariable name="dead_volume.expansion" valueReference="18" description="Expansion-space dead volume V_de" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3" displayUnit="mm3" min="0" max="1" start="1.13e-08"/>
     </ScalarVariable>
-    <!-- index 23 -->
     <ScalarVariable name="dead_volume.cooler" valueReference="19" description="Cooler void volume V_k, at T_hot (0: no cooler)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3" displayUnit="mm3" min="0" max="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 24 -->
     <ScalarVariable name="dead_volume.freezer" valueReference="20" description="Freezer void volume V_f, at T_cold (0: no freezer)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3" displayUnit="mm3" min="0" max="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 25 -->
     <ScalarVariable name="regenerator.outer_diameter" valueReference="21" description="Outer diameter of the regenerator matrix" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-4" max="10" start="0.0031"/>
     </ScalarVariable>
-    <!-- index 26 -->
     <ScalarVariable name="regenerator.inner_diameter" valueReference="22" description="Inner diameter of the regenerator matrix annulus (0: full cylinder)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0" max="10" start="0.0"/>
     </ScalarVariable>
-    <!-- index 27 -->
     <ScalarVariable name="regenerator.length" valueReference="23" description="Regenerator length L_r" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-4" max="10" start="0.0418"/>
     </ScalarVariable>
-    <!-- index 28 -->
     <ScalarVariable name="regenerator.porosity" valueReference="24" description="Matrix porosity epsilon; the regenerator void volume is epsilon x frontal area x length" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.01" max="0.99" start="0.668034111"/>
     </ScalarVariable>
-    <!-- index 29 -->
     <ScalarVariable name="regenerator.wire_diameter" valueReference="25" description="Screen wire diameter d_w" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="µm" min="1e-7" max="0.01" start="3.586e-05"/>
     </ScalarVariable>
-    <!-- index 30 -->
     <ScalarVariable name="regenerator.specific_area" valueReference="26" description="Wetted area per matrix volume a_v (0: screens, 4(1 - epsilon)/d_w)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/m" min="0" max="1e7" start="0.0"/>
     </ScalarVariable>
-    <!-- index 31 -->
     <ScalarVariable name="cooler.count" valueReference="3" description="Cooler (at T_hot): number of parallel tubes (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1000000" start="0"/>
     </ScalarVariable>
-    <!-- index 32 -->
     <ScalarVariable name="cooler.diameter" valueReference="27" description="Cooler (at T_hot): tube inner diameter" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0" max="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 33 -->
     <ScalarVariable name="cooler.length" valueReference="28" description="Cooler (at T_hot): tube length" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0" max="10" start="0.0"/>
     </ScalarVariable>
-    <!-- index 34 -->
     <ScalarVariable name="freezer.count" valueReference="4" description="Freezer (at T_cold): number of parallel tubes (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1000000" start="0"/>
     </ScalarVariable>
-    <!-- index 35 -->
     <ScalarVariable name="freezer.diameter" valueReference="29" description="Freezer (at T_cold): tube inner diameter" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0" max="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 36 -->
     <ScalarVariable name="freezer.length" valueReference="30" description="Freezer (at T_cold): tube length" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0" max="10" start="0.0"/>
     </ScalarVariable>
-    <!-- index 37 -->
     <ScalarVariable name="passage.count" valueReference="5" description="Compression-space-to-regenerator passage (at T_hot): number of parallel tubes (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1000000" start="1"/>
     </ScalarVariable>
-    <!-- index 38 -->
     <ScalarVariable name="passage.diameter" valueReference="31" description="Compression-space-to-regenerator passage (at T_hot): tube inner diameter" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0" max="1" start="0.0012"/>
     </ScalarVariable>
-    <!-- index 39 -->
     <ScalarVariable name="passage.length" valueReference="32" description="Compression-space-to-regenerator passage (at T_hot): tube length" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0" max="10" start="0.01"/>
     </ScalarVariable>
-    <!-- index 40 -->
     <ScalarVariable name="conduction.conductivity" valueReference="33" description="Mean thermal conductivity of the conducting wall between T_cold and T_hot" causality="parameter" variability="fixed" initial="exact">
       <Real unit="W/(m.K)" min="0" max="1e4" start="10.0"/>
     </ScalarVariable>
-    <!-- index 41 -->
     <ScalarVariable name="conduction.outer_diameter" valueReference="34" description="Outer diameter of the conducting cylinder wall" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-4" max="10" start="0.0064"/>
     </ScalarVariable>
-    <!-- index 42 -->
     <ScalarVariable name="conduction.inner_diameter" valueReference="35" description="Inner diameter of the conducting cylinder wall" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0" max="10" start="0.006"/>
     </ScalarVariable>
-    <!-- index 43 -->
     <ScalarVariable name="conduction.length" valueReference="36" description="Length of the conduction path" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-4" max="10" start="0.0476"/>
     </ScalarVariable>
-    <!-- index 44 -->
     <ScalarVariable name="friction.mode" valueReference="6" description="Mechanical friction model" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="FrictionMode" start="1"/>
     </ScalarVariable>
-    <!-- index 45 -->
     <ScalarVariable name="friction.multiplier" valueReference="37" description="Multiplier C_fric of the CAFS friction correlation" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="1.829"/>
     </ScalarVariable>
-    <!-- index 46 -->
     <ScalarVariable name="friction.volume" valueReference="7" description="Swept volume the friction pressure acts on" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="FrictionVolume" start="1"/>
     </ScalarVariable>
-    <!-- index 47 -->
     <ScalarVariable name="friction.mechanical_efficiency" valueReference="38" description="Mechanical efficiency eta_m (friction.mode = efficiency)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.01" max="1" start="0.7"/>
     </ScalarVariable>
-    <!-- index 48 -->
     <ScalarVariable name="pump.gap_nusselt" valueReference="39" description="Nusselt number of the displacer-gap flow (8.23: laminar, parallel plates)" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-3" max="1e3" start="8.23"/>
     </ScalarVariable>
-    <!-- index 49 -->
     <ScalarVariable name="pump.mass_flow_factor" valueReference="40" description="Gap mass flow = factor x n V_gap p_a / (r T_m)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="100" start="2.0"/>
     </ScalarVariable>
-    <!-- index 50 -->
     <ScalarVariable name="exergy.reference" valueReference="8" description="Exergy reference (dead-state) temperature" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="ExergyReference" start="1"/>
     </ScalarVariable>
-    <!-- index 51 -->
     <ScalarVariable name="exergy.reference_temperature" valueReference="41" description="Fixed exergy reference temperature T0 (exergy.reference = fixed)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="K" min="1" max="1000" start="290.0"/>
     </ScalarVariable>
-    <!-- index 52 -->
     <ScalarVariable name="options.mean_pressure_definition" valueReference="9" description="Definition of the mean pressure that sets the gas mass" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="MeanPressureDefinition" start="1"/>
     </ScalarVariable>
-    <!-- index 53 -->
     <ScalarVariable name="options.regenerator_flow_mode" valueReference="10" description="Regenerator flow-loss evaluation" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="RegeneratorFlowMode" start="2"/>
     </ScalarVariable>
-    <!-- index 54 -->
     <ScalarVariable name="options.regenerator_loss_half" valueReference="0" description="Regenerator imperfection loss with the factor 1/2 (false: as the paper)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index 55 -->
     <ScalarVariable name="options.finite_speed_mode" valueReference="11" description="Piston finite-speed loss evaluation" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="FiniteSpeedMode" start="1"/>
     </ScalarVariable>
-    <!-- index 56 -->
     <ScalarVariable name="options.hysteresis_function" valueReference="12" description="Gas-spring hysteresis function F(Pe)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="HysteresisFunction" start="1"/>
     </ScalarVariable>
-    <!-- index 57 -->
     <ScalarVariable name="options.hysteresis_volume" valueReference="13" description="Gas-spring volume of the hysteresis loss" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="HysteresisVolume" start="1"/>
     </ScalarVariable>
-    <!-- index 58 -->
     <ScalarVariable name="options.hysteresis_hydraulic_diameter" valueReference="14" description="Hydraulic diameter of the hysteresis loss" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="HysteresisHydraulicDiameter" start="1"/>
     </ScalarVariable>
-    <!-- index 59 -->
     <ScalarVariable name="options.include_gap_volume" valueReference="1" description="Count the displacer gap volume (at the regenerator temperature) in the pressure" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index 60 -->
     <ScalarVariable name="losses.regenerator_flow" valueReference="2" description="Include the regenerator flow friction loss" causality="parameter" variability="fixed" initial="exact">
       <Boolean declaredType="WorkLossSwitch" start="true"/>
     </ScalarVariable>
-    <!-- index 61 -->
     <ScalarVariable name="losses.cooler_flow" valueReference="3" description="Include the cooler flow friction loss" causality="parameter" variability="fixed" initial="exact">
       <Boolean declaredType="WorkLossSwitch" start="true"/>
     </ScalarVariable>
-    <!-- index 62 -->
     <ScalarVariable name="losses.freezer_flow" valueReference="4" description="Include the freezer flow friction loss" causality="parameter" variability="fixed" initial="exact">
       <Boolean declaredType="WorkLossSwitch" start="true"/>
     </ScalarVariable>
-    <!-- index 63 -->
     <ScalarVariable name="losses.passage_flow" valueReference="5" description="Include the passage flow friction loss" causality="parameter" variability="fixed" initial="exact">
       <Boolean declaredType="WorkLossSwitch" start="true"/>
     </ScalarVariable>
-    <!-- index 64 -->
     <ScalarVariable name="losses.finite_speed" valueReference="6" description="Include the piston finite speed loss" causality="parameter" variability="fixed" initial="exact">
       <Boolean declaredType="WorkLossSwitch" start="true"/>
     </ScalarVariable>
-    <!-- index 65 -->
     <ScalarVariable name="losses.hysteresis" valueReference="7" description="Include the gas-spring hysteresis loss" causality="parameter" variability="fixed" initial="exact">
       <Boolean declaredType="WorkLossSwitch" start="true"/>
     </ScalarVariable>
-    <!-- index 66 -->
     <ScalarVariable name="losses.mechanical_friction" valueReference="8" description="Include the mechanical friction loss" causality="parameter" variability="fixed" initial="exact">
       <Boolean declaredType="WorkLossSwitch" start="true"/>
     </ScalarVariable>
-    <!-- index 67 -->
     <ScalarVariable name="losses.regenerator_thermal" valueReference="9" description="Include the regenerator imperfection loss" causality="parameter" variability="fixed" initial="exact">
       <Boolean declaredType="HeatLossSwitch" start="true"/>
     </ScalarVariable>
-    <!-- index 68 -->
     <ScalarVariable name="losses.shuttle" valueReference="10" description="Include the displacer shuttle heat loss" causality="parameter" variability="fixed" initial="exact">
       <Boolean declaredType="HeatLossSwitch" start="true"/>
     </ScalarVariable>
-    <!-- index 69 -->
     <ScalarVariable name="losses.pump" valueReference="11" description="Include the clearance (appendix-gap) pump heat loss" causality="parameter" variability="fixed" initial="exact">
       <Boolean declaredType="HeatLossSwitch" start="true"/>
     </ScalarVariable>
-    <!-- index 70 -->
     <ScalarVariable name="losses.conduction" valueReference="12" description="Include the solid conduction loss" causality="parameter" variability="fixed" initial="exact">
       <Boolean declaredType="HeatLossSwitch" start="true"/>
     </ScalarVariable>
-    <!-- index 71 -->
     <ScalarVariable name="substeps" valueReference="15" description="Substeps per revolution of the internal crank-angle integration" causality="parameter" variability="fixed" initial="exact">
       <Integer min="4" max="1000000" start="360"/>
     </ScalarVariable>
-    <!-- index 72 -->
     <ScalarVariable name="crank_angle_source" valueReference="16" description="Where the crank angle comes from: integrated from speed (default, for importers that drive only the speed) or the crank_angle input at each step start" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="CrankAngleSource" start="2"/>
     </ScalarVariable>
-    <!-- index 73 -->
     <ScalarVariable name="pressure" valueReference="42" description="Uniform working-gas pressure p (eq. 4)" causality="output" variability="continuous">
       <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
-    <!-- index 74 -->
     <ScalarVariable name="pressure_compression" valueReference="43" description="Compression-space pressure: p plus the flow pressure drops up to mid-regenerator" causality="output" variability="continuous">
       <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
-    <!-- index 75 -->
     <ScalarVariable name="pressure_expansion" valueReference="44" description="Expansion-space pressure: p minus the flow pressure drops from mid-regenerator" causality="output" variability="continuous">
       <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
-    <!-- index 76 -->
     <ScalarVariable name="volume_compression" valueReference="45" description="Compression-space volume V_c" causality="output" variability="continuous">
       <Real unit="m3" displayUnit="mm3"/>
     </ScalarVariable>
-    <!-- index 77 -->
     <ScalarVariable name="volume_expansion" valueReference="46" description="Expansion-space volume V_e" causality="output" variability="continuous">
       <Real unit="m3" displayUnit="mm3"/>
     </ScalarVariable>
-    <!-- index 78 -->
     <ScalarVariable name="mass_flow_regenerator" valueReference="47" description="Regenerator mass flow, positive towards the cold end" causality="output" variability="continuous">
       <Real unit="kg/s" displayUnit="mg/s"/>
     </ScalarVariable>
-    <!-- index 79 -->
     <ScalarVariable name="heat_flow_expansion" valueReference="48" description="Heat absorbed by the expansion space, p dV_e/dt" causality="output" variability="continuous">
       <Real unit="W" displayUnit="mW"/>
     </ScalarVariable>
-    <!-- index 80 -->
     <ScalarVariable name="heat_flow_compression" valueReference="49" description="Heat absorbed by the compression space, p dV_c/dt (negative: rejected)" causality="output" variability="continuous">
       <Real unit="W" displayUnit="mW"/>
     </ScalarVariable>
-    <!-- index 81 -->
     <ScalarVariable name="shaft_torque" valueReference="50" description="Torque the drive applies to the shaft: gas torque against the buffer at the cycle-mean pressure plus the losses" causality="output" variability="continuous">
       <Real unit="N.m" displayUnit="mN.m"/>
     </ScalarVariable>
-    <!-- index 82 -->
     <ScalarVariable name="loss.regenerator_flow" valueReference="51" description="Instantaneous regenerator flow friction loss rate" causality="output" variability="continuous">
       <Real unit="W" displayUnit="mW"/>
     </ScalarVariable>
-    <!-- index 83 -->
     <ScalarVariable name="loss.cooler_flow" valueReference="52" description="Instantaneous cooler flow friction loss rate" causality="output" variability="continuous">
       <Real unit="W" displayUnit="mW"/>
     </ScalarVariable>
-    <!-- index 84 -->
     <ScalarVariable name="loss.freezer_flow" valueReference="53" description="Instantaneous freezer flow friction loss rate" causality="output" variability="continuous">
       <Real unit="W" displayUnit="mW"/>
     </ScalarVariable>
-    <!-- index 85 -->
     <ScalarVariable name="loss.passage_flow" valueReference="54" description="Instantaneous passage flow friction loss rate" causality="output" variability="continuous">
       <Real unit="W" displayUnit="mW"/>
     </ScalarVariable>
-    <!-- index 86 -->
     <ScalarVariable name="loss.finite_speed" valueReference="55" description="Instantaneous piston finite speed loss rate" causality="output" variability="continuous">
       <Real unit="W" displayUnit="mW"/>
     </ScalarVariable>
-    <!-- index 87 -->
     <ScalarVariable name="loss.hysteresis" valueReference="56" description="Instantaneous gas-spring hysteresis loss rate" causality="output" variability="continuous">
       <Real unit="W" displayUnit="mW"/>
     </ScalarVariable>
-    <!-- index 88 -->
     <ScalarVariable name="loss.mechanical_friction" valueReference="57" description="Instantaneous mechanical friction loss rate" causality="output" variability="continuous">
       <Real unit="W" displayUnit="mW"/>
     </ScalarVariable>
-    <!-- index 89 -->
     <ScalarVariable name="loss.regenerator_thermal" valueReference="58" description="Instantaneous regenerator imperfection loss rate" causality="output" variability="continuous">
       <Real unit="W" displayUnit="mW"/>
     </ScalarVariable>
-    <!-- index 90 -->
     <ScalarVariable name="loss.shuttle" valueReference="59" description="Instantaneous displacer shuttle heat loss rate" causality="output" variability="continuous">
       <Real unit="W" displayUnit="mW"/>
     </ScalarVariable>
-    <!-- index 91 -->
     <ScalarVariable name="loss.pump" valueReference="60" description="Instantaneous clearance (appendix-gap) pump heat loss rate" causality="output" variability="continuous">
       <Real unit="W" displayUnit="mW"/>
     </ScalarVariable>
-    <!-- index 92 -->
     <ScalarVariable name="loss.conduction" valueReference="61" description="Instantaneous solid conduction loss rate" causality="output" variability="continuous">
       <Real unit="W" displayUnit="mW"/>
     </ScalarVariable>
-    <!-- index 93 -->
     <ScalarVariable name="cycle.input_power" valueReference="62" description="Shaft input power P_in over the last completed revolution (eq. 10)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- index 94 -->
     <ScalarVariable name="cycle.net_cooling_power" valueReference="63" description="Net cooling power Q_net over the last completed revolution (eq. 11)" causality="output" variability="continuous">
       <Real unit="W" displayUnit="mW"/>
     </ScalarVariable>
-    <!-- index 95 -->
     <ScalarVariable name="cycle.indicated_power" valueReference="64" description="Indicated power over the last completed revolution (eq. 9)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- index 96 -->
     <ScalarVariable name="cycle.indicated_cooling_power" valueReference="65" description="Indicated cooling power over the last completed revolution (eq. 7)" causality="output" variability="continuous">
       <Real unit="W" displayUnit="mW"/>
     </ScalarVariable>
-    <!-- index 97 -->
     <ScalarVariable name="cycle.heat_rejected" valueReference="66" description="Heat rejected at the hot end, P_in + Q_net, over the last completed revolution" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- index 98 -->
     <ScalarVariable name="cycle.mean_pressure" valueReference="67" description="Mean working-gas pressure over the last completed revolution" causality="output" variability="continuous">
       <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
-    <!-- index 99 -->
     <ScalarVariable name="cycle.COP" valueReference="68" description="Coefficient of performance Q_net / P_in (0 unless P_in &gt; 0)" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 100 -->
     <ScalarVariable name="cycle.carnot_fraction" valueReference="69" description="COP (T_h - T_c)/T_c: COP / Carnot COP where defined, 0 at T_c = T_h, negative for T_c &gt; T_h" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 101 -->
     <ScalarVariable name="cycle.exergy_efficiency" valueReference="70" description="Cooling exergy / input exergy (0 unless P_in &gt; 0)" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 102 -->
     <ScalarVariable name="cycle.loss.regenerator_flow" valueReference="71" description="Mean regenerator flow friction loss over the last completed revolution" causality="output" variability="continuous">
       <Real unit="W" displayUnit="mW"/>
     </ScalarVariable>
-    <!-- index 103 -->
     <ScalarVariable name="cycle.loss.cooler_flow" valueReference="72" description="Mean cooler flow friction loss over the last completed revolution" causality="output" variability="continuous">
       <Real unit="W" displayUnit="mW"/>
     </ScalarVariable>
-    <!-- index 104 -->
     <ScalarVariable name="cycle.loss.freezer_flow" valueReference="73" description="Mean freezer flow friction loss over the last completed revolution" causality="output" variability="continuous">
       <Real unit="W" displayUnit="mW"/>
     </ScalarVariable>
-    <!-- index 105 -->
     <ScalarVariable name="cycle.loss.passage_flow" valueReference="74" description="Mean passage flow friction loss over the last completed revolution" causality="output" variability="continuous">
       <Real unit="W" displayUnit="mW"/>
     </ScalarVariable>
-    <!-- index 106 -->
     <ScalarVariable name="cycle.loss.finite_speed" valueReference="75" description="Mean piston finite speed loss over the last completed revolution" causality="output" variability="continuous">
       <Real unit="W" displayUnit="mW"/>
     </ScalarVariable>
-    <!-- index 107 -->
     <ScalarVariable name="cycle.loss.hysteresis" valueReference="76" description="Mean gas-spring hysteresis loss over the last completed revolution" causality="output" variability="continuous">
       <Real unit="W" displayUnit="mW"/>
     </ScalarVariable>
-    <!-- index 108 -->
     <ScalarVariable name="cycle.loss.mechanical_friction" valueReference="77" description="Mean mechanical friction loss over the last completed revolution" causality="output" variability="continuous">
       <Real unit="W" displayUnit="mW"/>
     </ScalarVariable>
-    <!-- index 109 -->
     <ScalarVariable name="cycle.loss.regenerator_thermal" valueReference="78" description="Mean regenerator imperfection loss over the last completed revolution" causality="output" variability="continuous">
       <Real unit="W" displayUnit="mW"/>
     </ScalarVariable>
-    <!-- index 110 -->
     <ScalarVariable name="cycle.loss.shuttle" valueReference="79" description="Mean displacer shuttle heat loss over the last completed revolution" causality="output" variability="continuous">
       <Real unit="W" displayUnit="mW"/>
     </ScalarVariable>
-    <!-- index 111 -->
     <ScalarVariable name="cycle.loss.pump" valueReference="80" description="Mean clearance (appendix-gap) pump heat loss over the last completed revolution" causality="output" variability="continuous">
       <Real unit="W" displayUnit="mW"/>
     </ScalarVariable>
-    <!-- index 112 -->
     <ScalarVariable name="cycle.loss.conduction" valueReference="81" description="Mean solid conduction loss over the last completed revolution" causality="output" variability="continuous">
       <Real unit="W" displayUnit="mW"/>
     </ScalarVariable>
-    <!-- index 113 -->
     <ScalarVariable name="cycle.exergy_loss.regenerator_flow" valueReference="82" description="Exergy destroyed by the regenerator flow friction loss over the last completed revolution" causality="output" variability="continuous">
       <Real unit="W" displayUnit="mW"/>
     </ScalarVariable>
-    <!-- index 114 -->
     <ScalarVariable name="cycle.exergy_loss.cooler_flow" valueReference="83" description="Exergy destroyed by the cooler flow friction loss over the last completed revolution" causality="output" variability="continuous">
       <Real unit="W" displayUnit="mW"/>
     </ScalarVariable>
-    <!-- index 115 -->
     <ScalarVariable name="cycle.exergy_loss.freezer_flow" valueReference="84" description="Exergy destroyed by the freezer flow friction loss over the last completed revolution" causality="output" variability="continuous">
       <Real unit="W" displayUnit="mW"/>
     </ScalarVariable>
-    <!-- index 116 -->
     <ScalarVariable name="cycle.exergy_loss.passage_flow" valueReference="85" description="Exergy destroyed by the passage flow friction loss over the last completed revolution" causality="output" variability="continuous">
       <Real unit="W" displayUnit="mW"/>
     </ScalarVariable>
-    <!-- index 117 -->
     <ScalarVariable name="cycle.exergy_loss.finite_speed" valueReference="86" description="Exergy destroyed by the piston finite speed loss over the last completed revolution" causality="output" variability="continuous">
       <Real unit="W" displayUnit="mW"/>
     </ScalarVariable>
-    <!-- index 118 -->
     <ScalarVariable name="cycle.exergy_loss.hysteresis" valueReference="87" description="Exergy destroyed by the gas-spring hysteresis loss over the last completed revolution" causality="output" variability="continuous">
       <Real unit="W" displayUnit="mW"/>
     </ScalarVariable>
-    <!-- index 119 -->
     <ScalarVariable name="cycle.exergy_loss.mechanical_friction" valueReference="88" description="Exergy destroyed by the mechanical friction loss over the last completed revolution" causality="output" variability="continuous">
       <Real unit="W" displayUnit="mW"/>
     </ScalarVariable>
-    <!-- index 120 -->
     <ScalarVariable name="cycle.exergy_loss.regenerator_thermal" valueReference="89" description="Exergy destroyed by the regenerator imperfection loss over the last completed revolution" causality="output" variability="continuous">
       <Real unit="W" displayUnit="mW"/>
     </ScalarVariable>
-    <!-- index 121 -->
     <ScalarVariable name="cycle.exergy_loss.shuttle" valueReference="90" description="Exergy destroyed by the displacer shuttle heat loss over the last completed revolution" causality="output" variability="continuous">
       <Real unit="W" displayUnit="mW"/>
     </ScalarVariable>
-    <!-- index 122 -->
     <ScalarVariable name="cycle.exergy_loss.pump" valueReference="91" description="Exergy destroyed by the clearance (appendix-gap) pump heat loss over the last completed revolution" causality="output" variability="continuous">
       <Real unit="W" displayUnit="mW"/>
     </ScalarVariable>
-    <!-- index 123 -->
     <ScalarVariable name="cycle.exergy_loss.conduction" valueReference="92" description="Exergy destroyed by the solid conduction loss over the last completed revolution" causality="output" variability="continuous">
       <Real unit="W" displayUnit="mW"/>
     </ScalarVariable>
-    <!-- index 124 -->
     <ScalarVariable name="energy.input" valueReference="93" description="Shaft work put in since the start" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- index 125 -->
     <ScalarVariable name="energy.net_cooling" valueReference="94" description="Net heat taken from the cold end since the start" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- index 126 -->
     <ScalarVariable name="revolutions" valueReference="95" description="Shaft revolutions since the start (negative turning backwards)" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 127 -->
     <ScalarVariable name="gas_mass" valueReference="96" description="Working-gas mass m_t" causality="output" variability="continuous">
       <Real unit="kg" displayUnit="mg"/>
     </ScalarVariable>
-    <!-- index 128 -->
     <ScalarVariable name="notice_status" valueReference="17" description="Status a call returns when it logs a notice (a range left, an ignored or jumping crank_angle, T_cold at or above T_hot, reversed rotation): ok (default) informs only; warning, discard or error escalate for strict users. Notices are logged once each, under their logNotice* category" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="NoticeStatus" start="1"/>
     </ScalarVariable>
-    <!-- index 129 -->
     <ScalarVariable name="time_resolution" valueReference="200" description="Crank-angle march (default) or the cycle-averaged (quasi-steady) model for long thermal simulations" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="TimeResolution" start="1"/>
     </ScalarVariable>
+    <!-- FMI 3 only: a <Dimension> makes an array variable, which the FMI 2.0 description leaves
+         out (FMI 2 has no arrays). The value references are FMI 3's, above every space the
+         FMI 3 description moves the FMI 2 ones to. -->
+    <ScalarVariable name="pv.crank_angle" valueReference="300000" description="Crank angles of the pV-loop arrays: theta_k = k 2 pi/360, k = 0..359, one revolution (independent of substeps)" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+      <Dimension start="360"/>
+    </ScalarVariable>
+    <ScalarVariable name="pv.pressure" valueReference="300001" description="Uniform working-gas pressure p(theta_k) of the last completed revolution at the crank angles pv.crank_angle, each at the inputs in force as the shaft passed it (the revolution the cycle.* averages come from; before the first one completes, the steady revolution at the start inputs; in cycle_average mode, the steady revolution at the inputs in force); restored with the FMU state" causality="output" variability="continuous">
+      <Real unit="Pa" displayUnit="bar"/>
+      <Dimension start="360"/>
+    </ScalarVariable>
+    <ScalarVariable name="pv.compression_volume" valueReference="300002" description="Compression-space volume V_c(theta_k) of the last completed revolution at the crank angles pv.crank_angle, each at the inputs in force as the shaft passed it (the revolution the cycle.* averages come from; before the first one completes, the steady revolution at the start inputs; in cycle_average mode, the steady revolution at the inputs in force); restored with the FMU state" causality="output" variability="continuous">
+      <Real unit="m3" displayUnit="mm3"/>
+      <Dimension start="360"/>
+    </ScalarVariable>
+    <ScalarVariable name="pv.expansion_volume" valueReference="300003" description="Expansion-space volume V_e(theta_k) of the last completed revolution at the crank angles pv.crank_angle, each at the inputs in force as the shaft passed it (the revolution the cycle.* averages come from; before the first one completes, the steady revolution at the start inputs; in cycle_average mode, the steady revolution at the inputs in force); restored with the FMU state" causality="output" variability="continuous">
+      <Real unit="m3" displayUnit="mm3"/>
+      <Dimension start="360"/>
+    </ScalarVariable>
   </ModelVariables>
-  <ModelStructure>
-    <Outputs>
-      <Unknown index="73"/>
-      <Unknown index="74"/>
-      <Unknown index="75"/>
-      <Unknown index="76"/>
-      <Unknown index="77"/>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
-      <Unknown index="80"/>
-      <Unknown index="81"/>
-      <Unknown index="82"/>
-      <Unknown index="83"/>
-      <Unknown index="84"/>
-      <Unknown index="85"/>
-      <Unknown index="86"/>
-      <Unknown index="87"/>
-      <Unknown index="88"/>
-      <Unknown index="89"/>
-      <Unknown index="90"/>
-      <Unknown index="91"/>
-      <Unknown index="92"/>
-      <Unknown index="93"/>
-      <Unknown index="94"/>
-      <Unknown index="95"/>
-      <Unknown index="96"/>
-      <Unknown index="97"/>
-      <Unknown index="98"/>
-      <Unknown index="99"/>
-      <Unknown index="100"/>
-      <Unknown index="101"/>
-      <Unknown index="102"/>
-      <Unknown index="103"/>
-      <Unknown index="104"/>
-      <Unknown index="105"/>
-      <Unknown index="106"/>
-      <Unknown index="107"/>
-      <Unknown index="108"/>
-      <Unknown index="109"/>
-      <Unknown index="110"/>
-      <Unknown index="111"/>
-      <Unknown index="112"/>
-      <Unknown index="113"/>
-      <Unknown index="114"/>
-      <Unknown index="115"/>
-      <Unknown index="116"/>
-      <Unknown index="117"/>
-      <Unknown index="118"/>
-      <Unknown index="119"/>
-      <Unknown index="120"/>
-      <Unknown index="121"/>
-      <Unknown index="122"/>
-      <Unknown index="123"/>
-      <Unknown index="124"/>
-      <Unknown index="125"/>
-      <Unknown index="126"/>
-      <Unknown index="127"/>
-    </Outputs>
-    <InitialUnknowns>
-      <Unknown index="73"/>
-      <Unknown index="74"/>
-      <Unknown index="75"/>
-      <Unknown index="76"/>
-      <Unknown index="77"/>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
-      <Unknown index="80"/>
-      <Unknown index="81"/>
-      <Unknown index="82"/>
-      <Unknown index="83"/>
-      <Unknown index="84"/>
-      <Unknown index="85"/>
-      <Unknown index="86"/>
-      <Unknown index="87"/>
-      <Unknown index="88"/>
-      <Unknown index="89"/>
-      <Unknown index="90"/>
-      <Unknown index="91"/>
-      <Unknown index="92"/>
-      <Unknown index="93"/>
-      <Unknown index="94"/>
-      <Unknown index="95"/>
-      <Unknown index="96"/>
-      <Unknown index="97"/>
-      <Unknown index="98"/>
-      <Unknown index="99"/>
-      <Unknown index="100"/>
-      <Unknown index="101"/>
-      <Unknown index="102"/>
-      <Unknown index="103"/>
-      <Unknown index="104"/>
-      <Unknown index="105"/>
-      <Unknown index="106"/>
-      <Unknown index="107"/>
-      <Unknown index="108"/>
-      <Unknown index="109"/>
-      <Unknown index="110"/>
-      <Unknown index="111"/>
-      <Unknown index="112"/>
-      <Unknown index="113"/>
-      <Unknown index="114"/>
-      <Unknown index="115"/>
-      <Unknown index="116"/>
-      <Unknown index="117"/>
-      <Unknown index="118"/>
-      <Unknown index="119"/>
-      <Unknown index="120"/>
-      <Unknown index="121"/>
-      <Unknown index="122"/>
-      <Unknown index="123"/>
-      <Unknown index="124"/>
-      <Unknown index="125"/>
-      <Unknown index="126"/>
-      <Unknown index="127"/>
-    </InitialUnknowns>
-  </ModelStructure>
 </fmiModelDescription>

@@ -131,13 +131,6 @@ pub fn omega() -> Parameters {
     parse(OMEGA_SSV).expect("omega.ssv").parameters
 }
 
-/// The uncalibrated OMEGA parameters.
-pub fn omega_uncalibrated() -> Parameters {
-    parse(OMEGA_UNCALIBRATED_SSV)
-        .expect("omega-uncalibrated.ssv")
-        .parameters
-}
-
 /// The PPG-102 parameters.
 pub fn ppg102() -> Parameters {
     parse(PPG102_SSV).expect("ppg102.ssv").parameters

@@ -10,7 +10,7 @@ use stirling_fmu::model::envelope::Category;
 use stirling_fmu::model::outputs::CycleAverages;
 use stirling_fmu::model::params::*;
 use stirling_fmu::model::simulation::{Simulation, MAX_GRID_INDEX};
-use stirling_fmu::variables::{BaseType, Causality, VARIABLES};
+use stirling_fmu::variables::{BaseType, Causality, NamedValue, VARIABLES};
 
 const MACHINES: [&str; 3] = ["omega", "omega-uncalibrated", "ppg102"];
 
@@ -39,25 +39,31 @@ fn inputs(t_cold: f64, t_hot: f64, speed: f64, crank_angle: f64) -> Inputs {
     }
 }
 
-/// The declared ranges of the description are the model's own: one source, checked both ways.
+/// Every numeric parameter and input declares a range, and the model enforces exactly those
+/// (build.rs generates `ranged_values` from the description's min and max).
 #[test]
-fn declared_ranges_are_the_models() {
-    let model_range = |name: &str| match name {
-        "T_cold" | "T_hot" => Some(TEMPERATURE_RANGE),
-        "speed" => Some(SPEED_RANGE),
-        "crank_angle" => Some(CRANK_ANGLE_RANGE),
-        _ => parameter_range(name),
+fn every_numeric_parameter_and_input_is_ranged() {
+    let (p, i) = preset("omega");
+    let ranged: Vec<(&str, f64, f64)> = p
+        .ranged_values()
+        .iter()
+        .chain(i.ranged_values().iter())
+        .map(|r| (r.name, r.min, r.max))
+        .collect();
+    let declared: Vec<(&str, f64, f64)> = VARIABLES
+        .iter()
+        .filter(|v| {
+            matches!(v.causality, Causality::Parameter | Causality::Input)
+                && matches!(v.base, BaseType::Real | BaseType::Integer)
+        })
+        .map(|v| (v.name, v.min.expect(v.name), v.max.expect(v.name)))
+        .collect();
+    let sorted = |mut v: Vec<(&'static str, f64, f64)>| {
+        v.sort_by(|a, b| a.0.cmp(b.0));
+        v
     };
-    let mut checked = 0;
-    for v in VARIABLES.iter().filter(|v| {
-        matches!(v.causality, Causality::Parameter | Causality::Input)
-            && matches!(v.base, BaseType::Real | BaseType::Integer)
-    }) {
-        let declared = (v.min.expect(v.name), v.max.expect(v.name));
-        assert_eq!(Some(declared), model_range(v.name), "{}", v.name);
-        checked += 1;
-    }
-    assert_eq!(checked, PARAMETER_RANGES.len() + 4);
+    assert_eq!(sorted(ranged), sorted(declared));
+    assert_eq!((T_COLD_RANGE, T_HOT_RANGE), ((1.0, 1000.0), (1.0, 1000.0)));
 }
 
 /// Every corner of the input box (T_cold, T_hot at 1 and 1000 K and the preset's, speed at
@@ -65,7 +71,7 @@ fn declared_ranges_are_the_models() {
 /// output finite, in both crank-angle sources. No tolerance: finiteness is exact.
 #[test]
 fn every_corner_of_the_input_box_simulates_finitely() {
-    let (lo, hi) = TEMPERATURE_RANGE;
+    let (lo, hi) = T_COLD_RANGE;
     let (slo, shi) = SPEED_RANGE;
     let (alo, ahi) = CRANK_ANGLE_RANGE;
     let mut runs = 0;
@@ -105,19 +111,13 @@ fn every_parameter_at_its_bounds_simulates_or_is_inconsistent() {
     let mut simulated = 0;
     for machine in MACHINES {
         let (base, i) = preset(machine);
-        for &(name, lo, hi) in PARAMETER_RANGES {
+        for r in base.ranged_values() {
+            let (name, lo, hi) = (r.name, r.min, r.max);
             for value in [lo, hi] {
                 let mut p = base;
                 set(&mut p, name, value);
-                assert_eq!(
-                    p.numeric_values()
-                        .iter()
-                        .find(|(n, _)| *n == name)
-                        .unwrap()
-                        .1,
-                    value,
-                    "{name}"
-                );
+                let now = p.ranged_values().into_iter().find(|s| s.name == name);
+                assert_eq!(now.unwrap().value, value, "{name}");
                 match Simulation::new(p, i, 0.0) {
                     Ok(mut sim) => {
                         sim.step(0.011).unwrap();
@@ -140,55 +140,19 @@ fn every_parameter_at_its_bounds_simulates_or_is_inconsistent() {
         }
     }
     // Most bounds simulate; the refused ones are the cross-parameter conditions.
-    assert!(simulated > 3 * PARAMETER_RANGES.len(), "{simulated}");
+    let count = preset("omega").0.ranged_values().len();
+    assert!(count > 40 && simulated > 3 * count, "{simulated}");
 }
 
 fn set(p: &mut Parameters, name: &str, x: f64) {
-    let slot: &mut f64 = match name {
-        "phase_shift" => &mut p.phase_shift,
-        "mean_pressure" => &mut p.mean_pressure,
-        "charge.fill_pressure" => &mut p.charge.fill_pressure,
-        "charge.fill_temperature" => &mut p.charge.fill_temperature,
-        "piston.diameter" => &mut p.piston.diameter,
-        "piston.stroke" => &mut p.piston.stroke,
-        "displacer.diameter" => &mut p.displacer.diameter,
-        "displacer.stroke" => &mut p.displacer.stroke,
-        "displacer.length" => &mut p.displacer.length,
-        "displacer.gap" => &mut p.displacer.gap,
-        "displacer.rod_diameter" => &mut p.displacer.rod_diameter,
-        "crank.rod_length" => &mut p.crank.rod_length,
-        "dead_volume.compression" => &mut p.dead_volume.compression,
-        "dead_volume.expansion" => &mut p.dead_volume.expansion,
-        "dead_volume.cooler" => &mut p.dead_volume.cooler,
-        "dead_volume.freezer" => &mut p.dead_volume.freezer,
-        "regenerator.outer_diameter" => &mut p.regenerator.outer_diameter,
-        "regenerator.inner_diameter" => &mut p.regenerator.inner_diameter,
-        "regenerator.length" => &mut p.regenerator.length,
-        "regenerator.porosity" => &mut p.regenerator.porosity,
-        "regenerator.wire_diameter" => &mut p.regenerator.wire_diameter,
-        "regenerator.specific_area" => &mut p.regenerator.specific_area,
-        "cooler.diameter" => &mut p.cooler.diameter,
-        "cooler.length" => &mut p.cooler.length,
-        "freezer.diameter" => &mut p.freezer.diameter,
-        "freezer.length" => &mut p.freezer.length,
-        "passage.diameter" => &mut p.passage.diameter,
-        "passage.length" => &mut p.passage.length,
-        "conduction.conductivity" => &mut p.conduction.conductivity,
-        "conduction.outer_diameter" => &mut p.conduction.outer_diameter,
-        "conduction.inner_diameter" => &mut p.conduction.inner_diameter,
-        "conduction.length" => &mut p.conduction.length,
-        "friction.multiplier" => &mut p.friction.multiplier,
-        "friction.mechanical_efficiency" => &mut p.friction.mechanical_efficiency,
-        "pump.gap_nusselt" => &mut p.pump.gap_nusselt,
-        "pump.mass_flow_factor" => &mut p.pump.mass_flow_factor,
-        "exergy.reference_temperature" => &mut p.exergy.reference_temperature,
-        "cooler.count" => return p.cooler.count = x as i32,
-        "freezer.count" => return p.freezer.count = x as i32,
-        "passage.count" => return p.passage.count = x as i32,
-        "substeps" => return p.substeps = x as i32,
-        _ => panic!("no parameter {name}"),
+    let integer = VARIABLES
+        .iter()
+        .any(|v| v.name == name && v.base == BaseType::Integer);
+    let value = match integer {
+        true => NamedValue::Integer(x as i32),
+        false => NamedValue::Real(x),
     };
-    *slot = x;
+    p.set_named(name, &value).unwrap();
 }
 
 /// T_cold = T_hot is the limit of the equations: the log-mean temperature is T there and within

@@ -6,7 +6,6 @@
 pub use super::gas::Species;
 pub use super::losses::{Loss, LossSwitches};
 use serde::{Deserialize, Serialize};
-use std::f64::consts::PI;
 
 /// Volume laws of model reference §2.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -386,78 +385,48 @@ fn below(name: &'static str, value: f64, limit: f64, what: &str) -> Result<(), P
     require(value < limit, name, value, || format!("< {limit} ({what})"))
 }
 
-/// The declared range `[min, max]` of every numeric parameter, inclusive, as the model
-/// description declares it (a test checks that the two agree). Parameters::validate accepts every
-/// value inside; what a range cannot say (an inner diameter below its outer one, one bore for a
-/// beta machine, a rod longer than half a stroke, some dead volume) is checked as consistency.
-/// Lengths stop at 10 m and volumes at 1 m³ so that no derived quantity overflows; strictly
-/// positive quantities start at a small positive value because FMI 2.0 bounds are inclusive.
-pub const PARAMETER_RANGES: &[(&str, f64, f64)] = &[
-    ("phase_shift", -PI, PI),
-    ("mean_pressure", 1000.0, 1e8),
-    ("charge.fill_pressure", 1000.0, 1e8),
-    ("charge.fill_temperature", 1.0, 1000.0),
-    ("piston.diameter", 1e-4, 10.0),
-    ("piston.stroke", 1e-4, 10.0),
-    ("displacer.diameter", 1e-4, 10.0),
-    ("displacer.stroke", 1e-4, 10.0),
-    ("displacer.length", 1e-4, 10.0),
-    ("displacer.gap", 1e-7, 0.1),
-    ("displacer.rod_diameter", 0.0, 10.0),
-    ("crank.rod_length", 1e-4, 100.0),
-    ("dead_volume.compression", 0.0, 1.0),
-    ("dead_volume.expansion", 0.0, 1.0),
-    ("dead_volume.cooler", 0.0, 1.0),
-    ("dead_volume.freezer", 0.0, 1.0),
-    ("regenerator.outer_diameter", 1e-4, 10.0),
-    ("regenerator.inner_diameter", 0.0, 10.0),
-    ("regenerator.length", 1e-4, 10.0),
-    ("regenerator.porosity", 0.01, 0.99),
-    ("regenerator.wire_diameter", 1e-7, 0.01),
-    ("regenerator.specific_area", 0.0, 1e7),
-    ("cooler.count", 0.0, 1000000.0),
-    ("cooler.diameter", 0.0, 1.0),
-    ("cooler.length", 0.0, 10.0),
-    ("freezer.count", 0.0, 1000000.0),
-    ("freezer.diameter", 0.0, 1.0),
-    ("freezer.length", 0.0, 10.0),
-    ("passage.count", 0.0, 1000000.0),
-    ("passage.diameter", 0.0, 1.0),
-    ("passage.length", 0.0, 10.0),
-    ("conduction.conductivity", 0.0, 1e4),
-    ("conduction.outer_diameter", 1e-4, 10.0),
-    ("conduction.inner_diameter", 0.0, 10.0),
-    ("conduction.length", 1e-4, 10.0),
-    ("friction.multiplier", 0.0, 100.0),
-    ("friction.mechanical_efficiency", 0.01, 1.0),
-    ("pump.gap_nusselt", 1e-3, 1e3),
-    ("pump.mass_flow_factor", 0.0, 100.0),
-    ("exergy.reference_temperature", 1.0, 1000.0),
-    ("substeps", 4.0, 1000000.0),
-];
-
-/// The declared range of a parameter in [`PARAMETER_RANGES`].
-pub fn parameter_range(name: &str) -> Option<(f64, f64)> {
-    PARAMETER_RANGES
-        .iter()
-        .find(|(n, _, _)| *n == name)
-        .map(|&(_, lo, hi)| (lo, hi))
+/// A numeric parameter or input with its declared range `[min, max]`, inclusive, from the model
+/// description's min and max (build.rs generates `ranged_values`). Parameters::validate accepts
+/// every value inside; what a range cannot say (an inner diameter below its outer one, one bore
+/// for a beta machine, a rod longer than half a stroke, some dead volume) is checked as
+/// consistency. Why each range is what it is, is said next to it in the description.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Ranged {
+    /// Structured name.
+    pub name: &'static str,
+    /// The value, in the variable's SI unit (an integer as f64).
+    pub value: f64,
+    /// Declared minimum.
+    pub min: f64,
+    /// Declared maximum.
+    pub max: f64,
+    /// The SI unit ("" for none).
+    pub unit: &'static str,
 }
 
-/// `value` within the declared range of the parameter `name`.
-fn ranged(name: &'static str, value: f64) -> Result<(), ParameterError> {
-    let (lo, hi) = parameter_range(name).expect("every checked parameter has a declared range");
-    require(value >= lo && value <= hi, name, value, || {
-        format!("[{lo}, {hi}]")
-    })
+impl Ranged {
+    /// The value within `[min, max]`; the refusal names the range, with the unit if `with_unit`.
+    fn check(&self, with_unit: bool) -> Result<(), ParameterError> {
+        let (lo, hi) = (self.min, self.max);
+        let unit = if with_unit { self.unit } else { "" };
+        let space = if unit.is_empty() { "" } else { " " };
+        require(
+            self.value >= lo && self.value <= hi,
+            self.name,
+            self.value,
+            || format!("[{lo}, {hi}]{space}{unit}"),
+        )
+    }
 }
+
+include!(concat!(env!("OUT_DIR"), "/ranges.rs"));
 
 impl Parameters {
     /// Checks every parameter against its declared range and the consistency conditions; the
     /// first invalid one is returned with its allowed range.
     pub fn validate(&self) -> Result<(), ParameterError> {
-        for (name, value) in self.numeric_values() {
-            ranged(name, value)?;
+        for r in self.ranged_values() {
+            r.check(false)?;
         }
         below(
             "displacer.rod_diameter",
@@ -485,61 +454,6 @@ impl Parameters {
             "conduction.outer_diameter",
         )?;
         Ok(())
-    }
-
-    /// Every numeric parameter by its name, in the order of [`PARAMETER_RANGES`].
-    pub fn numeric_values(&self) -> [(&'static str, f64); 41] {
-        let (d, r, k) = (&self.displacer, &self.regenerator, &self.conduction);
-        let v = &self.dead_volume;
-        [
-            ("phase_shift", self.phase_shift),
-            ("mean_pressure", self.mean_pressure),
-            ("charge.fill_pressure", self.charge.fill_pressure),
-            ("charge.fill_temperature", self.charge.fill_temperature),
-            ("piston.diameter", self.piston.diameter),
-            ("piston.stroke", self.piston.stroke),
-            ("displacer.diameter", d.diameter),
-            ("displacer.stroke", d.stroke),
-            ("displacer.length", d.length),
-            ("displacer.gap", d.gap),
-            ("displacer.rod_diameter", d.rod_diameter),
-            ("crank.rod_length", self.crank.rod_length),
-            ("dead_volume.compression", v.compression),
-            ("dead_volume.expansion", v.expansion),
-            ("dead_volume.cooler", v.cooler),
-            ("dead_volume.freezer", v.freezer),
-            ("regenerator.outer_diameter", r.outer_diameter),
-            ("regenerator.inner_diameter", r.inner_diameter),
-            ("regenerator.length", r.length),
-            ("regenerator.porosity", r.porosity),
-            ("regenerator.wire_diameter", r.wire_diameter),
-            ("regenerator.specific_area", r.specific_area),
-            ("cooler.count", self.cooler.count as f64),
-            ("cooler.diameter", self.cooler.diameter),
-            ("cooler.length", self.cooler.length),
-            ("freezer.count", self.freezer.count as f64),
-            ("freezer.diameter", self.freezer.diameter),
-            ("freezer.length", self.freezer.length),
-            ("passage.count", self.passage.count as f64),
-            ("passage.diameter", self.passage.diameter),
-            ("passage.length", self.passage.length),
-            ("conduction.conductivity", k.conductivity),
-            ("conduction.outer_diameter", k.outer_diameter),
-            ("conduction.inner_diameter", k.inner_diameter),
-            ("conduction.length", k.length),
-            ("friction.multiplier", self.friction.multiplier),
-            (
-                "friction.mechanical_efficiency",
-                self.friction.mechanical_efficiency,
-            ),
-            ("pump.gap_nusselt", self.pump.gap_nusselt),
-            ("pump.mass_flow_factor", self.pump.mass_flow_factor),
-            (
-                "exergy.reference_temperature",
-                self.exergy.reference_temperature,
-            ),
-            ("substeps", self.substeps as f64),
-        ]
     }
 
     fn check_kinematics(&self) -> Result<(), ParameterError> {
@@ -570,46 +484,24 @@ impl Parameters {
     }
 }
 
-/// Declared range of `T_cold` and `T_hot` (K), inclusive: from a few kelvin (below any
-/// cryocooler's cold end) to well above ambient. The gas property fits and the loss correlations
-/// hold on narrower ranges; leaving those is a notice ([`super::envelope`]), not a refusal.
-pub const TEMPERATURE_RANGE: (f64, f64) = (1.0, 1000.0);
-/// Declared range of `speed` (rad/s), inclusive, either sign (negative: the machine turns
-/// backwards): ±1000 rad/s, about ±9549 rpm or ±159 Hz, above the drive frequency of any rotary or
-/// linear Stirling cryocooler (tens of hertz).
-pub const SPEED_RANGE: (f64, f64) = (-1000.0, 1000.0);
-/// Declared range of the `crank_angle` input (rad), inclusive: ±1e9 rad (about 1.6e8
-/// revolutions). At its ends the spacing of doubles is 1.2e-7 rad, a fiftieth of the finest
-/// substep (2π/1e6); the grid index stays below 1.6e14, exact in a double and far from `i64`'s
-/// limits. The integrated angle that would leave it wraps by whole revolutions.
-pub const CRANK_ANGLE_RANGE: (f64, f64) = (-1.0e9, 1.0e9);
-
-fn within(
-    name: &'static str,
-    value: f64,
-    (lo, hi): (f64, f64),
-    unit: &str,
-) -> Result<(), ParameterError> {
-    require(value >= lo && value <= hi, name, value, || {
-        format!("[{lo}, {hi}] {unit}")
-    })
-}
-
 impl Inputs {
-    /// Checks the temperatures and the speed against their declared ranges
-    /// ([`TEMPERATURE_RANGE`], [`SPEED_RANGE`]), the crank angle aside. Any order of the
-    /// temperatures and either sign of the speed simulates; the regimes they enter are notices
-    /// ([`super::envelope`]).
+    /// Checks the temperatures and the speed against their declared ranges, the crank angle
+    /// aside. Any order of the temperatures and either sign of the speed simulates; the regimes
+    /// they enter are notices ([`super::envelope`]).
     pub fn validate_operating_point(&self) -> Result<(), ParameterError> {
-        within("T_cold", self.T_cold, TEMPERATURE_RANGE, "K")?;
-        within("T_hot", self.T_hot, TEMPERATURE_RANGE, "K")?;
-        within("speed", self.speed, SPEED_RANGE, "rad/s")
+        let operating = self.ranged_values().into_iter();
+        operating
+            .filter(|r| r.name != "crank_angle")
+            .try_for_each(|r| r.check(true))
     }
 
     /// Checks the crank angle ([`CRANK_ANGLE_RANGE`]) and the operating point against their
     /// declared ranges.
     pub fn validate(&self) -> Result<(), ParameterError> {
-        within("crank_angle", self.crank_angle, CRANK_ANGLE_RANGE, "rad")?;
+        let crank_angle = self.ranged_values().into_iter();
+        crank_angle
+            .filter(|r| r.name == "crank_angle")
+            .try_for_each(|r| r.check(true))?;
         self.validate_operating_point()
     }
 }

@@ -417,19 +417,6 @@ def test_each_fmus_documentation_names_its_own_references_and_types(tmp_path):
     assert run.stdout.split() == ["360", "360", "360", "True"]
 
 
-def test_an_fmi2_name_with_no_fmi3_wording_stops_the_conversion():
-    """stirling.fmi3 renames the statuses (fmi2OK -> fmi3OK) and refuses any other FMI 2 name left
-    in a description, so the FMI 3 FMU never tells its user of a function it does not have."""
-    from stirling import fmi3
-    with zipfile.ZipFile(FMU) as z:
-        xml = z.read("modelDescription.xml").decode()
-    assert "fmi3OK" in fmi3.convert(xml)
-    bad = xml.replace('description="Errors: refused calls', 'description="Errors: fmi2SetReal refused calls', 1)
-    assert bad != xml
-    with pytest.raises(ValueError, match="fmi2SetReal"):
-        fmi3.convert(bad)
-
-
 def test_fmi3_messages_give_the_importers_value_references_and_types():
     """A message names a variable by the value reference the FMI 3 importer used and the type
     by its FMI 3 name: an Int32 out of range, an item that is not in an Enumeration, a reference

@@ -1,8 +1,8 @@
 """The FMU's documentation/index.html: the model reference (modelDescription/documentation/model.md,
 rendered from Markdown, its SVG figures inlined so that the page needs nothing else), then the
 variables, presets and log categories from the model description and the .ssv files. The FMI 3
-FMU's page (`fmi_version="3.0"`) names its types, value references and functions, and lists its
-pV-loop arrays, from the same description through stirling.fmi3's mapping.
+FMU's page (`fmi_version="3.0"`, from the FMI 3 description that build.rs generates) names its
+types, value references and functions, and lists its pV-loop arrays.
 
 Used by scripts/build-fmu; `python -m stirling.docs OUT.html` writes the page from the repository's
 description (for a look in a browser without building the FMU).
@@ -15,7 +15,6 @@ import re
 from pathlib import Path
 
 from . import description as desc
-from . import fmi3
 from . import ssv
 from .paths import DOCUMENTATION, PRESETS
 
@@ -68,11 +67,13 @@ def _value(variable: desc.Variable | None, value) -> str:
 
 def index_html(d: desc.Description, model_reference: Path = MODEL_REFERENCE, presets: Path = PRESETS,
                fmi_version: str = "2.0") -> str:
-    """The documentation page of the FMU described by `d` (FMI 2.0), or of the FMI 3.0 FMU
-    generated from it."""
+    """The documentation page of the FMU described by `d`: FMI 2.0, or FMI 3.0 (`d` then the FMI 3
+    description)."""
     if fmi_version not in ("2.0", "3.0"):
         raise ValueError(f"fmi_version {fmi_version!r}: 2.0 or 3.0")
     v3 = fmi_version == "3.0"
+    if d.fmi_version != fmi_version:
+        raise ValueError(f"an FMI {fmi_version} page needs the FMI {fmi_version} description, not {d.fmi_version}")
     parts = [
         "<!DOCTYPE html>",
         '<html lang="en"><head><meta charset="utf-8">',
@@ -103,27 +104,26 @@ def index_html(d: desc.Description, model_reference: Path = MODEL_REFERENCE, pre
         "the presets in <code>resources/</code> are SSP parameter sets.</p>"
     )
     if v3:
+        first, points = d.arrays[0].value_reference, d.arrays[0].dimension
         parts.append(
-            "<p>The pV loop of the last completed revolution is four Float64 arrays of "
-            f"{fmi3.PV_LOOP_POINTS} elements (value references {fmi3.PV_LOOP_VR} to "
-            f"{fmi3.PV_LOOP_VR + len(fmi3.PV_LOOP) - 1}, the end of the variable table); one "
+            f"<p>The pV loop of the last completed revolution is {len(d.arrays)} Float64 arrays of "
+            f"{points} elements (value references {first} to "
+            f"{d.arrays[-1].value_reference}, the end of the variable table); one "
             "<code>fmi3GetFloat64</code> call reads them all, row-major, with nValues = "
-            f"{len(fmi3.PV_LOOP)} &times; {fmi3.PV_LOOP_POINTS}:</p><pre><code>"
+            f"{len(d.arrays)} &times; {points}:</p><pre><code>"
             "from fmpy import extract, read_model_description\nfrom fmpy.fmi3 import FMU3Slave\n\n"
             "md = read_model_description('StirlingCryocooler.fmu')\n"
             "fmu = FMU3Slave(guid=md.guid, unzipDirectory=extract('StirlingCryocooler.fmu'),\n"
             "                modelIdentifier=md.coSimulation.modelIdentifier)\n"
             "fmu.instantiate(); fmu.enterInitializationMode(); fmu.exitInitializationMode()\n"
             "fmu.doStep(0.0, 0.1)\n"
-            f"p, v_c, v_e = (fmu.getFloat64([{fmi3.PV_LOOP_VR} + k], nValues={fmi3.PV_LOOP_POINTS}) "
+            f"p, v_c, v_e = (fmu.getFloat64([{first} + k], nValues={points}) "
             "for k in (1, 2, 3))</code></pre>")
     parts.append(render_markdown(model_reference.read_text(), model_reference.parent))
     parts += variables_section(d, v3)
     parts += presets_section(d, presets)
     parts.append("<h2 id=\"log-categories\">Log categories</h2><table><tr><th>name</th><th>description</th></tr>")
     for name, description in d.categories:
-        if v3:
-            description = fmi3.category_description(name, description)
         parts.append(f"<tr><td><code>{text(name)}</code></td><td>{text(description)}</td></tr>")
     parts.append("</table><p>Status messages (warnings, errors, fatal) are on by default; <code>logFmiCalls</code> "
                  f"follows <code>loggingOn</code>; <code>fmi{fmi_version[0]}SetDebugLogging</code> switches any of "
@@ -139,23 +139,22 @@ def variables_section(d: desc.Description, v3: bool = False) -> list[str]:
              "<th>description</th></tr>"]
     for v in d.variables:
         unit = v.unit + (f" ({v.display_unit})" if v.display_unit else "")
-        kind = (fmi3.TYPES.get(v.type, v.type) if v3 else v.type) + (f" {v.declared_type}" if v.declared_type else "")
-        vr = fmi3.reference(v.type, v.value_reference, v.name) if v3 else v.value_reference
-        words = fmi3.fmi3_text if v3 else str
-        description = text(words(v.description))
+        kind = v.fmi_type + (f" {v.declared_type}" if v.declared_type else "")
+        description = text(v.description)
         if v.items:
-            description += "<br>" + "; ".join(f"{text(i.name)} = {i.value}: {text(words(i.description))}"
+            description += "<br>" + "; ".join(f"{text(i.name)} = {i.value}: {text(i.description)}"
                                               for i in v.items)
         parts.append(
-            f"<tr><td><code>{text(v.name)}</code></td><td>{vr}</td><td>{text(v.causality)}</td>"
+            f"<tr><td><code>{text(v.name)}</code></td><td>{v.value_reference}</td><td>{text(v.causality)}</td>"
             f"<td>{text(v.variability)}</td><td>{text(kind)}</td><td>{text(unit)}</td>"
             f"<td>{text(_value(v, v.start) if v.start is not None else '')}</td><td>{text(v.min_text)}</td>"
             f"<td>{text(v.max_text)}</td><td>{description}</td></tr>")
-    for k, (name, unit, display, description) in enumerate(fmi3.PV_LOOP if v3 else ()):
+    for a in d.arrays if v3 else ():
         parts.append(
-            f"<tr><td><code>{text(name)}</code></td><td>{fmi3.PV_LOOP_VR + k}</td><td>output</td><td>continuous</td>"
-            f"<td>Float64[{fmi3.PV_LOOP_POINTS}]</td><td>{text(unit)} ({text(display)})</td><td></td><td></td><td></td>"
-            f"<td>{text(description)}</td></tr>")
+            f"<tr><td><code>{text(a.name)}</code></td><td>{a.value_reference}</td><td>{text(a.causality)}</td>"
+            f"<td>{text(a.variability)}</td><td>{text(a.fmi_type)}[{a.dimension}]</td>"
+            f"<td>{text(a.unit)} ({text(a.display_unit)})</td><td></td><td></td><td></td>"
+            f"<td>{text(a.description)}</td></tr>")
     parts.append("</table>")
     return parts
 

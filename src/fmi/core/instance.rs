@@ -162,7 +162,9 @@ pub struct Instance {
     provisional: Option<Simulation>,
     /// The most crank-angle substeps one fmi2DoStep marches ([`MAX_SUBSTEPS_PER_STEP`]).
     max_substeps: f64,
-    /// Substeps marched by the steps so far, by the model's count (the tests of the bound).
+    /// Substeps marched by the steps so far, by the model's count: test builds only (the tests
+    /// of the bound read it; the FMU does not keep it).
+    #[cfg(test)]
     marched: f64,
     /// The shell's names of the calls.
     vocabulary: &'static Vocabulary,
@@ -254,6 +256,7 @@ impl Instance {
             state: InstanceState::start(),
             provisional: None,
             max_substeps: MAX_SUBSTEPS_PER_STEP,
+            #[cfg(test)]
             marched: 0.0,
             vocabulary: words,
             call: None,

@@ -1,4 +1,7 @@
-//! The importer's `fmi2CallbackLogger` as a [`Sink`] of the core's logger.
+//! The importer's `fmi2CallbackLogger` as a [`Sink`] of the core's logger. FMI 2's logger is
+//! printf-style: each message goes as the format string with no varargs, `%` written `%%`
+//! (importers run `vsnprintf` on it) and `#` written `##` (FMI 2.0 §2.1.5: `#r<vr>#` references a
+//! variable).
 
 use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment};
 use crate::fmi::core::logger::Sink;
@@ -33,7 +36,7 @@ pub fn c_sink(
     let name: CString = instance_name.to_owned();
     Some(Box::new(move |status, category, message| {
         let category = to_c_string(category);
-        let message = to_c_string(message);
+        let message = to_c_string(&escape(message));
         // SAFETY: `logger` is the importer's fmi2CallbackLogger, valid for the instance's life
         // (FMI 2.0 §2.1.5); every string argument is a NUL-terminated copy that outlives the
         // call; the message is a printf format with every `%` escaped, so no varargs are read.
@@ -49,7 +52,31 @@ pub fn c_sink(
     }))
 }
 
+/// `s` as a printf format string that prints `s`, with `#` escaped as FMI 2 requires.
+pub fn escape(s: &str) -> String {
+    let mut out = String::with_capacity(s.len() + 8);
+    for ch in s.chars() {
+        match ch {
+            '%' => out.push_str("%%"),
+            '#' => out.push_str("##"),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
 /// A C string of `s`, with any NUL byte written as `\0`.
 fn to_c_string(s: &str) -> CString {
     CString::new(s.replace('\0', "\\0")).expect("no NUL bytes left")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::escape;
+
+    #[test]
+    fn escapes_printf_and_fmi_specials() {
+        assert_eq!(escape("100% of #r1# 50%s"), "100%% of ##r1## 50%%s");
+        assert_eq!(escape("plain"), "plain");
+    }
 }

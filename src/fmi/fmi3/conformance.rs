@@ -6,6 +6,7 @@ use super::abi::*;
 use super::types::*;
 use crate::fmi::conformance::{conformance_tests, Abi, Env, Handle};
 use crate::model::cycle::pv_loop::PV_LOOP_POINTS;
+use crate::variables::ARRAYS;
 use std::ffi::{c_char, CStr, CString};
 use std::ptr;
 
@@ -34,7 +35,12 @@ pub(super) struct Fmi3 {
 
 impl Abi for Fmi3 {
     const STANDARD: &'static str = "FMI 3.0";
-    const ARRAYS: &'static [u32] = &[PV_LOOP_VR, PV_LOOP_VR + 1, PV_LOOP_VR + 2, PV_LOOP_VR + 3];
+    const ARRAYS: &'static [u32] = &[
+        ARRAYS[0].value_reference,
+        ARRAYS[1].value_reference,
+        ARRAYS[2].value_reference,
+        ARRAYS[3].value_reference,
+    ];
     const ARRAY_LENGTH: usize = PV_LOOP_POINTS;
     const UNSUPPORTED: usize = 24;
 
@@ -201,7 +207,7 @@ impl Abi for Fmi3 {
         }
     }
     fn well_formed_message(message: &str) -> bool {
-        // Plain text: the FMI 2 escapes of the core's messages are undone; and the calls are
+        // Plain text, as the core writes it (FMI 2 escapes are the FMI 2 shell's); the calls
         // named as FMI 3 names them.
         !message.contains("%%") && !message.contains("##") && !message.contains("fmi2")
     }

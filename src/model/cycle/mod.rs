@@ -273,11 +273,6 @@ impl Model {
         self.grid.len()
     }
 
-    /// Bytes of the grid table this model holds on the heap.
-    pub fn grid_bytes(&self) -> usize {
-        self.grid.capacity() * std::mem::size_of::<Volumes>()
-    }
-
     /// Σ V_i/T_i and its θ-derivative at one crank angle [m³/K, m³/(K rad)], with the
     /// regenerator's constant term `regen_reduced` = V_r/T_r and the inverse temperatures.
     #[inline(always)]

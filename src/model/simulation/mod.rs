@@ -396,11 +396,6 @@ impl Simulation {
         self.use_revolution_cache = on;
     }
 
-    /// Bytes this simulation holds beyond its own size: the model's crank-angle grid table.
-    pub fn heap_bytes(&self) -> usize {
-        self.model.grid_bytes()
-    }
-
     /// Advances by `h` \[s\] (> 0) with the inputs in force: forwards for a positive speed,
     /// backwards (the crank angle decreasing) for a negative one, at rest for 0. Refused, with
     /// nothing changed, for an invalid `h` or, marching the crank angle, a step whose grid index
@@ -581,11 +576,6 @@ impl Simulation {
     /// Whether notices are waiting to be taken.
     pub fn has_pending_notices(&self) -> bool {
         !self.state.pending_notices.is_empty()
-    }
-
-    /// The keys of the warnings raised so far.
-    pub fn raised_notices(&self) -> impl Iterator<Item = &str> {
-        self.state.warned.iter().map(String::as_str)
     }
 
     /// The crank-angle substep \[rad\] of the integration grid.

@@ -206,7 +206,7 @@ fn debug_logging_controls_call_traces_and_refuses_unknown_categories() {
     );
     let (_, category, message) = last(&records);
     assert_eq!(category, "logStatusError");
-    assert!(message.contains("'bogus%%s'"), "escaped: {message}");
+    assert!(message.contains("'bogus%s'"), "plain text: {message}");
 }
 
 #[test]
