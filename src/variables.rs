@@ -2,7 +2,6 @@
 //! value references, start values, get/set dispatch, enumeration conversions, the FMI 3 arrays
 //! and value-reference offsets, and both standards' descriptions.
 
-use crate::model::cycle::pv_loop::{PvLoop, PV_LOOP_POINTS};
 use crate::model::losses::Loss;
 use crate::model::outputs::{CycleAverages, EnergyTotals, Outputs};
 use crate::model::params::*;

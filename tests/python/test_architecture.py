@@ -1,6 +1,7 @@
 """The shape issue 14 asks of src/ (and that a later change must keep): no file over 700 lines, and
-no import circle between files (a file's `use` names an item of another file, which names one of
-the first, directly or round a longer loop; a parent re-exporting a child's item counts)."""
+no import circle between files (a file names an item of another file, by a `use` or by a
+`crate::…` path anywhere in its code, tests included, and that file names one of the first,
+directly or round a longer loop; a parent re-exporting a child's item counts)."""
 
 import re
 import subprocess
@@ -23,9 +24,20 @@ def module_of(path):
     return None if parts[:1] == ["bin"] else tuple(parts)
 
 
+def code_of(text):
+    """Rust source without its comments and string literals (whose paths are no dependency)."""
+    text = re.sub(r"//.*", "", text)
+    return re.sub(r'"(?:[^"\\\n]|\\.)*"', '""', text)
+
+
+def crate_paths(text):
+    """Every `crate::a::b` path written in the code, outside `use` lines too."""
+    return [m.group(0) for m in re.finditer(r"\bcrate(?:::[A-Za-z_]\w*)+", code_of(text))]
+
+
 def used_paths(text):
     """The paths of every `use` in Rust source (braces expanded one level deep)."""
-    text = re.sub(r"//.*", "", text)
+    text = code_of(text)
     for m in re.finditer(r"\buse\s+([^;]+);", text):
         body = " ".join(m.group(1).split())
         if "::{" in body:
@@ -63,7 +75,8 @@ def import_graph():
     graph = {}
     for module, path in files.items():
         text = (ROOT / path).read_text()
-        graph[path] = {r for p in used_paths(text) if (r := resolve(module, p, files)) and r != path}
+        paths = [*used_paths(text), *crate_paths(text)]
+        graph[path] = {r for p in paths if (r := resolve(module, p, files)) and r != path}
     return graph
 
 
@@ -101,6 +114,8 @@ def test_a_circle_is_found():
     assert resolve(("m",), "child::Item", files) == "src/m/child.rs"
     assert resolve(("m", "child"), "super::{Parent, Other}", files) == "src/m/mod.rs"
     assert list(used_paths("use super::{a, b::{c, d}};\nuse crate::x::Y;")) == ["super::a", "super::b::{c, d}", "crate::x::Y"]
+    code = 'let v = crate::fmi::fmi2::abi::VOCABULARY; // crate::not::this\nlet s = "crate::nor::this";'
+    assert crate_paths(code) == ["crate::fmi::fmi2::abi::VOCABULARY"]
 
 
 def test_no_source_file_is_over_700_lines():

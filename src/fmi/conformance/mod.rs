@@ -10,6 +10,7 @@
 
 pub(crate) mod properties;
 pub(crate) mod sequences;
+pub(crate) mod suite;
 
 use crate::fmi::core::instance::Instance;
 use crate::fmi::core::logger::Status;
@@ -210,28 +211,6 @@ impl Call {
         [setup, Call::Enter, Call::Exit]
     }
 }
-
-/// The tests of a standard, from its adapter: the random call sequences
-/// ([`sequences::random_call_sequences_never_crash`]) and the property tests
-/// ([`properties::random_sequences_keep_the_properties`]) through its ABI.
-macro_rules! conformance_tests {
-    ($abi:ty) => {
-        /// Random call sequences through this standard's ABI never crash (see
-        /// `conformance::sequences` for what they check).
-        #[test]
-        fn random_call_sequences_never_crash() {
-            $crate::fmi::conformance::sequences::random_call_sequences_never_crash::<$abi>();
-        }
-
-        /// Random call sequences through this standard's ABI keep the properties of
-        /// `conformance::properties`.
-        #[test]
-        fn random_sequences_keep_the_properties() {
-            $crate::fmi::conformance::properties::random_sequences_keep_the_properties::<$abi>();
-        }
-    };
-}
-pub(crate) use conformance_tests;
 
 /// The value references of variables of `base` (Integer includes Enumeration).
 pub(crate) fn references(base: BaseType) -> Vec<u32> {

@@ -45,7 +45,7 @@
 //!   once terminated) answer; every other kind returns fmi2Discard.
 
 mod access;
-mod arrays;
+pub mod arrays;
 #[cfg(test)]
 mod envelope_tests;
 mod step;
@@ -134,21 +134,6 @@ pub(crate) fn real_value_references() -> Vec<u32> {
         .filter(|v| v.base == BaseType::Real)
         .map(|v| v.value_reference)
         .collect()
-}
-
-#[cfg(test)]
-impl Instantiation<'static> {
-    /// A co-simulation instance of this build named `name`, without resources (the tests').
-    pub(crate) fn named(name: &'static str, logging_on: bool) -> Self {
-        Instantiation {
-            vocabulary: &crate::fmi::fmi2::abi::VOCABULARY,
-            instance_name: Some(name),
-            fmu_type: CO_SIMULATION,
-            guid: Some(variables::GUID),
-            resource_location: None,
-            logging_on,
-        }
-    }
 }
 
 /// An instance of the FMU.

@@ -15,6 +15,7 @@
 #![allow(clippy::missing_safety_doc, non_snake_case)]
 
 use super::types::*;
+use crate::fmi::core::instance::arrays;
 use crate::fmi::core::instance::{
     Instance, Instantiation, Operation, Variables, Vocabulary, CO_SIMULATION,
 };
@@ -23,7 +24,7 @@ use crate::fmi::handles::{
     arg, debug_logging, exported, free_component, header_checked, model_exchange_refusals,
     new_component, slice, slice_mut, state_functions, string,
 };
-use crate::variables::{self, ArrayInfo, BaseType};
+use crate::variables::{self, BaseType};
 use std::ffi::CString;
 use std::panic;
 use std::ptr;
@@ -60,14 +61,7 @@ fn spelling(operation: Operation, name: &str) -> String {
 
 pub use crate::variables::{BOOLEAN_OFFSET, INTEGER_OFFSET};
 
-/// The array variable of `vr`, if any (the description's arrays, FMI 3 only).
-fn pv_array(vr: u32) -> Option<&'static ArrayInfo> {
-    variables::array(vr)
-}
-
-/// `fmi3GetFloat64`: scalars through the core's Real getter; when the references name arrays,
-/// `values` holds `n_values` elements, each array's length in place of its
-/// reference (FMI 3.0 §2.2.6.2: row-major, nValues counts elements).
+/// `fmi3GetFloat64`: the core's Float64 getter, arrays included, once nValues is checked.
 unsafe fn get_float64(
     inst: &mut Instance,
     vr: *const fmi3ValueReference,
@@ -78,60 +72,21 @@ unsafe fn get_float64(
     const F: &str = "fmi3GetFloat64";
     // SAFETY (all three slices): the FMI contract's sizes, nValueReferences and nValues.
     let vr = arg!(inst, F, unsafe { slice(vr, nvr) }, "valueReferences");
-    let wanted: usize = vr
-        .iter()
-        .map(|&r| pv_array(r).map_or(1, |a| a.length))
-        .sum();
-    if let Err(refused) = counted(inst, F, n_values, wanted) {
+    if let Err(refused) = inst.counted(F, n_values, arrays::elements(vr)) {
         return refused;
     }
     let out = arg!(inst, F, unsafe { slice_mut(values, n_values) }, "values");
-    if !vr.iter().any(|&r| pv_array(r).is_some()) {
-        return inst.get_real(vr, out);
-    }
-    let pv = match inst.pv_loop(F) {
-        Ok(pv) => pv,
-        Err(status) => return status,
-    };
-    let mut at = 0;
-    for &r in vr {
-        let end = at + pv_array(r).map_or(1, |a| a.length);
-        let status = match (pv_array(r), variables::array_values(r, &pv)) {
-            (Some(_), Some(values)) if values.iter().all(|x| x.is_finite()) => {
-                out[at..end].copy_from_slice(values);
-                Status::Ok
-            }
-            (Some(a), _) => inst.invalid_argument(
-                F,
-                &format!(
-                    "'{}' is not finite (the model is outside its domain)",
-                    a.name
-                ),
-            ),
-            (None, _) => inst.get_real(&[r], &mut out[at..end]),
-        };
-        if status > Status::Warning {
-            return status;
-        }
-        at = end;
-    }
-    Status::Ok
+    inst.get_float64(F, vr, out)
 }
 
-/// Refuses a call whose nValues is not the number of elements its value references name
-/// (`wanted`; nValueReferences for scalars): the values array holds nValues elements, so reading
-/// or writing another count would go past the importer's buffer.
+/// Refuses a call whose nValues is not nValueReferences (scalars only).
 fn counted(
     inst: &mut Instance,
     function: &str,
     n_values: usize,
     wanted: usize,
 ) -> Result<(), Status> {
-    if n_values == wanted {
-        return Ok(());
-    }
-    let what = format!("nValues = {n_values}, but the value references name {wanted} elements");
-    Err(inst.invalid_argument(function, &what))
+    inst.counted(function, n_values, wanted)
 }
 
 /// The FMI 2 value reference of an FMI 3 one of the type whose offset is `offset`. A reference
@@ -342,7 +297,7 @@ exported! {
     fn fmi3SetFloat64(vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Float64, n: usize) |inst, F| {
         if let Err(refused) = counted(inst, F, n, nvr) { return refused; }
         let vr = arg!(inst, F, unsafe { slice(vr, nvr) }, "valueReferences");
-        if let Some((r, array)) = vr.iter().find_map(|&r| pv_array(r).map(|a| (r, a))) {
+        if let Some((r, array)) = vr.iter().find_map(|&r| variables::array(r).map(|a| (r, a))) {
             let name = array.name;
             return inst.invalid_argument(F, &format!("'{name}' (vr {r}) is an output array and cannot be set"));
         }

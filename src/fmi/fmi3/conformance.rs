@@ -4,7 +4,8 @@
 
 use super::abi::*;
 use super::types::*;
-use crate::fmi::conformance::{conformance_tests, Abi, Env, Handle};
+use crate::fmi::conformance::suite::conformance_tests;
+use crate::fmi::conformance::{Abi, Env, Handle};
 use crate::model::cycle::pv_loop::PV_LOOP_POINTS;
 use crate::variables::ARRAYS;
 use std::ffi::{c_char, CStr, CString};

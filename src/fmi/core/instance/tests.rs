@@ -4,6 +4,22 @@ use super::super::logger::tests::{memory_sink, Record};
 use super::*;
 use std::sync::{Arc, Mutex};
 
+// In this file, not beside Instantiation: the core's own code names no shell (the tests use FMI
+// 2's words for the messages they read).
+impl Instantiation<'static> {
+    /// A co-simulation instance of this build named `name`, without resources (the tests').
+    pub(crate) fn named(name: &'static str, logging_on: bool) -> Self {
+        Instantiation {
+            vocabulary: &crate::fmi::fmi2::abi::VOCABULARY,
+            instance_name: Some(name),
+            fmu_type: CO_SIMULATION,
+            guid: Some(variables::GUID),
+            resource_location: None,
+            logging_on,
+        }
+    }
+}
+
 fn instance(logging_on: bool) -> (Instance, Arc<Mutex<Vec<Record>>>) {
     let (sink, records) = memory_sink();
     let args = Instantiation::named("test", logging_on);
