@@ -6,10 +6,11 @@ import itertools
 import os
 import shutil
 import tempfile
-import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import fmpy
+import stirling
+from stirling import description
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import (
     FMU2Slave,
@@ -24,12 +25,11 @@ ROOT = Path(__file__).resolve().parents[2]
 FMU = Path(os.environ.get("STIRLING_FMU", ROOT / "target" / "fmu" / "StirlingCryocooler.fmu"))
 
 OK, WARNING, DISCARD, ERROR, FATAL, PENDING = range(6)
-DECLARED_CATEGORIES = {"logStatusWarning", "logStatusDiscard", "logStatusError", "logStatusFatal", "logFmiCalls",
-                       "logNoticeRange", "logNoticeIgnoredInput", "logNoticeCrankAngleJump", "logNoticeRegime",
-                       "logNoticeReversedRotation", "logAll"}
 
 if not FMU.exists():
     raise RuntimeError(f"{FMU} is missing: run scripts/build-fmu (scripts/test does) first")
+
+DECLARED_CATEGORIES = {name for name, _ in description.read(FMU).categories}
 
 MD = fmpy.read_model_description(str(FMU))
 VARS = {v.name: v for v in MD.modelVariables}
@@ -50,22 +50,9 @@ def unzip_dir():
 
 
 def preset(name):
-    """A preset of resources/ as start values for fmpy (enumerations as integers)."""
-    path = Path(unzip_dir()) / "resources" / f"{name}.ssv"
-    ns = "{http://ssp-standard.org/SSP1/SystemStructureParameterValues}"
-    values = {}
-    for p in ET.parse(path).getroot().iter(f"{ns}Parameter"):
-        kind, text = p[0].tag.replace(ns, ""), p[0].get("value")
-        var = VARS[p.get("name")]
-        if kind == "Real":
-            values[var.name] = float(text)
-        elif kind == "Integer":
-            values[var.name] = int(text)
-        elif kind == "Boolean":
-            values[var.name] = text in ("true", "1")
-        else:
-            values[var.name] = ENUMS[var.declaredType.name][text]
-    return values
+    """A preset of the FMU's resources/ as start values for fmpy (enumerations as integers), read
+    by the project's one .ssv reader against the FMU's own description (units converted)."""
+    return stirling.start_values(Path(unzip_dir()) / "resources" / f"{name}.ssv", fmu=FMU)
 
 
 def status_of(call, *args):

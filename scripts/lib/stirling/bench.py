@@ -27,6 +27,7 @@ import fmpy
 from fmpy.fmi2 import FMU2Slave
 
 from . import cli
+from . import description as desc
 
 from .paths import ROOT  # noqa: E402
 
@@ -98,18 +99,17 @@ class Fmu:
 
     def __init__(self, path: Path):
         self.path = path
-        self.description = fmpy.read_model_description(str(path))
+        self.description = desc.read(path)
         self.directory = fmpy.extract(str(path))
-        self.vr = {v.name: v.valueReference for v in self.description.modelVariables}
-        self.start = {v.name: v.start for v in self.description.modelVariables}
-        self.speed = float(self.start["speed"])
-        self.substeps = int(self.start["substeps"])
+        self.vr = {v.name: v.value_reference for v in self.description.variables}
+        self.speed = float(self.description.variable("speed").start)
+        self.substeps = int(self.description.variable("substeps").start)
 
     def slave(self, name: str = "bench") -> FMU2Slave:
         return FMU2Slave(
             guid=self.description.guid,
             unzipDirectory=self.directory,
-            modelIdentifier=self.description.coSimulation.modelIdentifier,
+            modelIdentifier=self.description.identifier,
             instanceName=name,
         )
 
@@ -202,8 +202,7 @@ def long_steps(fmu: Fmu, steps: int = 300) -> None:
     time resolutions. Ratios are against the one-substep step."""
     items = None
     if "time_resolution" in fmu.vr:
-        declared = next(v for v in fmu.description.modelVariables if v.name == "time_resolution")
-        items = {i.name: int(i.value) for i in declared.declaredType.items}
+        items = {i.name: i.value for i in fmu.description.variable("time_resolution").items}
 
     def median_us(h: float, changing: bool, mode: str | None = None) -> float:
         slave = fmu.slave()
@@ -214,7 +213,7 @@ def long_steps(fmu: Fmu, steps: int = 300) -> None:
             slave.setInteger([fmu.vr["time_resolution"]], [items[mode]])
         slave.exitInitializationMode()
         t_cold = [fmu.vr["T_cold"]]
-        base = float(fmu.start["T_cold"])
+        base = float(fmu.description.variable("T_cold").start)
         clock = time.perf_counter_ns
         t, times = 0.0, []
         gc.disable()
