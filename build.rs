@@ -72,7 +72,8 @@ struct Variable {
     min: Option<String>,
     max: Option<String>,
     unit: Option<String>,
-    description: String,
+    /// A loss switch's short name (`label`, a source-only attribute).
+    label: Option<String>,
     /// Elements of an array variable (FMI 3 only): its `<Dimension start>`.
     dimension: Option<usize>,
 }
@@ -173,10 +174,13 @@ fn loss_registry(variables: &[Variable]) -> Vec<LossEntry> {
                 ),
             }
             .to_string();
+            let label = v.label.as_deref().unwrap_or_else(|| {
+                panic!("{SOURCE}: {} needs a label (the loss's short name)", v.name)
+            });
             Some(LossEntry {
                 name: name.to_string(),
                 kind,
-                description: describe(&v.description),
+                description: format!("The {label} loss"),
             })
         })
         .collect();
@@ -206,15 +210,6 @@ fn loss_registry(variables: &[Variable]) -> Vec<LossEntry> {
         );
     }
     losses
-}
-
-/// The doc comment of a loss from its switch's description ("Include the X loss": "The X loss").
-fn describe(switch_description: &str) -> String {
-    let text = switch_description.trim();
-    match text.strip_prefix("Include the ") {
-        Some(rest) => format!("The {rest}"),
-        None => text.to_string(),
-    }
 }
 
 /// `enum Loss` and its tables.
@@ -338,7 +333,7 @@ fn parse(xml: &str) -> (Enums, Vec<Variable>) {
                                 min: a.get("min").cloned(),
                                 max: a.get("max").cloned(),
                                 unit: a.get("unit").cloned(),
-                                description: sv.get("description").cloned().unwrap_or_default(),
+                                label: sv.get("label").cloned(),
                                 dimension: None,
                             });
                         }

@@ -400,37 +400,37 @@
     <ScalarVariable name="options.include_gap_volume" valueReference="1" description="Count the displacer gap volume (at the regenerator temperature) in the pressure" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="losses.regenerator_flow" valueReference="2" description="Include the regenerator flow friction loss" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="losses.regenerator_flow" label="regenerator flow friction" valueReference="2" description="Include the regenerator flow friction loss" causality="parameter" variability="fixed" initial="exact">
       <Boolean declaredType="WorkLossSwitch" start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="losses.cooler_flow" valueReference="3" description="Include the cooler flow friction loss" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="losses.cooler_flow" label="cooler flow friction" valueReference="3" description="Include the cooler flow friction loss" causality="parameter" variability="fixed" initial="exact">
       <Boolean declaredType="WorkLossSwitch" start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="losses.freezer_flow" valueReference="4" description="Include the freezer flow friction loss" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="losses.freezer_flow" label="freezer flow friction" valueReference="4" description="Include the freezer flow friction loss" causality="parameter" variability="fixed" initial="exact">
       <Boolean declaredType="WorkLossSwitch" start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="losses.passage_flow" valueReference="5" description="Include the passage flow friction loss" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="losses.passage_flow" label="passage flow friction" valueReference="5" description="Include the passage flow friction loss" causality="parameter" variability="fixed" initial="exact">
       <Boolean declaredType="WorkLossSwitch" start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="losses.finite_speed" valueReference="6" description="Include the piston finite speed loss" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="losses.finite_speed" label="piston finite speed" valueReference="6" description="Include the piston finite speed loss" causality="parameter" variability="fixed" initial="exact">
       <Boolean declaredType="WorkLossSwitch" start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="losses.hysteresis" valueReference="7" description="Include the gas-spring hysteresis loss" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="losses.hysteresis" label="gas-spring hysteresis" valueReference="7" description="Include the gas-spring hysteresis loss" causality="parameter" variability="fixed" initial="exact">
       <Boolean declaredType="WorkLossSwitch" start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="losses.mechanical_friction" valueReference="8" description="Include the mechanical friction loss" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="losses.mechanical_friction" label="mechanical friction" valueReference="8" description="Include the mechanical friction loss" causality="parameter" variability="fixed" initial="exact">
       <Boolean declaredType="WorkLossSwitch" start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="losses.regenerator_thermal" valueReference="9" description="Include the regenerator imperfection loss" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="losses.regenerator_thermal" label="regenerator imperfection" valueReference="9" description="Include the regenerator imperfection loss" causality="parameter" variability="fixed" initial="exact">
       <Boolean declaredType="HeatLossSwitch" start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="losses.shuttle" valueReference="10" description="Include the displacer shuttle heat loss" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="losses.shuttle" label="displacer shuttle heat" valueReference="10" description="Include the displacer shuttle heat loss" causality="parameter" variability="fixed" initial="exact">
       <Boolean declaredType="HeatLossSwitch" start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="losses.pump" valueReference="11" description="Include the clearance (appendix-gap) pump heat loss" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="losses.pump" label="clearance (appendix-gap) pump heat" valueReference="11" description="Include the clearance (appendix-gap) pump heat loss" causality="parameter" variability="fixed" initial="exact">
       <Boolean declaredType="HeatLossSwitch" start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="losses.conduction" valueReference="12" description="Include the solid conduction loss" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="losses.conduction" label="solid conduction" valueReference="12" description="Include the solid conduction loss" causality="parameter" variability="fixed" initial="exact">
       <Boolean declaredType="HeatLossSwitch" start="true"/>
     </ScalarVariable>
     <ScalarVariable name="substeps" valueReference="15" description="Substeps per revolution of the internal crank-angle integration" causality="parameter" variability="fixed" initial="exact">

@@ -75,9 +75,20 @@ fn problems(xml: &str) -> Vec<String> {
             "root children {names:?} are not the schema's, in its order"
         ));
     }
-    for (k, v) in root.children.iter().flat_map(all_attributes) {
+    for (k, v) in root
+        .children
+        .iter()
+        .filter(|c| !c.name.ends_with("Annotations"))
+        .flat_map(all_attributes)
+    {
         if descriptions::SOURCE_ONLY.contains(&k.as_str()) {
             p.push(format!("source-only attribute {k}=\"{v}\""));
+        }
+    }
+    // FMI 2.0's schema: a VendorAnnotations Tool holds at most one element of its own.
+    for vendor in root.all("VendorAnnotations") {
+        if vendor.all("Tool").any(|t| t.children.len() > 1) {
+            p.push("a VendorAnnotations Tool holds more than one element".into());
         }
     }
     let units = units(&root);
@@ -146,9 +157,14 @@ fn problems(xml: &str) -> Vec<String> {
     p
 }
 
+/// Every attribute of `e` and its descendants, annotations (the tool's own) aside.
 fn all_attributes(e: &Element) -> Vec<(String, String)> {
     let mut out = e.attributes.clone();
-    for c in &e.children {
+    for c in e
+        .children
+        .iter()
+        .filter(|c| !c.name.ends_with("Annotations"))
+    {
         out.extend(all_attributes(c));
     }
     out
@@ -395,6 +411,26 @@ fn the_fmi3_description_is_the_fmi2_one_plus_the_arrays() {
         assert_eq!((&a.name, a.vr + offset), (&b.name, b.vr));
     }
     assert!(!MODEL_DESCRIPTION.contains("Dimension") && !MODEL_DESCRIPTION_FMI3.contains("fmi2"));
+    // Each loss's label reaches both as the tool's annotation.
+    let fmi3_label = ">displacer shuttle heat</Annotation>";
+    for (xml, label, each) in [
+        (
+            MODEL_DESCRIPTION,
+            "label=\"displacer shuttle heat\"/>",
+            "<Label variable=",
+        ),
+        (
+            MODEL_DESCRIPTION_FMI3,
+            fmi3_label,
+            "<Annotation type=\"stirling-fmu.label\">",
+        ),
+    ] {
+        assert!(xml.contains(label), "{label}");
+        assert_eq!(
+            xml.matches(each).count(),
+            stirling_fmu::model::losses::Loss::COUNT
+        );
+    }
 }
 
 /// The checker finds what it checks: an output left out of ModelStructure, a start value on the

@@ -21,8 +21,43 @@ pub const INTEGER_OFFSET: u32 = 100_000;
 pub const BOOLEAN_OFFSET: u32 = 200_000;
 
 /// Attributes of the source that neither standard has (each element's own words for FMI 3, the
-/// losses' labels): read by build.rs, written to neither description.
+/// losses' labels): read by build.rs, written to neither description as attributes. A variable's
+/// `label` reaches both as a standard annotation, `<Loss label>` of the tool [`TOOL`].
 pub const SOURCE_ONLY: &[&str] = &["fmi3Description", "label"];
+/// The tool name of this FMU's annotations.
+pub const TOOL: &str = "stirling-fmu";
+
+/// The FMI 3 annotation of a labelled variable: `<Annotation type="stirling-fmu.label">` with the
+/// label as its text (rust-fmi's FMI 3 reader refuses child elements in an Annotation).
+fn label_annotation(v: &Element) -> Option<Element> {
+    let label = v.get("label")?;
+    let mut annotations = Element::new("Annotations");
+    let mut a = Element::new("Annotation").with(&[("type", &format!("{TOOL}.label"))]);
+    a.text = Some(label.to_string());
+    annotations.push(a);
+    Some(annotations)
+}
+
+/// FMI 2's labels: `<VendorAnnotations><Tool name="stirling-fmu"><Labels>` with one `<Label
+/// variable label>` per labelled variable (rust-fmi's FMI 2 reader refuses Annotations in a
+/// ScalarVariable).
+fn vendor_labels(scalars: &[Element]) -> Option<Element> {
+    let mut labels = Element::new("Labels");
+    for v in scalars {
+        if let (Some(name), Some(label)) = (v.get("name"), v.get("label")) {
+            labels.push(Element::new("Label").with(&[("variable", name), ("label", label)]));
+        }
+    }
+    if labels.children.is_empty() {
+        return None;
+    }
+    // FMI 2.0's Tool holds one element of the tool's own.
+    let mut tool = Element::new("Tool").with(&[("name", TOOL)]);
+    tool.push(labels);
+    let mut vendor = Element::new("VendorAnnotations");
+    vendor.push(tool);
+    Some(vendor)
+}
 
 const TYPES: &[(&str, &str)] = &[
     ("Real", "Float64"),
@@ -127,10 +162,13 @@ fn initial_unknown(v: &Element) -> bool {
         && v.get("initial") != Some("exact")
 }
 
+/// Drops the source-only attributes (not inside annotations, which are the tool's own).
 fn strip_source_only(e: &mut Element) {
     e.attributes
         .retain(|(k, _)| !SOURCE_ONLY.contains(&k.as_str()));
-    for c in &mut e.children {
+    let tool_own =
+        |c: &&mut Element| !matches!(c.name.as_str(), "Annotations" | "VendorAnnotations");
+    for c in e.children.iter_mut().filter(tool_own) {
         strip_source_only(c);
     }
 }
@@ -160,10 +198,14 @@ pub fn fmi2(source: &Element, guid: &str) -> Element {
     if !initial.is_empty() {
         structure.push(Element::new("InitialUnknowns")).children = initial;
     }
-    for c in &mut root.children {
-        if c.name == "ModelVariables" {
-            c.children = scalars.clone();
-        }
+    let at = root
+        .children
+        .iter()
+        .position(|c| c.name == "ModelVariables")
+        .expect("ModelVariables");
+    root.children[at].children = scalars.clone();
+    if let Some(vendor) = vendor_labels(&scalars) {
+        root.children.insert(at, vendor);
     }
     root.push(structure);
     strip_source_only(&mut root);
@@ -301,7 +343,8 @@ fn fmi3_variable(sv: &Element) -> Element {
     if kind.name == "Real" && sv.get("causality") == Some("independent") {
         v.remove("start");
     }
-    v.children = sv.all("Dimension").cloned().collect();
+    v.children = label_annotation(sv).into_iter().collect();
+    v.children.extend(sv.all("Dimension").cloned());
     v
 }
 

@@ -11,6 +11,8 @@ pub struct Element {
     pub name: String,
     pub attributes: Vec<(String, String)>,
     pub children: Vec<Element>,
+    /// Text content (written, not read: the source's elements carry none).
+    pub text: Option<String>,
 }
 
 impl Element {
@@ -106,6 +108,7 @@ fn element(e: &quick_xml::events::BytesStart) -> Element {
         name,
         attributes,
         children: Vec::new(),
+        text: None,
     }
 }
 
@@ -132,6 +135,10 @@ fn write_element(e: &Element, depth: usize, o: &mut String) {
     let _ = write!(o, "{indent}<{}", e.name);
     for (k, v) in &e.attributes {
         let _ = write!(o, " {k}=\"{}\"", escape(v));
+    }
+    if let Some(text) = &e.text {
+        let _ = writeln!(o, ">{}</{}>", escape(text), e.name);
+        return;
     }
     if e.children.is_empty() {
         o.push_str("/>\n");

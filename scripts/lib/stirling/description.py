@@ -10,7 +10,6 @@ labels. `python -m stirling.description --update-readme` regenerates the README'
 from __future__ import annotations
 
 import difflib
-import re
 import sys
 import xml.etree.ElementTree as ET
 import zipfile
@@ -24,6 +23,8 @@ from .paths import DESCRIPTION, ROOT
 TYPES = ("Real", "Integer", "Boolean", "String", "Enumeration")
 # FMI 3.0's variable elements and the FMI 2.0 type each reads as (Variable.type is FMI 2's name).
 FMI3_TYPES = {"Float64": "Real", "Int32": "Integer", "Boolean": "Boolean", "Enumeration": "Enumeration"}
+# The tool name of the FMU's own annotations (a loss's label).
+TOOL = "stirling-fmu"
 # The declared types of the `losses.*` switches: the loss registry's kinds.
 LOSS_KINDS = {"WorkLossSwitch": "work", "HeatLossSwitch": "heat"}
 
@@ -54,6 +55,7 @@ class Variable:
     max_text: str | None = None
     fmi_type: str = ""             # the element as the description's standard names it (Float64, Real, ...)
     dimension: int | None = None   # the number of elements of an array (FMI 3 only)
+    label: str | None = None       # a loss switch's short name (its declared label)
 
     @property
     def start(self):
@@ -116,11 +118,11 @@ class Description:
         return [name for name, _ in self.loss_kinds]
 
     def loss_label(self, name: str) -> str:
-        """A short label of a loss from its description: "regenerator flow friction"."""
-        text = self.variable(f"cycle.loss.{name}").description
-        text = re.sub(r"^Mean\s+", "", text)
-        text = re.sub(r"\s+over the last completed revolution.*$", "", text)
-        return re.sub(r"\s+loss$", "", text)
+        """The short label of a loss, declared on its switch: "regenerator flow friction"."""
+        label = self.variable(f"losses.{name}").label
+        if label is None:
+            raise UserError(f"losses.{name} declares no label")
+        return label
 
     def display_units(self, unit: str) -> list[DisplayUnit]:
         return self.units.get(unit, [])
@@ -191,6 +193,9 @@ def from_xml(text: bytes | str) -> Description:
         units[u.get("name")] = [DisplayUnit(d.get("name"), float(d.get("factor", "1")), float(d.get("offset", "0")))
                                 for d in u.iterfind("DisplayUnit")]
     variables, arrays = [], []
+    # FMI 2's labels: VendorAnnotations/Tool[stirling-fmu]/Labels/Label (build.rs writes them).
+    vendor_labels = {e.get("variable"): e.get("label")
+                     for e in root.iterfind(f"VendorAnnotations/Tool[@name='{TOOL}']/Labels/Label")}
     for sv in root.find("ModelVariables") if root.find("ModelVariables") is not None else ():
         if fmi3:
             if sv.tag not in FMI3_TYPES:
@@ -205,6 +210,13 @@ def from_xml(text: bytes | str) -> Description:
             unit = unit if unit is not None else type_units[declared][0]
             display = display if display is not None else type_units[declared][1]
         dimension = sv.find("Dimension")
+        # The label: a source attribute, or the annotation build.rs writes into each standard's XML.
+        if fmi3:
+            annotation = sv.find(f"Annotations/Annotation[@type='{TOOL}.label']")
+            annotated = annotation.text if annotation is not None else None
+        else:
+            annotated = vendor_labels.get(sv.get("name"))
+        label = sv.get("label") or annotated
         v = Variable(
             name=sv.get("name"), value_reference=int(sv.get("valueReference")),
             causality=sv.get("causality", "local"), variability=sv.get("variability", "continuous"),
@@ -213,6 +225,7 @@ def from_xml(text: bytes | str) -> Description:
             min=_float(kind.get("min")), max=_float(kind.get("max")), items=types.get(declared, ()),
             min_text=kind.get("min"), max_text=kind.get("max"), fmi_type=kind.tag,
             dimension=None if dimension is None else int(dimension.get("start")),
+            label=label,
         )
         (variables if dimension is None else arrays).append(v)
     experiment = root.find("DefaultExperiment")
