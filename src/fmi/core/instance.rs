@@ -122,8 +122,28 @@ pub struct Instantiation<'a> {
     /// The standard's `fmuType` value: [`CO_SIMULATION`], [`MODEL_EXCHANGE`] or another.
     pub fmu_type: u32,
     pub guid: Option<&'a str>,
-    pub resource_location: Option<&'a str>,
+    /// Where the importer unpacked the FMU's resources, in its standard's form.
+    pub resource_location: Option<Resources<'a>>,
     pub logging_on: bool,
+}
+
+/// The resource location an importer passes: FMI 2's `fmuResourceLocation` is a URI, FMI 3's
+/// `resourcePath` a native directory path.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Resources<'a> {
+    /// A URI (`file:///…`), resolved to a directory by [`super::resource_uri`].
+    Uri(&'a str),
+    /// A native directory path, taken as it is.
+    Path(&'a str),
+}
+
+impl<'a> Resources<'a> {
+    /// The text the importer passed.
+    pub fn text(self) -> &'a str {
+        match self {
+            Resources::Uri(s) | Resources::Path(s) => s,
+        }
+    }
 }
 
 /// The value references of every Real variable (the tests read them all at once).
@@ -193,7 +213,7 @@ impl Instance {
                 Status::Ok,
                 &format!(
                     "{f}(instanceName = {}, fmuType = {}, fmuGUID = {}, fmuResourceLocation = {}, loggingOn = {})",
-                    quoted(args.instance_name), args.fmu_type, quoted(args.guid), quoted(args.resource_location), words.booleans[usize::from(args.logging_on)]
+                    quoted(args.instance_name), args.fmu_type, quoted(args.guid), quoted(args.resource_location.map(Resources::text)), words.booleans[usize::from(args.logging_on)]
                 ),
             );
         }
@@ -232,11 +252,13 @@ impl Instance {
         }
         Some(Instance {
             name: name.to_string(),
-            resource_location: super::resource_uri::for_instance(
-                f,
-                args.resource_location,
-                &mut logger,
-            ),
+            resource_location: match args.resource_location {
+                Some(Resources::Uri(uri)) => {
+                    super::resource_uri::for_instance(f, Some(uri), &mut logger)
+                }
+                Some(Resources::Path(path)) if !path.is_empty() => Some(path.into()),
+                _ => None,
+            },
             logger,
             state: InstanceState::start(),
             provisional: None,

@@ -24,7 +24,7 @@
 
 use super::logger::c_sink;
 use super::types::*;
-use crate::fmi::core::instance::{Instantiation, Operation, Variables, Vocabulary};
+use crate::fmi::core::instance::{Instantiation, Operation, Resources, Variables, Vocabulary};
 use crate::fmi::core::logger::Status;
 use crate::fmi::handles::{
     arg, debug_logging, exported, free_component, header_checked, model_exchange_refusals,
@@ -141,7 +141,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             instance_name: name.as_deref(),
             fmu_type,
             guid: guid.as_deref(),
-            resource_location: location.as_deref(),
+            resource_location: location.as_deref().map(Resources::Uri),
             logging_on: logging_on != 0,
         };
         new_component(args, sink)

@@ -17,7 +17,7 @@
 use super::types::*;
 use crate::fmi::core::instance::arrays;
 use crate::fmi::core::instance::{
-    Instance, Instantiation, Operation, Variables, Vocabulary, CO_SIMULATION,
+    Instance, Instantiation, Operation, Resources, Variables, Vocabulary, CO_SIMULATION,
 };
 use crate::fmi::core::logger::{Sink, Status};
 use crate::fmi::handles::{
@@ -163,7 +163,7 @@ header_checked!(fmi3: fmi3GetVersion);
 pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
     instance_name: fmi3String,
     instantiation_token: fmi3String,
-    _resource_path: fmi3String,
+    resource_path: fmi3String,
     _visible: fmi3Boolean,
     logging_on: fmi3Boolean,
     _event_mode_used: fmi3Boolean,
@@ -176,17 +176,22 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
 ) -> fmi3Instance {
     let made = panic::catch_unwind(|| {
         // SAFETY: NULL or NUL-terminated strings by the FMI contract; copied.
-        let (name, token) = unsafe { (string(instance_name), string(instantiation_token)) };
+        let (name, token, resources) = unsafe {
+            (
+                string(instance_name),
+                string(instantiation_token),
+                string(resource_path),
+            )
+        };
         // Without a logger the instance still runs (FMI 3 allows a NULL callback).
         let sink =
             c_sink(log_message, instance_environment).unwrap_or_else(|| Box::new(|_, _, _| {}));
-        // The resource path is a native path in FMI 3; the FMU reads no resources.
         let args = Instantiation {
             vocabulary: &VOCABULARY,
             instance_name: name.as_deref(),
             fmu_type: CO_SIMULATION,
             guid: token.as_deref(),
-            resource_location: None,
+            resource_location: resources.as_deref().map(Resources::Path),
             logging_on,
         };
         new_component(args, sink)

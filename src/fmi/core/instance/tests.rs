@@ -46,7 +46,7 @@ fn instance_is_send() {
 #[test]
 fn instantiate_refuses_with_a_reason() {
     let base = Instantiation {
-        resource_location: Some("file:///nowhere/resources/"),
+        resource_location: Some(Resources::Uri("file:///nowhere/resources/")),
         ..Instantiation::named("x", false)
     };
     let cases = [
@@ -97,11 +97,22 @@ fn instantiate_refuses_with_a_reason() {
     for location in [None, Some(""), Some("file:/a%20b"), Some("file:///x/")] {
         let (sink, _) = memory_sink();
         let args = Instantiation {
-            resource_location: location,
+            resource_location: location.map(Resources::Uri),
             ..base
         };
         assert!(Instance::instantiate(args, sink).is_some(), "{location:?}");
     }
+    // FMI 3's resource path is a native path, taken as it is.
+    let (sink, _) = memory_sink();
+    let args = Instantiation {
+        resource_location: Some(Resources::Path("/x/resources/")),
+        ..base
+    };
+    let inst = Instance::instantiate(args, sink).unwrap();
+    assert_eq!(
+        inst.resource_location(),
+        Some(std::path::Path::new("/x/resources/"))
+    );
 }
 
 #[test]
