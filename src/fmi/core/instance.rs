@@ -51,7 +51,7 @@ mod envelope_tests;
 mod step;
 
 pub use super::phase::{Operation, Phase};
-pub use super::vocabulary::{FunctionName, Variables, Vocabulary};
+pub use super::vocabulary::{FmuType, FunctionName, Variables, Vocabulary};
 
 use super::logger::{Category, Logger, Sink, Status};
 use super::state::{self, Experiment, InstanceState};
@@ -102,11 +102,6 @@ fn non_finite_outputs(sim: &Simulation) -> Option<String> {
     }
 }
 
-/// The `fmuType` value of a co-simulation instance (`fmi2CoSimulation`; an FMI 3 shell, whose
-/// `fmi3InstantiateCoSimulation` has no type argument, passes it too).
-pub const CO_SIMULATION: u32 = 1;
-/// The `fmuType` value of a model-exchange instance (`fmi2ModelExchange`), refused.
-pub const MODEL_EXCHANGE: u32 = 0;
 /// The status kind `fmi2LastSuccessfulTime`, answered by [`Instance::get_real_status`].
 pub const LAST_SUCCESSFUL_TIME: u32 = 2;
 /// The status kind `fmi2Terminated`, answered by [`Instance::get_boolean_status`].
@@ -119,8 +114,8 @@ pub struct Instantiation<'a> {
     pub vocabulary: &'static Vocabulary,
     /// None when the pointer was NULL.
     pub instance_name: Option<&'a str>,
-    /// The standard's `fmuType` value: [`CO_SIMULATION`], [`MODEL_EXCHANGE`] or another.
-    pub fmu_type: u32,
+    /// The kind of instance asked for (only [`FmuType::CoSimulation`] is made).
+    pub fmu_type: FmuType,
     pub guid: Option<&'a str>,
     /// Where the importer unpacked the FMU's resources, in its standard's form.
     pub resource_location: Option<Resources<'a>>,
@@ -213,7 +208,7 @@ impl Instance {
                 Status::Ok,
                 &format!(
                     "{f}(instanceName = {}, fmuType = {}, fmuGUID = {}, fmuResourceLocation = {}, loggingOn = {})",
-                    quoted(args.instance_name), args.fmu_type, quoted(args.guid), quoted(args.resource_location.map(Resources::text)), words.booleans[usize::from(args.logging_on)]
+                    quoted(args.instance_name), (words.fmu_type)(args.fmu_type), quoted(args.guid), quoted(args.resource_location.map(Resources::text)), words.booleans[usize::from(args.logging_on)]
                 ),
             );
         }
@@ -227,11 +222,10 @@ impl Instance {
                 return None;
             }
         };
-        if args.fmu_type != CO_SIMULATION {
-            let kind = if args.fmu_type == MODEL_EXCHANGE {
-                "Model Exchange".to_string()
-            } else {
-                format!("the unknown fmuType {}", args.fmu_type)
+        if args.fmu_type != FmuType::CoSimulation {
+            let kind = match args.fmu_type {
+                FmuType::Unknown(code) => format!("the unknown fmuType {code}"),
+                _ => "Model Exchange".to_string(),
             };
             logger.log(
                 Status::Error,

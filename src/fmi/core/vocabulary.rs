@@ -27,6 +27,18 @@ pub struct Vocabulary {
     pub last_successful_time: &'static str,
     /// How the standard numbers and names the variables.
     pub variables: Variables,
+    /// The instantiation's kind argument as the standard writes it (FMI 2's fmuType number).
+    pub fmu_type: fn(FmuType) -> String,
+}
+
+/// The kind of instance an importer asks for (FMI 2's `fmuType`; FMI 3 has a function per kind).
+/// The FMU is co-simulation only.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FmuType {
+    CoSimulation,
+    ModelExchange,
+    /// A value the standard does not define, as the importer passed it.
+    Unknown(u32),
 }
 
 /// How a standard numbers the core's variables and names their types.
@@ -47,6 +59,7 @@ impl Vocabulary {
         booleans: [&'static str; 2],
         last_successful_time: &'static str,
         variables: Variables,
+        fmu_type: fn(FmuType) -> String,
     ) -> Vocabulary {
         Vocabulary {
             prefix,
@@ -56,6 +69,7 @@ impl Vocabulary {
             booleans,
             last_successful_time,
             variables,
+            fmu_type,
         }
     }
 }

@@ -24,7 +24,9 @@
 
 use super::logger::c_sink;
 use super::types::*;
-use crate::fmi::core::instance::{Instantiation, Operation, Resources, Variables, Vocabulary};
+use crate::fmi::core::instance::{
+    FmuType, Instantiation, Operation, Resources, Variables, Vocabulary,
+};
 use crate::fmi::core::logger::Status;
 use crate::fmi::handles::{
     arg, debug_logging, exported, free_component, header_checked, model_exchange_refusals,
@@ -77,7 +79,27 @@ pub static VOCABULARY: Vocabulary = Vocabulary::new(
         reference: |_, r| r,
         type_name: BaseType::name,
     },
+    fmu_type_number,
 );
+
+/// FMI 2.0's `fmi2Type` of the core's kind (`fmi2ModelExchange` = 0, `fmi2CoSimulation` = 1).
+fn kind_of(value: fmi2Type) -> FmuType {
+    match value {
+        v if v == fmi2CoSimulation => FmuType::CoSimulation,
+        v if v == fmi2ModelExchange => FmuType::ModelExchange,
+        other => FmuType::Unknown(other),
+    }
+}
+
+/// The `fmi2Type` number of a kind, for the instantiation's trace.
+fn fmu_type_number(kind: FmuType) -> String {
+    match kind {
+        FmuType::CoSimulation => fmi2CoSimulation,
+        FmuType::ModelExchange => fmi2ModelExchange,
+        FmuType::Unknown(other) => other,
+    }
+    .to_string()
+}
 
 /// FMI 2.0 names every operation as the core does, but writes `FMUstate` and `DeSerialize`
 /// where FMI 3.0 (and the core) write `FMUState` and `Deserialize`.
@@ -139,7 +161,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let args = Instantiation {
             vocabulary: &VOCABULARY,
             instance_name: name.as_deref(),
-            fmu_type,
+            fmu_type: kind_of(fmu_type),
             guid: guid.as_deref(),
             resource_location: location.as_deref().map(Resources::Uri),
             logging_on: logging_on != 0,

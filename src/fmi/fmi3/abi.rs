@@ -17,7 +17,7 @@
 use super::types::*;
 use crate::fmi::core::instance::arrays;
 use crate::fmi::core::instance::{
-    Instance, Instantiation, Operation, Resources, Variables, Vocabulary, CO_SIMULATION,
+    FmuType, Instance, Instantiation, Operation, Resources, Variables, Vocabulary,
 };
 use crate::fmi::core::logger::{Sink, Status};
 use crate::fmi::handles::{
@@ -42,7 +42,14 @@ pub static VOCABULARY: Vocabulary = Vocabulary::new(
         reference: from_fmi2,
         type_name,
     },
+    fmu_type,
 );
+
+/// fmi3InstantiateCoSimulation has no kind argument; its trace writes the co-simulation kind as
+/// the FMI 2 shell's does (`1`), as it always has.
+fn fmu_type(_: FmuType) -> String {
+    "1".to_string()
+}
 
 /// FMI 3.0 names the state functions as the core does; Real and Integer are Float64 and Int64
 /// (or Int32), and the experiment is an argument of fmi3EnterInitializationMode. (It has no
@@ -189,7 +196,7 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
         let args = Instantiation {
             vocabulary: &VOCABULARY,
             instance_name: name.as_deref(),
-            fmu_type: CO_SIMULATION,
+            fmu_type: FmuType::CoSimulation,
             guid: token.as_deref(),
             resource_location: resources.as_deref().map(Resources::Path),
             logging_on,

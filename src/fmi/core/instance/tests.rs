@@ -12,7 +12,7 @@ impl Instantiation<'static> {
         Instantiation {
             vocabulary: &crate::fmi::fmi2::abi::VOCABULARY,
             instance_name: Some(name),
-            fmu_type: CO_SIMULATION,
+            fmu_type: FmuType::CoSimulation,
             guid: Some(variables::GUID),
             resource_location: None,
             logging_on,
@@ -60,14 +60,14 @@ fn instantiate_refuses_with_a_reason() {
         (Instantiation { guid: None, ..base }, "different builds"),
         (
             Instantiation {
-                fmu_type: MODEL_EXCHANGE,
+                fmu_type: FmuType::ModelExchange,
                 ..base
             },
             "Co-Simulation only",
         ),
         (
             Instantiation {
-                fmu_type: 7,
+                fmu_type: FmuType::Unknown(7),
                 ..base
             },
             "unknown fmuType 7",
