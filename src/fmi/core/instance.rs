@@ -51,7 +51,7 @@ mod envelope_tests;
 mod step;
 
 pub use super::phase::{Operation, Phase};
-pub use super::vocabulary::{FmuType, FunctionName, Variables, Vocabulary};
+pub use super::vocabulary::{Codes, FmuType, FunctionName, StatusKind, Variables, Vocabulary};
 
 use super::logger::{Category, Logger, Sink, Status};
 use super::state::{self, Experiment, InstanceState};
@@ -101,11 +101,6 @@ fn non_finite_outputs(sim: &Simulation) -> Option<String> {
         Some(format!("{}{more}", bad[..bad.len().min(5)].join(", ")))
     }
 }
-
-/// The status kind `fmi2LastSuccessfulTime`, answered by [`Instance::get_real_status`].
-pub const LAST_SUCCESSFUL_TIME: u32 = 2;
-/// The status kind `fmi2Terminated`, answered by [`Instance::get_boolean_status`].
-pub const TERMINATED: u32 = 3;
 
 /// The arguments of `fmi2Instantiate` (and `fmi3InstantiateCoSimulation`), as safe values, and
 /// the shell's names for messages.
@@ -208,7 +203,7 @@ impl Instance {
                 Status::Ok,
                 &format!(
                     "{f}(instanceName = {}, fmuType = {}, fmuGUID = {}, fmuResourceLocation = {}, loggingOn = {})",
-                    quoted(args.instance_name), (words.fmu_type)(args.fmu_type), quoted(args.guid), quoted(args.resource_location.map(Resources::text)), words.booleans[usize::from(args.logging_on)]
+                    quoted(args.instance_name), (words.codes.fmu_type)(args.fmu_type), quoted(args.guid), quoted(args.resource_location.map(Resources::text)), words.booleans[usize::from(args.logging_on)]
                 ),
             );
         }
@@ -538,7 +533,7 @@ impl Instance {
     // --- stepping and status ---------------------------------------------------------------
 
     /// Refuses a status kind this FMU does not answer.
-    fn no_such_status(&mut self, operation: Operation, kind: u32) -> Status {
+    fn no_such_status(&mut self, operation: Operation, kind: StatusKind) -> Status {
         let function = self.called(operation);
         let [real, boolean, step] = [
             Operation::GetRealStatus,
@@ -546,9 +541,15 @@ impl Instance {
             Operation::DoStep,
         ]
         .map(|op| self.named(op));
+        let code = self.vocabulary.codes.status_kind;
+        let (kind, time, terminated) = (
+            code(kind),
+            code(StatusKind::LastSuccessfulTime),
+            code(StatusKind::Terminated),
+        );
         self.refuse(
             Status::Discard,
-            format!("{function}: status kind {kind} is not answered by this function (only {real}(LastSuccessfulTime = 2) and {boolean}(Terminated = 3); {step} is never asynchronous)"),
+            format!("{function}: status kind {kind} is not answered by this function (only {real}(LastSuccessfulTime = {time}) and {boolean}(Terminated = {terminated}); {step} is never asynchronous)"),
         )
     }
 
@@ -557,12 +558,13 @@ impl Instance {
     fn status_kind(
         &mut self,
         operation: Operation,
-        kind: u32,
-        answered: Option<u32>,
+        kind: StatusKind,
+        answered: Option<StatusKind>,
     ) -> Result<(), Status> {
         self.allowed(operation)?;
         let function = self.called(operation);
-        self.trace(|| format!("{function}(kind = {kind})"));
+        let code = (self.vocabulary.codes.status_kind)(kind);
+        self.trace(|| format!("{function}(kind = {code})"));
         match answered == Some(kind) {
             true => Ok(()),
             false => Err(self.no_such_status(operation, kind)),
@@ -571,22 +573,24 @@ impl Instance {
 
     /// `fmi2GetStatus`, `fmi2GetIntegerStatus`, `fmi2GetStringStatus` (the `operation`): no kind
     /// is answered.
-    pub fn get_other_status(&mut self, operation: Operation, kind: u32) -> Status {
+    pub fn get_other_status(&mut self, operation: Operation, kind: StatusKind) -> Status {
         self.status_kind(operation, kind, None)
             .err()
             .unwrap_or(Status::Discard)
     }
 
     /// `fmi2GetRealStatus`: fmi2LastSuccessfulTime is the time the last step reached.
-    pub fn get_real_status(&mut self, kind: u32) -> Result<f64, Status> {
-        self.status_kind(Operation::GetRealStatus, kind, Some(LAST_SUCCESSFUL_TIME))?;
+    pub fn get_real_status(&mut self, kind: StatusKind) -> Result<f64, Status> {
+        let answered = Some(StatusKind::LastSuccessfulTime);
+        self.status_kind(Operation::GetRealStatus, kind, answered)?;
         Ok(self.time())
     }
 
     /// `fmi2GetBooleanStatus`: fmi2Terminated is true once fmi2Terminate was called (the FMU
     /// itself never asks to stop).
-    pub fn get_boolean_status(&mut self, kind: u32) -> Result<bool, Status> {
-        self.status_kind(Operation::GetBooleanStatus, kind, Some(TERMINATED))?;
+    pub fn get_boolean_status(&mut self, kind: StatusKind) -> Result<bool, Status> {
+        let answered = Some(StatusKind::Terminated);
+        self.status_kind(Operation::GetBooleanStatus, kind, answered)?;
         Ok(self.state.phase == Terminated)
     }
 

@@ -27,8 +27,29 @@ pub struct Vocabulary {
     pub last_successful_time: &'static str,
     /// How the standard numbers and names the variables.
     pub variables: Variables,
-    /// The instantiation's kind argument as the standard writes it (FMI 2's fmuType number).
+    /// How the standard writes the core's kinds.
+    pub codes: Codes,
+}
+
+/// How a standard writes the core's kinds in messages.
+#[derive(Debug)]
+pub struct Codes {
+    /// The instantiation's kind argument (FMI 2's fmuType number).
     pub fmu_type: fn(FmuType) -> String,
+    /// A status kind (FMI 2's fmi2StatusKind number).
+    pub status_kind: fn(StatusKind) -> String,
+}
+
+/// The status an importer asks a status getter for (FMI 2's `fmi2StatusKind`; FMI 3 has no
+/// status getters). The FMU answers LastSuccessfulTime and Terminated.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StatusKind {
+    DoStepStatus,
+    PendingStatus,
+    LastSuccessfulTime,
+    Terminated,
+    /// A value the standard does not define, as the importer passed it.
+    Unknown(u32),
 }
 
 /// The kind of instance an importer asks for (FMI 2's `fmuType`; FMI 3 has a function per kind).
@@ -59,7 +80,7 @@ impl Vocabulary {
         booleans: [&'static str; 2],
         last_successful_time: &'static str,
         variables: Variables,
-        fmu_type: fn(FmuType) -> String,
+        codes: Codes,
     ) -> Vocabulary {
         Vocabulary {
             prefix,
@@ -69,7 +90,7 @@ impl Vocabulary {
             booleans,
             last_successful_time,
             variables,
-            fmu_type,
+            codes,
         }
     }
 }

@@ -25,7 +25,7 @@
 use super::logger::c_sink;
 use super::types::*;
 use crate::fmi::core::instance::{
-    FmuType, Instantiation, Operation, Resources, Variables, Vocabulary,
+    Codes, FmuType, Instantiation, Operation, Resources, StatusKind, Variables, Vocabulary,
 };
 use crate::fmi::core::logger::Status;
 use crate::fmi::handles::{
@@ -79,8 +79,34 @@ pub static VOCABULARY: Vocabulary = Vocabulary::new(
         reference: |_, r| r,
         type_name: BaseType::name,
     },
-    fmu_type_number,
+    Codes {
+        fmu_type: fmu_type_number,
+        status_kind: status_kind_number,
+    },
 );
+
+/// The core's kind of an `fmi2StatusKind`.
+fn status_kind(value: fmi2StatusKind) -> StatusKind {
+    match value {
+        v if v == fmi2DoStepStatus => StatusKind::DoStepStatus,
+        v if v == fmi2PendingStatus => StatusKind::PendingStatus,
+        v if v == fmi2LastSuccessfulTime => StatusKind::LastSuccessfulTime,
+        v if v == fmi2Terminated => StatusKind::Terminated,
+        other => StatusKind::Unknown(other),
+    }
+}
+
+/// The `fmi2StatusKind` number of a kind, for messages.
+fn status_kind_number(kind: StatusKind) -> String {
+    match kind {
+        StatusKind::DoStepStatus => fmi2DoStepStatus,
+        StatusKind::PendingStatus => fmi2PendingStatus,
+        StatusKind::LastSuccessfulTime => fmi2LastSuccessfulTime,
+        StatusKind::Terminated => fmi2Terminated,
+        StatusKind::Unknown(other) => other,
+    }
+    .to_string()
+}
 
 /// FMI 2.0's `fmi2Type` of the core's kind (`fmi2ModelExchange` = 0, `fmi2CoSimulation` = 1).
 fn kind_of(value: fmi2Type) -> FmuType {
@@ -243,23 +269,23 @@ exported! {
     );
     fn fmi2GetStatus(kind: fmi2StatusKind, value: *mut fmi2Status) |inst, F| {
         arg!(inst, F, unsafe { slice_mut(value, 1) }, "value");
-        inst.get_other_status(Operation::GetStatus, kind)
+        inst.get_other_status(Operation::GetStatus, status_kind(kind))
     };
     fn fmi2GetRealStatus(kind: fmi2StatusKind, value: *mut fmi2Real) |inst, F| {
         let out = arg!(inst, F, unsafe { slice_mut(value, 1) }, "value");
-        inst.get_real_status(kind).map_or_else(|s| s, |t| put(out, t))
+        inst.get_real_status(status_kind(kind)).map_or_else(|s| s, |t| put(out, t))
     };
     fn fmi2GetIntegerStatus(kind: fmi2StatusKind, value: *mut fmi2Integer) |inst, F| {
         arg!(inst, F, unsafe { slice_mut(value, 1) }, "value");
-        inst.get_other_status(Operation::GetIntegerStatus, kind)
+        inst.get_other_status(Operation::GetIntegerStatus, status_kind(kind))
     };
     fn fmi2GetBooleanStatus(kind: fmi2StatusKind, value: *mut fmi2Boolean) |inst, F| {
         let out = arg!(inst, F, unsafe { slice_mut(value, 1) }, "value");
-        inst.get_boolean_status(kind).map_or_else(|s| s, |b| put(out, if b { fmi2True } else { fmi2False }))
+        inst.get_boolean_status(status_kind(kind)).map_or_else(|s| s, |b| put(out, if b { fmi2True } else { fmi2False }))
     };
     fn fmi2GetStringStatus(kind: fmi2StatusKind, value: *mut fmi2String) |inst, F| {
         arg!(inst, F, unsafe { slice_mut(value, 1) }, "value");
-        inst.get_other_status(Operation::GetStringStatus, kind)
+        inst.get_other_status(Operation::GetStringStatus, status_kind(kind))
     };
 
     // --- model exchange: exported (FMI 2.0.5 §2.3 wants every symbol) but not supported ------

@@ -17,7 +17,8 @@
 use super::types::*;
 use crate::fmi::core::instance::arrays;
 use crate::fmi::core::instance::{
-    FmuType, Instance, Instantiation, Operation, Resources, Variables, Vocabulary,
+    Codes, FmuType, Instance, Instantiation, Operation, Resources, StatusKind, Variables,
+    Vocabulary,
 };
 use crate::fmi::core::logger::{Sink, Status};
 use crate::fmi::handles::{
@@ -42,13 +43,21 @@ pub static VOCABULARY: Vocabulary = Vocabulary::new(
         reference: from_fmi2,
         type_name,
     },
-    fmu_type,
+    Codes {
+        fmu_type,
+        status_kind,
+    },
 );
 
 /// fmi3InstantiateCoSimulation has no kind argument; its trace writes the co-simulation kind as
 /// the FMI 2 shell's does (`1`), as it always has.
 fn fmu_type(_: FmuType) -> String {
     "1".to_string()
+}
+
+/// FMI 3 has no status getters (the shell never asks for a status kind): the core's name.
+fn status_kind(kind: StatusKind) -> String {
+    format!("{kind:?}")
 }
 
 /// FMI 3.0 names the state functions as the core does; Real and Integer are Float64 and Int64

@@ -215,12 +215,14 @@ fn work_per_call_is_bounded() {
         let t = inst.time();
         assert_eq!(inst.set_real(&[vr("speed")], &[speed]), Status::Ok);
         let status = inst.do_step(t, h, false);
-        let reached = inst.get_real_status(LAST_SUCCESSFUL_TIME).unwrap();
+        let reached = inst
+            .get_real_status(StatusKind::LastSuccessfulTime)
+            .unwrap();
         assert_eq!(status, Status::Discard, "speed {speed}, h {h}");
         assert!(last_message(&records).contains("bound of work per call"));
         assert!(reached > t && reached < t + h, "{t} {reached}");
         assert!(substeps_done(&inst) - before <= 5_000.0, "speed {speed}");
-        assert_eq!(inst.get_boolean_status(TERMINATED), Ok(false));
+        assert_eq!(inst.get_boolean_status(StatusKind::Terminated), Ok(false));
         assert_eq!(inst.phase(), StepComplete);
     }
     // The importer may go on from the time reached, with a smaller step.

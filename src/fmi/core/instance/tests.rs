@@ -127,7 +127,10 @@ fn illegal_sequences_are_refused_and_change_nothing() {
         inst.get_real(&[vr("piston.diameter")], &mut x),
         Status::Error
     );
-    assert_eq!(inst.get_real_status(2), Err(Status::Error));
+    assert_eq!(
+        inst.get_real_status(StatusKind::LastSuccessfulTime),
+        Err(Status::Error)
+    );
     assert_eq!(inst.phase(), Instantiated);
     assert_eq!(inst.setup_experiment(None, 0.0, Some(1.0)), Status::Ok);
     assert_eq!(inst.enter_initialization_mode(), Status::Ok);
