@@ -40,6 +40,32 @@ pub struct Codes {
     pub status_kind: fn(StatusKind) -> String,
 }
 
+/// A kind of the core's with a variant for a value its standard does not define; shells map the
+/// others to their numbers with one table each.
+pub trait Coded: Copy + PartialEq {
+    /// The kind of a number the standard does not define.
+    fn unknown(code: u32) -> Self;
+    /// That number, for such a kind.
+    fn unknown_code(self) -> Option<u32>;
+}
+
+macro_rules! coded {
+    ($($kind:ident),*) => {$(
+        impl Coded for $kind {
+            fn unknown(code: u32) -> Self {
+                $kind::Unknown(code)
+            }
+            fn unknown_code(self) -> Option<u32> {
+                match self {
+                    $kind::Unknown(code) => Some(code),
+                    _ => None,
+                }
+            }
+        }
+    )*};
+}
+coded!(FmuType, StatusKind);
+
 /// The status an importer asks a status getter for (FMI 2's `fmi2StatusKind`; FMI 3 has no
 /// status getters). The FMU answers LastSuccessfulTime and Terminated.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -28,6 +28,7 @@ use crate::fmi::core::instance::{
     Codes, FmuType, Instantiation, Operation, Resources, StatusKind, Variables, Vocabulary,
 };
 use crate::fmi::core::logger::Status;
+use crate::fmi::core::vocabulary::Coded;
 use crate::fmi::handles::{
     arg, debug_logging, exported, free_component, header_checked, model_exchange_refusals,
     new_component, slice, slice_mut, state_functions, string, with_instance,
@@ -85,46 +86,43 @@ pub static VOCABULARY: Vocabulary = Vocabulary::new(
     },
 );
 
-/// The core's kind of an `fmi2StatusKind`.
+/// The `fmi2StatusKind` number of each of the core's status kinds: one table, read both ways.
+const STATUS_KINDS: [(fmi2StatusKind, StatusKind); 4] = [
+    (fmi2DoStepStatus, StatusKind::DoStepStatus),
+    (fmi2PendingStatus, StatusKind::PendingStatus),
+    (fmi2LastSuccessfulTime, StatusKind::LastSuccessfulTime),
+    (fmi2Terminated, StatusKind::Terminated),
+];
+/// The `fmi2Type` number of each of the core's FMU types.
+const FMU_TYPES: [(fmi2Type, FmuType); 2] = [
+    (fmi2ModelExchange, FmuType::ModelExchange),
+    (fmi2CoSimulation, FmuType::CoSimulation),
+];
+
+/// The core's kind of an FMI 2 number in `table`.
+fn from_code<T: Coded>(table: &[(u32, T)], code: u32) -> T {
+    let found = table.iter().find(|(c, _)| *c == code);
+    found.map_or(T::unknown(code), |&(_, x)| x)
+}
+
+/// The FMI 2 number of a core kind in `table` (an unknown one carries its own), for messages.
+fn to_code<T: Coded>(table: &[(u32, T)], kind: T) -> String {
+    let code = kind.unknown_code();
+    let code = code.or_else(|| table.iter().find(|(_, x)| *x == kind).map(|&(c, _)| c));
+    code.expect("every kind is in its table").to_string()
+}
+
 fn status_kind(value: fmi2StatusKind) -> StatusKind {
-    match value {
-        v if v == fmi2DoStepStatus => StatusKind::DoStepStatus,
-        v if v == fmi2PendingStatus => StatusKind::PendingStatus,
-        v if v == fmi2LastSuccessfulTime => StatusKind::LastSuccessfulTime,
-        v if v == fmi2Terminated => StatusKind::Terminated,
-        other => StatusKind::Unknown(other),
-    }
+    from_code(&STATUS_KINDS, value)
 }
-
-/// The `fmi2StatusKind` number of a kind, for messages.
 fn status_kind_number(kind: StatusKind) -> String {
-    match kind {
-        StatusKind::DoStepStatus => fmi2DoStepStatus,
-        StatusKind::PendingStatus => fmi2PendingStatus,
-        StatusKind::LastSuccessfulTime => fmi2LastSuccessfulTime,
-        StatusKind::Terminated => fmi2Terminated,
-        StatusKind::Unknown(other) => other,
-    }
-    .to_string()
+    to_code(&STATUS_KINDS, kind)
 }
-
-/// FMI 2.0's `fmi2Type` of the core's kind (`fmi2ModelExchange` = 0, `fmi2CoSimulation` = 1).
 fn kind_of(value: fmi2Type) -> FmuType {
-    match value {
-        v if v == fmi2CoSimulation => FmuType::CoSimulation,
-        v if v == fmi2ModelExchange => FmuType::ModelExchange,
-        other => FmuType::Unknown(other),
-    }
+    from_code(&FMU_TYPES, value)
 }
-
-/// The `fmi2Type` number of a kind, for the instantiation's trace.
 fn fmu_type_number(kind: FmuType) -> String {
-    match kind {
-        FmuType::CoSimulation => fmi2CoSimulation,
-        FmuType::ModelExchange => fmi2ModelExchange,
-        FmuType::Unknown(other) => other,
-    }
-    .to_string()
+    to_code(&FMU_TYPES, kind)
 }
 
 /// FMI 2.0 names every operation as the core does, but writes `FMUstate` and `DeSerialize`
