@@ -5,7 +5,7 @@ use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 use std::f64::consts::PI;
 use std::hint::black_box;
 use std::time::{Duration, Instant as Clock};
-use stirling_fmu::fmi::core::instance::{Instance, Instantiation, CO_SIMULATION};
+use stirling_fmu::fmi::core::instance::{FmuType, Instance, Instantiation};
 use stirling_fmu::fmi::core::logger::Status;
 use stirling_fmu::fmi::fmi2::abi::VOCABULARY;
 use stirling_fmu::fmi::Busy;
@@ -118,7 +118,7 @@ fn started_instance() -> Instance {
     let args = Instantiation {
         vocabulary: &VOCABULARY,
         instance_name: Some("bench"),
-        fmu_type: CO_SIMULATION,
+        fmu_type: FmuType::CoSimulation,
         guid: Some(variables::GUID),
         resource_location: None,
         logging_on: false,

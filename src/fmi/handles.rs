@@ -94,9 +94,10 @@ impl Component {
     /// if the logger is still in use, rather than waiting for itself.
     #[cold]
     fn refuse_concurrent(&self, function: &str) -> c_uint {
-        let message = crate::fmi::core::logger::escape(&format!(
+        // Raw text: each shell's sink writes it in its standard's form (FMI 2's printf escaping).
+        let message = format!(
             "{function}: called while another call on this instance is running: refused, nothing changed (an FMU instance must not be called from two threads at once)"
-        ));
+        );
         let (status, category) = (Status::Error, Category::StatusError.name());
         if IN_LOGGER.with(Cell::get) {
             if let Ok(mut f) = self.sink.try_lock() {

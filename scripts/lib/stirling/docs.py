@@ -4,7 +4,7 @@ and output means over a step, from the description), the model reference (model.
 figures inlined), then the variables, presets and log categories from the model description and
 the .ssv files. Nothing is fetched when the page is viewed. The FMI 3 FMU's page
 (`fmi_version="3.0"`) names its types, value references and functions, and lists its pV-loop
-arrays, from the same description through stirling.fmi3's mapping.
+arrays, from the FMI 3 description that build.rs generates.
 
 Used by scripts/build-fmu; scripts/docs (`python -m stirling.docs`) writes the pages from the
 repository's description, to look at in a browser without building the FMU:
@@ -20,7 +20,6 @@ import re
 from pathlib import Path
 
 from . import description as desc
-from . import fmi3
 from . import ssv
 from .paths import DOCUMENTATION, PRESETS, TARGET
 
@@ -42,13 +41,17 @@ FMI3_WORDS = [
 ]
 
 
+# The statuses map one to one between the standards.
+STATUS_NAME = re.compile(r"\bfmi2(OK|Warning|Discard|Error|Fatal)\b")
+
+
 def fmi3_guide(page: str) -> str:
     """The rendered guide in FMI 3's names (FMI3_WORDS, then the statuses)."""
     for fmi2, fmi3_words in FMI3_WORDS:
         if fmi2 not in page:
             raise ValueError(f"the guide no longer says {fmi2!r}: update docs.FMI3_WORDS")
         page = page.replace(fmi2, fmi3_words)
-    return fmi3.fmi3_text(page)
+    return STATUS_NAME.sub(r"fmi3\1", page)
 
 # Readable at 1280 px and on a phone: the body is at most 64em wide, tables wrap their cells
 # (variable names after their dots and underscores) instead of scrolling, code blocks scroll within themselves.
@@ -103,11 +106,13 @@ def _value(variable: desc.Variable | None, value) -> str:
 
 def index_html(d: desc.Description, model_reference: Path = MODEL_REFERENCE, presets: Path = PRESETS,
                fmi_version: str = "2.0") -> str:
-    """The documentation page of the FMU described by `d` (FMI 2.0), or of the FMI 3.0 FMU
-    generated from it."""
+    """The documentation page of the FMU described by `d`: FMI 2.0, or FMI 3.0 (`d` then the FMI 3
+    description)."""
     if fmi_version not in ("2.0", "3.0"):
         raise ValueError(f"fmi_version {fmi_version!r}: 2.0 or 3.0")
     v3 = fmi_version == "3.0"
+    if d.fmi_version != fmi_version:
+        raise ValueError(f"an FMI {fmi_version} page needs the FMI {fmi_version} description, not {d.fmi_version}")
     parts = [
         "<!DOCTYPE html>",
         '<html lang="en"><head><meta charset="utf-8">',
@@ -134,17 +139,20 @@ def index_html(d: desc.Description, model_reference: Path = MODEL_REFERENCE, pre
     guide = guide.replace(COUPLING_MARK, coupling_table(d, v3))
     parts.append(fmi3_guide(guide) if v3 else guide)
     if v3:
+        first, points = d.arrays[0].value_reference, d.arrays[0].dimension
         parts.append(
-            "<p>Reading the pV arrays from fmpy (value references "
-            f"{fmi3.PV_LOOP_VR} to {fmi3.PV_LOOP_VR + len(fmi3.PV_LOOP) - 1}, {fmi3.PV_LOOP_POINTS} elements each):</p>"
-            "<pre><code>"
+            f"<p>The pV loop of the last completed revolution is {len(d.arrays)} Float64 arrays of "
+            f"{points} elements (value references {first} to "
+            f"{d.arrays[-1].value_reference}, the end of the variable table); one "
+            "<code>fmi3GetFloat64</code> call reads them all, row-major, with nValues = "
+            f"{len(d.arrays)} &times; {points}:</p><pre><code>"
             "from fmpy import extract, read_model_description\nfrom fmpy.fmi3 import FMU3Slave\n\n"
             "md = read_model_description('StirlingCryocooler.fmu')\n"
             "fmu = FMU3Slave(guid=md.guid, unzipDirectory=extract('StirlingCryocooler.fmu'),\n"
             "                modelIdentifier=md.coSimulation.modelIdentifier)\n"
             "fmu.instantiate(); fmu.enterInitializationMode(); fmu.exitInitializationMode()\n"
             "fmu.doStep(0.0, 0.1)\n"
-            f"p, v_c, v_e = (fmu.getFloat64([{fmi3.PV_LOOP_VR} + k], nValues={fmi3.PV_LOOP_POINTS}) "
+            f"p, v_c, v_e = (fmu.getFloat64([{first} + k], nValues={points}) "
             "for k in (1, 2, 3))</code></pre>")
     parts.append(render_markdown(model_reference.read_text(), model_reference.parent))
     parts.append('<h1 id="tables">Variables, presets and log categories</h1>')
@@ -152,8 +160,6 @@ def index_html(d: desc.Description, model_reference: Path = MODEL_REFERENCE, pre
     parts += presets_section(d, presets)
     parts.append("<h2 id=\"log-categories\">Log categories</h2><table><tr><th>name</th><th>description</th></tr>")
     for name, description in d.categories:
-        if v3:
-            description = fmi3.category_description(name, description)
         parts.append(f"<tr><td><code>{text(name)}</code></td><td>{text(description)}</td></tr>")
     parts.append("</table><p>Status messages (warnings, errors, fatal) are on by default; <code>logFmiCalls</code> "
                  f"follows <code>loggingOn</code>; <code>fmi{fmi_version[0]}SetDebugLogging</code> switches any of "
@@ -238,8 +244,8 @@ def coupling_table(d: desc.Description, v3: bool = False) -> str:
             seen[family].append(v.name[len(family):])
             continue
         rows.append((v.name, unit, f"{_meaning(v)}: {v.description}", None))
-    for name, unit, display, description in (fmi3.PV_LOOP if v3 else ()):
-        rows.append((name, f"{unit} ({display})", f"{MEANINGS[-1][1]}: {description}", None))
+    for a in d.arrays if v3 else ():
+        rows.append((a.name, f"{a.unit} ({a.display_unit})", f"{MEANINGS[-1][1]}: {a.description}", None))
     out = ['<table class="coupling"><tr><th>variable</th><th>unit (display)</th><th>after a step from t to t + h</th></tr>']
     for name, unit, meaning, names in rows:
         extra = f" (NAME: {', '.join(names)})" if names else ""
@@ -257,23 +263,21 @@ def variables_section(d: desc.Description, v3: bool = False) -> list[str]:
              "<th>description</th></tr>"]
     for v in d.variables:
         unit = v.unit + (f" ({v.display_unit})" if v.display_unit else "")
-        kind = (fmi3.TYPES.get(v.type, v.type) if v3 else v.type) + (f" {v.declared_type}" if v.declared_type else "")
-        vr = fmi3.reference(v.type, v.value_reference, v.name) if v3 else v.value_reference
-        words = fmi3.fmi3_text if v3 else str
-        description = text(words(v.description))
+        kind = v.fmi_type + (f" {v.declared_type}" if v.declared_type else "")
+        description = text(v.description)
         if v.items:
-            description += "<br>" + "; ".join(f"{text(i.name)} = {i.value}: {text(words(i.description))}"
+            description += "<br>" + "; ".join(f"{text(i.name)} = {i.value}: {text(i.description)}"
                                               for i in v.items)
         parts.append(
-            f"<tr><td><code>{_breakable(v.name)}</code><br><span class=\"meta\">vr {vr}, {text(v.causality)}, "
-            f"{text(v.variability)}, {text(kind)}</span></td><td>{text(unit)}</td>"
+            f"<tr><td><code>{_breakable(v.name)}</code><br><span class=\"meta\">vr {v.value_reference}, "
+            f"{text(v.causality)}, {text(v.variability)}, {text(kind)}</span></td><td>{text(unit)}</td>"
             f"<td>{text(_value(v, v.start) if v.start is not None else '')}</td><td>{text(v.min_text)}</td>"
             f"<td>{text(v.max_text)}</td><td>{description}</td></tr>")
-    for k, (name, unit, display, description) in enumerate(fmi3.PV_LOOP if v3 else ()):
+    for a in d.arrays if v3 else ():
         parts.append(
-            f"<tr><td><code>{_breakable(name)}</code><br><span class=\"meta\">vr {fmi3.PV_LOOP_VR + k}, output, "
-            f"continuous, Float64[{fmi3.PV_LOOP_POINTS}]</span></td><td>{text(unit)} ({text(display)})</td>"
-            f"<td></td><td></td><td></td><td>{text(description)}</td></tr>")
+            f"<tr><td><code>{_breakable(a.name)}</code><br><span class=\"meta\">vr {a.value_reference}, "
+            f"{text(a.causality)}, {text(a.variability)}, {text(a.fmi_type)}[{a.dimension}]</span></td>"
+            f"<td>{text(a.unit)} ({text(a.display_unit)})</td><td></td><td></td><td></td><td>{text(a.description)}</td></tr>")
     parts.append("</table>")
     return parts
 

@@ -45,13 +45,13 @@
 //!   once terminated) answer; every other kind returns fmi2Discard.
 
 mod access;
-mod arrays;
+pub mod arrays;
 #[cfg(test)]
 mod envelope_tests;
 mod step;
 
 pub use super::phase::{Operation, Phase};
-pub use super::vocabulary::{FunctionName, Variables, Vocabulary};
+pub use super::vocabulary::{Codes, FmuType, FunctionName, StatusKind, Variables, Vocabulary};
 
 use super::logger::{Category, Logger, Sink, Status};
 use super::state::{self, Experiment, InstanceState};
@@ -102,16 +102,6 @@ fn non_finite_outputs(sim: &Simulation) -> Option<String> {
     }
 }
 
-/// The `fmuType` value of a co-simulation instance (`fmi2CoSimulation`; an FMI 3 shell, whose
-/// `fmi3InstantiateCoSimulation` has no type argument, passes it too).
-pub const CO_SIMULATION: u32 = 1;
-/// The `fmuType` value of a model-exchange instance (`fmi2ModelExchange`), refused.
-pub const MODEL_EXCHANGE: u32 = 0;
-/// The status kind `fmi2LastSuccessfulTime`, answered by [`Instance::get_real_status`].
-pub const LAST_SUCCESSFUL_TIME: u32 = 2;
-/// The status kind `fmi2Terminated`, answered by [`Instance::get_boolean_status`].
-pub const TERMINATED: u32 = 3;
-
 /// The arguments of `fmi2Instantiate` (and `fmi3InstantiateCoSimulation`), as safe values, and
 /// the shell's names for messages.
 #[derive(Clone, Copy, Debug)]
@@ -119,11 +109,31 @@ pub struct Instantiation<'a> {
     pub vocabulary: &'static Vocabulary,
     /// None when the pointer was NULL.
     pub instance_name: Option<&'a str>,
-    /// The standard's `fmuType` value: [`CO_SIMULATION`], [`MODEL_EXCHANGE`] or another.
-    pub fmu_type: u32,
+    /// The kind of instance asked for (only [`FmuType::CoSimulation`] is made).
+    pub fmu_type: FmuType,
     pub guid: Option<&'a str>,
-    pub resource_location: Option<&'a str>,
+    /// Where the importer unpacked the FMU's resources, in its standard's form.
+    pub resource_location: Option<Resources<'a>>,
     pub logging_on: bool,
+}
+
+/// The resource location an importer passes: FMI 2's `fmuResourceLocation` is a URI, FMI 3's
+/// `resourcePath` a native directory path.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Resources<'a> {
+    /// A URI (`file:///…`), resolved to a directory by [`super::resource_uri`].
+    Uri(&'a str),
+    /// A native directory path, taken as it is.
+    Path(&'a str),
+}
+
+impl<'a> Resources<'a> {
+    /// The text the importer passed.
+    pub fn text(self) -> &'a str {
+        match self {
+            Resources::Uri(s) | Resources::Path(s) => s,
+        }
+    }
 }
 
 /// The value references of every Real variable (the tests read them all at once).
@@ -134,21 +144,6 @@ pub(crate) fn real_value_references() -> Vec<u32> {
         .filter(|v| v.base == BaseType::Real)
         .map(|v| v.value_reference)
         .collect()
-}
-
-#[cfg(test)]
-impl Instantiation<'static> {
-    /// A co-simulation instance of this build named `name`, without resources (the tests').
-    pub(crate) fn named(name: &'static str, logging_on: bool) -> Self {
-        Instantiation {
-            vocabulary: &crate::fmi::fmi2::abi::VOCABULARY,
-            instance_name: Some(name),
-            fmu_type: CO_SIMULATION,
-            guid: Some(variables::GUID),
-            resource_location: None,
-            logging_on,
-        }
-    }
 }
 
 /// An instance of the FMU.
@@ -162,7 +157,9 @@ pub struct Instance {
     provisional: Option<Simulation>,
     /// The most crank-angle substeps one fmi2DoStep marches ([`MAX_SUBSTEPS_PER_STEP`]).
     max_substeps: f64,
-    /// Substeps marched by the steps so far, by the model's count (the tests of the bound).
+    /// Substeps marched by the steps so far, by the model's count: test builds only (the tests
+    /// of the bound read it; the FMU does not keep it).
+    #[cfg(test)]
     marched: f64,
     /// The shell's names of the calls.
     vocabulary: &'static Vocabulary,
@@ -206,7 +203,7 @@ impl Instance {
                 Status::Ok,
                 &format!(
                     "{f}(instanceName = {}, fmuType = {}, fmuGUID = {}, fmuResourceLocation = {}, loggingOn = {})",
-                    quoted(args.instance_name), args.fmu_type, quoted(args.guid), quoted(args.resource_location), words.booleans[usize::from(args.logging_on)]
+                    quoted(args.instance_name), (words.codes.fmu_type)(args.fmu_type), quoted(args.guid), quoted(args.resource_location.map(Resources::text)), words.booleans[usize::from(args.logging_on)]
                 ),
             );
         }
@@ -220,11 +217,10 @@ impl Instance {
                 return None;
             }
         };
-        if args.fmu_type != CO_SIMULATION {
-            let kind = if args.fmu_type == MODEL_EXCHANGE {
-                "Model Exchange".to_string()
-            } else {
-                format!("the unknown fmuType {}", args.fmu_type)
+        if args.fmu_type != FmuType::CoSimulation {
+            let kind = match args.fmu_type {
+                FmuType::Unknown(code) => format!("the unknown fmuType {code}"),
+                _ => "Model Exchange".to_string(),
             };
             logger.log(
                 Status::Error,
@@ -245,15 +241,18 @@ impl Instance {
         }
         Some(Instance {
             name: name.to_string(),
-            resource_location: super::resource_uri::for_instance(
-                f,
-                args.resource_location,
-                &mut logger,
-            ),
+            resource_location: match args.resource_location {
+                Some(Resources::Uri(uri)) => {
+                    super::resource_uri::for_instance(f, Some(uri), &mut logger)
+                }
+                Some(Resources::Path(path)) if !path.is_empty() => Some(path.into()),
+                _ => None,
+            },
             logger,
             state: InstanceState::start(),
             provisional: None,
             max_substeps: MAX_SUBSTEPS_PER_STEP,
+            #[cfg(test)]
             marched: 0.0,
             vocabulary: words,
             call: None,
@@ -534,7 +533,7 @@ impl Instance {
     // --- stepping and status ---------------------------------------------------------------
 
     /// Refuses a status kind this FMU does not answer.
-    fn no_such_status(&mut self, operation: Operation, kind: u32) -> Status {
+    fn no_such_status(&mut self, operation: Operation, kind: StatusKind) -> Status {
         let function = self.called(operation);
         let [real, boolean, step] = [
             Operation::GetRealStatus,
@@ -542,9 +541,15 @@ impl Instance {
             Operation::DoStep,
         ]
         .map(|op| self.named(op));
+        let code = self.vocabulary.codes.status_kind;
+        let (kind, time, terminated) = (
+            code(kind),
+            code(StatusKind::LastSuccessfulTime),
+            code(StatusKind::Terminated),
+        );
         self.refuse(
             Status::Discard,
-            format!("{function}: status kind {kind} is not answered by this function (only {real}(LastSuccessfulTime = 2) and {boolean}(Terminated = 3); {step} is never asynchronous)"),
+            format!("{function}: status kind {kind} is not answered by this function (only {real}(LastSuccessfulTime = {time}) and {boolean}(Terminated = {terminated}); {step} is never asynchronous)"),
         )
     }
 
@@ -553,12 +558,13 @@ impl Instance {
     fn status_kind(
         &mut self,
         operation: Operation,
-        kind: u32,
-        answered: Option<u32>,
+        kind: StatusKind,
+        answered: Option<StatusKind>,
     ) -> Result<(), Status> {
         self.allowed(operation)?;
         let function = self.called(operation);
-        self.trace(|| format!("{function}(kind = {kind})"));
+        let code = (self.vocabulary.codes.status_kind)(kind);
+        self.trace(|| format!("{function}(kind = {code})"));
         match answered == Some(kind) {
             true => Ok(()),
             false => Err(self.no_such_status(operation, kind)),
@@ -567,22 +573,24 @@ impl Instance {
 
     /// `fmi2GetStatus`, `fmi2GetIntegerStatus`, `fmi2GetStringStatus` (the `operation`): no kind
     /// is answered.
-    pub fn get_other_status(&mut self, operation: Operation, kind: u32) -> Status {
+    pub fn get_other_status(&mut self, operation: Operation, kind: StatusKind) -> Status {
         self.status_kind(operation, kind, None)
             .err()
             .unwrap_or(Status::Discard)
     }
 
     /// `fmi2GetRealStatus`: fmi2LastSuccessfulTime is the time the last step reached.
-    pub fn get_real_status(&mut self, kind: u32) -> Result<f64, Status> {
-        self.status_kind(Operation::GetRealStatus, kind, Some(LAST_SUCCESSFUL_TIME))?;
+    pub fn get_real_status(&mut self, kind: StatusKind) -> Result<f64, Status> {
+        let answered = Some(StatusKind::LastSuccessfulTime);
+        self.status_kind(Operation::GetRealStatus, kind, answered)?;
         Ok(self.time())
     }
 
     /// `fmi2GetBooleanStatus`: fmi2Terminated is true once fmi2Terminate was called (the FMU
     /// itself never asks to stop).
-    pub fn get_boolean_status(&mut self, kind: u32) -> Result<bool, Status> {
-        self.status_kind(Operation::GetBooleanStatus, kind, Some(TERMINATED))?;
+    pub fn get_boolean_status(&mut self, kind: StatusKind) -> Result<bool, Status> {
+        let answered = Some(StatusKind::Terminated);
+        self.status_kind(Operation::GetBooleanStatus, kind, answered)?;
         Ok(self.state.phase == Terminated)
     }
 

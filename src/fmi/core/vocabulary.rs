@@ -27,6 +27,65 @@ pub struct Vocabulary {
     pub last_successful_time: &'static str,
     /// How the standard numbers and names the variables.
     pub variables: Variables,
+    /// How the standard writes the core's kinds.
+    pub codes: Codes,
+}
+
+/// How a standard writes the core's kinds in messages.
+#[derive(Debug)]
+pub struct Codes {
+    /// The instantiation's kind argument (FMI 2's fmuType number).
+    pub fmu_type: fn(FmuType) -> String,
+    /// A status kind (FMI 2's fmi2StatusKind number).
+    pub status_kind: fn(StatusKind) -> String,
+}
+
+/// A kind of the core's with a variant for a value its standard does not define; shells map the
+/// others to their numbers with one table each.
+pub trait Coded: Copy + PartialEq {
+    /// The kind of a number the standard does not define.
+    fn unknown(code: u32) -> Self;
+    /// That number, for such a kind.
+    fn unknown_code(self) -> Option<u32>;
+}
+
+macro_rules! coded {
+    ($($kind:ident),*) => {$(
+        impl Coded for $kind {
+            fn unknown(code: u32) -> Self {
+                $kind::Unknown(code)
+            }
+            fn unknown_code(self) -> Option<u32> {
+                match self {
+                    $kind::Unknown(code) => Some(code),
+                    _ => None,
+                }
+            }
+        }
+    )*};
+}
+coded!(FmuType, StatusKind);
+
+/// The status an importer asks a status getter for (FMI 2's `fmi2StatusKind`; FMI 3 has no
+/// status getters). The FMU answers LastSuccessfulTime and Terminated.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StatusKind {
+    DoStepStatus,
+    PendingStatus,
+    LastSuccessfulTime,
+    Terminated,
+    /// A value the standard does not define, as the importer passed it.
+    Unknown(u32),
+}
+
+/// The kind of instance an importer asks for (FMI 2's `fmuType`; FMI 3 has a function per kind).
+/// The FMU is co-simulation only.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FmuType {
+    CoSimulation,
+    ModelExchange,
+    /// A value the standard does not define, as the importer passed it.
+    Unknown(u32),
 }
 
 /// How a standard numbers the core's variables and names their types.
@@ -47,6 +106,7 @@ impl Vocabulary {
         booleans: [&'static str; 2],
         last_successful_time: &'static str,
         variables: Variables,
+        codes: Codes,
     ) -> Vocabulary {
         Vocabulary {
             prefix,
@@ -56,6 +116,7 @@ impl Vocabulary {
             booleans,
             last_successful_time,
             variables,
+            codes,
         }
     }
 }

@@ -25,8 +25,11 @@
 
 use super::logger::c_sink;
 use super::types::*;
-use crate::fmi::core::instance::{Instantiation, Operation, Variables, Vocabulary};
+use crate::fmi::core::instance::{
+    Codes, FmuType, Instantiation, Operation, Resources, StatusKind, Variables, Vocabulary,
+};
 use crate::fmi::core::logger::Status;
+use crate::fmi::core::vocabulary::Coded;
 use crate::fmi::handles::{
     arg, debug_logging, exported, free_component, header_checked, model_exchange_refusals,
     new_component, slice, slice_mut, state_functions, string, with_instance,
@@ -78,7 +81,50 @@ pub static VOCABULARY: Vocabulary = Vocabulary::new(
         reference: |_, r| r,
         type_name: BaseType::name,
     },
+    Codes {
+        fmu_type: fmu_type_number,
+        status_kind: status_kind_number,
+    },
 );
+
+/// The `fmi2StatusKind` number of each of the core's status kinds: one table, read both ways.
+const STATUS_KINDS: [(fmi2StatusKind, StatusKind); 4] = [
+    (fmi2DoStepStatus, StatusKind::DoStepStatus),
+    (fmi2PendingStatus, StatusKind::PendingStatus),
+    (fmi2LastSuccessfulTime, StatusKind::LastSuccessfulTime),
+    (fmi2Terminated, StatusKind::Terminated),
+];
+/// The `fmi2Type` number of each of the core's FMU types.
+const FMU_TYPES: [(fmi2Type, FmuType); 2] = [
+    (fmi2ModelExchange, FmuType::ModelExchange),
+    (fmi2CoSimulation, FmuType::CoSimulation),
+];
+
+/// The core's kind of an FMI 2 number in `table`.
+fn from_code<T: Coded>(table: &[(u32, T)], code: u32) -> T {
+    let found = table.iter().find(|(c, _)| *c == code);
+    found.map_or(T::unknown(code), |&(_, x)| x)
+}
+
+/// The FMI 2 number of a core kind in `table` (an unknown one carries its own), for messages.
+fn to_code<T: Coded>(table: &[(u32, T)], kind: T) -> String {
+    let code = kind.unknown_code();
+    let code = code.or_else(|| table.iter().find(|(_, x)| *x == kind).map(|&(c, _)| c));
+    code.expect("every kind is in its table").to_string()
+}
+
+fn status_kind(value: fmi2StatusKind) -> StatusKind {
+    from_code(&STATUS_KINDS, value)
+}
+fn status_kind_number(kind: StatusKind) -> String {
+    to_code(&STATUS_KINDS, kind)
+}
+fn kind_of(value: fmi2Type) -> FmuType {
+    from_code(&FMU_TYPES, value)
+}
+fn fmu_type_number(kind: FmuType) -> String {
+    to_code(&FMU_TYPES, kind)
+}
 
 /// FMI 2.0 names every operation as the core does, but writes `FMUstate` and `DeSerialize`
 /// where FMI 3.0 (and the core) write `FMUState` and `Deserialize`.
@@ -140,9 +186,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let args = Instantiation {
             vocabulary: &VOCABULARY,
             instance_name: name.as_deref(),
-            fmu_type,
+            fmu_type: kind_of(fmu_type),
             guid: guid.as_deref(),
-            resource_location: location.as_deref(),
+            resource_location: location.as_deref().map(Resources::Uri),
             logging_on: logging_on != 0,
         };
         new_component(args, sink)
@@ -222,23 +268,23 @@ exported! {
     );
     fn fmi2GetStatus(kind: fmi2StatusKind, value: *mut fmi2Status) |inst, F| {
         arg!(inst, F, unsafe { slice_mut(value, 1) }, "value");
-        inst.get_other_status(Operation::GetStatus, kind)
+        inst.get_other_status(Operation::GetStatus, status_kind(kind))
     };
     fn fmi2GetRealStatus(kind: fmi2StatusKind, value: *mut fmi2Real) |inst, F| {
         let out = arg!(inst, F, unsafe { slice_mut(value, 1) }, "value");
-        inst.get_real_status(kind).map_or_else(|s| s, |t| put(out, t))
+        inst.get_real_status(status_kind(kind)).map_or_else(|s| s, |t| put(out, t))
     };
     fn fmi2GetIntegerStatus(kind: fmi2StatusKind, value: *mut fmi2Integer) |inst, F| {
         arg!(inst, F, unsafe { slice_mut(value, 1) }, "value");
-        inst.get_other_status(Operation::GetIntegerStatus, kind)
+        inst.get_other_status(Operation::GetIntegerStatus, status_kind(kind))
     };
     fn fmi2GetBooleanStatus(kind: fmi2StatusKind, value: *mut fmi2Boolean) |inst, F| {
         let out = arg!(inst, F, unsafe { slice_mut(value, 1) }, "value");
-        inst.get_boolean_status(kind).map_or_else(|s| s, |b| put(out, if b { fmi2True } else { fmi2False }))
+        inst.get_boolean_status(status_kind(kind)).map_or_else(|s| s, |b| put(out, if b { fmi2True } else { fmi2False }))
     };
     fn fmi2GetStringStatus(kind: fmi2StatusKind, value: *mut fmi2String) |inst, F| {
         arg!(inst, F, unsafe { slice_mut(value, 1) }, "value");
-        inst.get_other_status(Operation::GetStringStatus, kind)
+        inst.get_other_status(Operation::GetStringStatus, status_kind(kind))
     };
 
     // --- model exchange: exported (FMI 2.0.5 §2.3 wants every symbol) but not supported ------

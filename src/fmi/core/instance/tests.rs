@@ -4,6 +4,22 @@ use super::super::logger::tests::{memory_sink, Record};
 use super::*;
 use std::sync::{Arc, Mutex};
 
+// In this file, not beside Instantiation: the core's own code names no shell (the tests use FMI
+// 2's words for the messages they read).
+impl Instantiation<'static> {
+    /// A co-simulation instance of this build named `name`, without resources (the tests').
+    pub(crate) fn named(name: &'static str, logging_on: bool) -> Self {
+        Instantiation {
+            vocabulary: &crate::fmi::fmi2::abi::VOCABULARY,
+            instance_name: Some(name),
+            fmu_type: FmuType::CoSimulation,
+            guid: Some(variables::GUID),
+            resource_location: None,
+            logging_on,
+        }
+    }
+}
+
 fn instance(logging_on: bool) -> (Instance, Arc<Mutex<Vec<Record>>>) {
     let (sink, records) = memory_sink();
     let args = Instantiation::named("test", logging_on);
@@ -30,7 +46,7 @@ fn instance_is_send() {
 #[test]
 fn instantiate_refuses_with_a_reason() {
     let base = Instantiation {
-        resource_location: Some("file:///nowhere/resources/"),
+        resource_location: Some(Resources::Uri("file:///nowhere/resources/")),
         ..Instantiation::named("x", false)
     };
     let cases = [
@@ -44,14 +60,14 @@ fn instantiate_refuses_with_a_reason() {
         (Instantiation { guid: None, ..base }, "different builds"),
         (
             Instantiation {
-                fmu_type: MODEL_EXCHANGE,
+                fmu_type: FmuType::ModelExchange,
                 ..base
             },
             "Co-Simulation only",
         ),
         (
             Instantiation {
-                fmu_type: 7,
+                fmu_type: FmuType::Unknown(7),
                 ..base
             },
             "unknown fmuType 7",
@@ -81,11 +97,22 @@ fn instantiate_refuses_with_a_reason() {
     for location in [None, Some(""), Some("file:/a%20b"), Some("file:///x/")] {
         let (sink, _) = memory_sink();
         let args = Instantiation {
-            resource_location: location,
+            resource_location: location.map(Resources::Uri),
             ..base
         };
         assert!(Instance::instantiate(args, sink).is_some(), "{location:?}");
     }
+    // FMI 3's resource path is a native path, taken as it is.
+    let (sink, _) = memory_sink();
+    let args = Instantiation {
+        resource_location: Some(Resources::Path("/x/resources/")),
+        ..base
+    };
+    let inst = Instance::instantiate(args, sink).unwrap();
+    assert_eq!(
+        inst.resource_location(),
+        Some(std::path::Path::new("/x/resources/"))
+    );
 }
 
 #[test]
@@ -100,7 +127,10 @@ fn illegal_sequences_are_refused_and_change_nothing() {
         inst.get_real(&[vr("piston.diameter")], &mut x),
         Status::Error
     );
-    assert_eq!(inst.get_real_status(2), Err(Status::Error));
+    assert_eq!(
+        inst.get_real_status(StatusKind::LastSuccessfulTime),
+        Err(Status::Error)
+    );
     assert_eq!(inst.phase(), Instantiated);
     assert_eq!(inst.setup_experiment(None, 0.0, Some(1.0)), Status::Ok);
     assert_eq!(inst.enter_initialization_mode(), Status::Ok);
@@ -206,7 +236,7 @@ fn debug_logging_controls_call_traces_and_refuses_unknown_categories() {
     );
     let (_, category, message) = last(&records);
     assert_eq!(category, "logStatusError");
-    assert!(message.contains("'bogus%%s'"), "escaped: {message}");
+    assert!(message.contains("'bogus%s'"), "plain text: {message}");
 }
 
 #[test]
