@@ -6,7 +6,7 @@ mod common;
 use common::{cycle, preset};
 use std::f64::consts::PI;
 use stirling_fmu::model::cycle::{log_mean_temperature, Model};
-use stirling_fmu::model::envelope::Category;
+use stirling_fmu::model::envelope::{Category, NoticeKind};
 use stirling_fmu::model::outputs::CycleAverages;
 use stirling_fmu::model::params::*;
 use stirling_fmu::model::simulation::{Simulation, MAX_GRID_INDEX};
@@ -438,21 +438,21 @@ fn crank_angle_limits_take_bounded_work() {
     assert!(Simulation::new(p, x, 0.0).is_err());
 }
 
-/// The regimes are notices with their own category and key, raised once, never errors.
+/// The regimes are notices with their own category and kind, raised once, never errors.
 #[test]
 fn regimes_are_notices() {
     let (p, i) = preset("omega");
     let x = inputs(300.0, 290.0, -i.speed, 0.0);
     let mut sim = Simulation::new(p, x, 0.0).unwrap();
     let notices = sim.take_notices();
-    let keyed = |key: &str| notices.iter().find(|n| n.key == key).cloned();
-    let t = keyed("T_cold_not_below_T_hot").expect("T_cold >= T_hot notice");
-    assert_eq!(t.category, Category::Regime);
-    let r = keyed("reversed_rotation").expect("reversed rotation notice");
-    assert_eq!(r.category, Category::Regime);
+    let kind = |k: NoticeKind| notices.iter().find(|n| n.kind == k).cloned();
+    let t = kind(NoticeKind::ColdNotBelowHot).expect("T_cold >= T_hot notice");
+    assert_eq!(t.category(), Category::Regime);
+    let r = kind(NoticeKind::ReversedRotation).expect("reversed rotation notice");
+    assert_eq!(r.category(), Category::Regime);
     assert!(notices.iter().all(|n| !n.message.is_empty()));
     for n in &notices {
-        assert!(Category::ALL.contains(&n.category));
+        assert!(Category::ALL.contains(&n.category()));
     }
     let mut y = x;
     y.T_cold = 310.0;
@@ -461,17 +461,17 @@ fn regimes_are_notices() {
     assert!(sim
         .take_notices()
         .iter()
-        .all(|n| n.category != Category::Regime));
+        .all(|n| n.category() != Category::Regime));
     // Equal temperatures are the regime too; a forward cooler is not.
     let (_, i) = preset("omega");
     let mut sim = Simulation::new(p, inputs(290.0, 290.0, i.speed, 0.0), 0.0).unwrap();
     assert!(sim
         .take_notices()
         .iter()
-        .any(|n| n.key == "T_cold_not_below_T_hot"));
+        .any(|n| n.kind == NoticeKind::ColdNotBelowHot));
     let mut sim = Simulation::new(p, i, 0.0).unwrap();
     assert!(sim
         .take_notices()
         .iter()
-        .all(|n| n.category != Category::Regime));
+        .all(|n| n.category() != Category::Regime));
 }

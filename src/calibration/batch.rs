@@ -154,7 +154,7 @@ impl Batch {
         let values = super::values_of(&self.outputs, &p, &i, &outputs)?;
         let flags = envelope::check(&model, &constants)
             .iter()
-            .fold(0, |f, w| f | flag(w.category));
+            .fold(0, |f, n| f | flag(n.category()));
         Ok((values, flags))
     }
 
@@ -186,7 +186,7 @@ impl Batch {
             Err(e) => format!("refused: {e}"),
             Ok((model, constants)) => envelope::check(&model, &constants)
                 .iter()
-                .map(|w| format!("{}: {}", w.category.name(), w.message))
+                .map(|n| format!("{}: {}", n.category().name(), n.message))
                 .collect::<Vec<_>>()
                 .join("\n"),
         }

@@ -32,14 +32,84 @@ impl Category {
     }
 }
 
-/// A notice a simulation raised: its category, the key it is raised once under, and the reason.
+/// Every notice the model raises, declared once: its category, and so its log category in the
+/// FMU, follow from it by exhaustive matches (a new kind without them does not compile). Each kind
+/// is raised once per simulation.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
+pub enum NoticeKind {
+    /// T_cold outside the gas property fits' temperature range.
+    TColdOutsideFits,
+    /// T_hot outside the gas property fits' temperature range.
+    THotOutsideFits,
+    /// The pressure swing outside the gas property fits' pressure range.
+    PressureOutsideFits,
+    /// The regenerator Reynolds number outside Tanaka's wire-mesh data.
+    RegeneratorReynolds,
+    /// The gas-spring Peclet number below Kornhauser & Smith's fit.
+    HysteresisPeclet,
+    /// The cooler's Reynolds number beyond the Blasius friction factor.
+    CoolerReynolds,
+    /// The freezer's Reynolds number beyond the Blasius friction factor.
+    FreezerReynolds,
+    /// The passage's Reynolds number beyond the Blasius friction factor.
+    PassageReynolds,
+    /// T_cold ≥ T_hot: the "cold" end is heated.
+    ColdNotBelowHot,
+    /// A negative speed: the machine turns backwards.
+    ReversedRotation,
+    /// The crank_angle input is ignored (crank_angle_source = integrated).
+    CrankAngleIgnored,
+    /// A driven crank_angle does not continue the shaft path.
+    CrankAngleJump,
+    /// The speed input is ignored (a regulating control mode sets the speed).
+    SpeedIgnored,
+}
+
+impl NoticeKind {
+    /// Every kind.
+    pub const ALL: [NoticeKind; 13] = [
+        NoticeKind::TColdOutsideFits,
+        NoticeKind::THotOutsideFits,
+        NoticeKind::PressureOutsideFits,
+        NoticeKind::RegeneratorReynolds,
+        NoticeKind::HysteresisPeclet,
+        NoticeKind::CoolerReynolds,
+        NoticeKind::FreezerReynolds,
+        NoticeKind::PassageReynolds,
+        NoticeKind::ColdNotBelowHot,
+        NoticeKind::ReversedRotation,
+        NoticeKind::CrankAngleIgnored,
+        NoticeKind::CrankAngleJump,
+        NoticeKind::SpeedIgnored,
+    ];
+
+    /// What the notice is about.
+    pub fn category(self) -> Category {
+        use NoticeKind::*;
+        match self {
+            TColdOutsideFits | THotOutsideFits | PressureOutsideFits | RegeneratorReynolds
+            | HysteresisPeclet | CoolerReynolds | FreezerReynolds | PassageReynolds => {
+                Category::Validity
+            }
+            ColdNotBelowHot | ReversedRotation => Category::Regime,
+            CrankAngleIgnored | CrankAngleJump | SpeedIgnored => Category::Input,
+        }
+    }
+}
+
+/// A notice a simulation raised: its kind and the full reason.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Notice {
-    pub category: Category,
-    /// What it is about (each key is raised once per simulation).
-    pub key: String,
+    pub kind: NoticeKind,
     /// The full reason.
     pub message: String,
+}
+
+impl Notice {
+    /// What the notice is about.
+    pub fn category(&self) -> Category {
+        self.kind.category()
+    }
 }
 
 /// Regenerator Reynolds numbers of Tanaka et al.'s oscillating-flow wire-mesh data (about 10 to
@@ -50,30 +120,19 @@ pub const BLASIUS_MAX_REYNOLDS: f64 = 1.0e5;
 /// Kornhauser & Smith fitted their Nusselt correlation for Pe_ω above this.
 pub const KORNHAUSER_MIN_PECLET: f64 = 100.0;
 
-/// One reason to warn.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Warning {
-    pub category: Category,
-    /// What is out of range (warned once per simulation).
-    pub key: &'static str,
-    /// The full reason.
-    pub message: String,
-}
-
 /// Every envelope violation and regime notice at these cycle constants.
-pub fn check(model: &Model, c: &CycleConstants) -> Vec<Warning> {
+pub fn check(model: &Model, c: &CycleConstants) -> Vec<Notice> {
     let mut out = regimes(c);
     let gas = model.gas.validity();
     let op = c.operating_point;
     let species = || format!("{:?}", model.gas.species).to_lowercase();
-    for (key, name, t) in [
-        ("T_cold", "T_cold", op.T_cold),
-        ("T_hot", "T_hot", op.T_hot),
+    for (kind, name, t) in [
+        (NoticeKind::TColdOutsideFits, "T_cold", op.T_cold),
+        (NoticeKind::THotOutsideFits, "T_hot", op.T_hot),
     ] {
         if t < gas.temperature_min || t > gas.temperature_max {
-            out.push(Warning {
-                category: Category::Validity,
-                key,
+            out.push(Notice {
+                kind,
                 message: format!(
                     "{name} = {t} K is outside the {} property fits' range {}..{} K",
                     species(),
@@ -84,9 +143,8 @@ pub fn check(model: &Model, c: &CycleConstants) -> Vec<Warning> {
         }
     }
     if c.min_pressure < gas.pressure_min || c.max_pressure > gas.pressure_max {
-        out.push(Warning {
-            category: Category::Validity,
-            key: "pressure",
+        out.push(Notice {
+            kind: NoticeKind::PressureOutsideFits,
             message: format!(
                 "the pressure swing {:.4e}..{:.4e} Pa leaves the {} property fits' range {:.1e}..{:.1e} Pa",
                 c.min_pressure,
@@ -100,9 +158,8 @@ pub fn check(model: &Model, c: &CycleConstants) -> Vec<Warning> {
     let (lo, hi) = REGENERATOR_REYNOLDS;
     let re = c.regenerator_reynolds_max;
     if op.speed != 0.0 && (re < lo || re > hi) {
-        out.push(Warning {
-            category: Category::Validity,
-            key: "regenerator_reynolds",
+        out.push(Notice {
+            kind: NoticeKind::RegeneratorReynolds,
             message: format!(
                 "the regenerator Reynolds number (at the largest flow) {re:.3} is outside {lo}..{hi}, the range of Tanaka's wire-mesh correlations"
             ),
@@ -113,30 +170,29 @@ pub fn check(model: &Model, c: &CycleConstants) -> Vec<Warning> {
         && op.speed != 0.0
         && c.hysteresis_peclet < KORNHAUSER_MIN_PECLET
     {
-        out.push(Warning {
-            category: Category::Validity,
-            key: "hysteresis_peclet",
+        out.push(Notice {
+            kind: NoticeKind::HysteresisPeclet,
             message: format!(
                 "the gas-spring Peclet number {:.3} is below {KORNHAUSER_MIN_PECLET}, where Kornhauser & Smith's fit was made",
                 c.hysteresis_peclet
             ),
         });
     }
-    for (key, name, bundle, viscosity) in [
+    for (kind, name, bundle, viscosity) in [
         (
-            "cooler_reynolds",
+            NoticeKind::CoolerReynolds,
             "cooler",
             &model.geometry.cooler,
             c.hot.viscosity,
         ),
         (
-            "freezer_reynolds",
+            NoticeKind::FreezerReynolds,
             "freezer",
             &model.geometry.freezer,
             c.cold.viscosity,
         ),
         (
-            "passage_reynolds",
+            NoticeKind::PassageReynolds,
             "passage",
             &model.geometry.passage,
             c.hot.viscosity,
@@ -147,9 +203,8 @@ pub fn check(model: &Model, c: &CycleConstants) -> Vec<Warning> {
         }
         let re = bundle.reynolds(c.max_regenerator_flow, viscosity);
         if re > BLASIUS_MAX_REYNOLDS {
-            out.push(Warning {
-                category: Category::Validity,
-                key,
+            out.push(Notice {
+                kind,
                 message: format!(
                     "the {name} Reynolds number {re:.4e} exceeds {BLASIUS_MAX_REYNOLDS:e}, the range of the Blasius friction factor"
                 ),
@@ -159,15 +214,14 @@ pub fn check(model: &Model, c: &CycleConstants) -> Vec<Warning> {
     out
 }
 
-/// The regime notices: T_cold ≥ T_hot (keys `T_cold_not_below_T_hot`) and a negative speed
-/// (`reversed_rotation`).
-fn regimes(c: &CycleConstants) -> Vec<Warning> {
+/// The regime notices: T_cold ≥ T_hot ([`NoticeKind::ColdNotBelowHot`]) and a negative speed
+/// ([`NoticeKind::ReversedRotation`]).
+fn regimes(c: &CycleConstants) -> Vec<Notice> {
     let op = c.operating_point;
     let mut out = Vec::new();
     if op.T_cold >= op.T_hot {
-        out.push(Warning {
-            category: Category::Regime,
-            key: "T_cold_not_below_T_hot",
+        out.push(Notice {
+            kind: NoticeKind::ColdNotBelowHot,
             message: format!(
                 "T_cold = {} K is not below T_hot = {} K: the same equations run (the leaks between the ends vanish at equal temperatures and reverse beyond; the Carnot fraction is then <= 0 by its convention)",
                 op.T_cold, op.T_hot
@@ -175,9 +229,8 @@ fn regimes(c: &CycleConstants) -> Vec<Warning> {
         });
     }
     if op.speed < 0.0 {
-        out.push(Warning {
-            category: Category::Regime,
-            key: "reversed_rotation",
+        out.push(Notice {
+            kind: NoticeKind::ReversedRotation,
             message: format!(
                 "speed = {} rad/s: the machine turns backwards (the crank angle decreases, the phase relation reverses, the expansion end is heated by the cycle)",
                 op.speed

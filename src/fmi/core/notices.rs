@@ -5,7 +5,7 @@
 //! | category | notice |
 //! |---|---|
 //! | `logNoticeRange` | the operating point left the range of a correlation or of the gas property fits |
-//! | `logNoticeIgnoredInput` | a `crank_angle` input is ignored (`crank_angle_source = integrated`) |
+//! | `logNoticeIgnoredInput` | a `crank_angle` input is ignored (`crank_angle_source = integrated`), or the `speed` input (a regulating `control.mode`) |
 //! | `logNoticeCrankAngleJump` | a driven `crank_angle` does not continue the shaft path |
 //! | `logNoticeRegime` | `T_cold` ≥ `T_hot`: the "cold" end is heated |
 //! | `logNoticeReversedRotation` | a negative `speed` turns the machine backwards |
@@ -16,18 +16,22 @@
 //! refusal.
 
 use super::logger::{Category, Status};
-use crate::model::envelope::{self, Notice};
+use crate::model::envelope::{Notice, NoticeKind};
 use crate::model::params::NoticeStatus;
 
-/// The log category of a notice the model raised: its category, refined by its key for the
-/// regimes and the inputs (each has its own log category).
+/// The log category of a notice the model raised: one arm per kind, so a new kind without a
+/// category does not compile.
 pub fn category_of(notice: &Notice) -> Category {
-    match (notice.category, notice.key.as_str()) {
-        (envelope::Category::Validity, _) => Category::NoticeRange,
-        (envelope::Category::Regime, "reversed_rotation") => Category::NoticeReversedRotation,
-        (envelope::Category::Regime, _) => Category::NoticeRegime,
-        (envelope::Category::Input, "crank_angle_jump") => Category::NoticeCrankAngleJump,
-        (envelope::Category::Input, _) => Category::NoticeIgnoredInput,
+    use NoticeKind::*;
+    match notice.kind {
+        TColdOutsideFits | THotOutsideFits | PressureOutsideFits | RegeneratorReynolds
+        | HysteresisPeclet | CoolerReynolds | FreezerReynolds | PassageReynolds => {
+            Category::NoticeRange
+        }
+        ColdNotBelowHot => Category::NoticeRegime,
+        ReversedRotation => Category::NoticeReversedRotation,
+        CrankAngleIgnored | SpeedIgnored => Category::NoticeIgnoredInput,
+        CrankAngleJump => Category::NoticeCrankAngleJump,
     }
 }
 
@@ -46,31 +50,21 @@ mod tests {
     use super::*;
     use crate::model::envelope::Category as Model;
 
-    fn notice(category: Model, key: &str) -> Notice {
-        Notice {
-            category,
-            key: key.into(),
-            message: String::new(),
-        }
-    }
-
     #[test]
     fn model_notices_have_their_categories() {
-        for (category, key, name) in [
-            (Model::Input, "crank_angle_ignored", "logNoticeIgnoredInput"),
-            (Model::Input, "crank_angle_jump", "logNoticeCrankAngleJump"),
-            (Model::Regime, "T_cold_not_below_T_hot", "logNoticeRegime"),
-            (
-                Model::Regime,
-                "reversed_rotation",
-                "logNoticeReversedRotation",
-            ),
-            (Model::Validity, "T_cold", "logNoticeRange"),
-            (Model::Validity, "pressure", "logNoticeRange"),
-            (Model::Validity, "regenerator_reynolds", "logNoticeRange"),
-            (Model::Validity, "hysteresis_peclet", "logNoticeRange"),
-        ] {
-            assert_eq!(category_of(&notice(category, key)).name(), name, "{key}");
+        for kind in NoticeKind::ALL {
+            let notice = Notice {
+                kind,
+                message: String::new(),
+            };
+            let name = match (kind, kind.category()) {
+                (_, Model::Validity) => "logNoticeRange",
+                (NoticeKind::ReversedRotation, Model::Regime) => "logNoticeReversedRotation",
+                (_, Model::Regime) => "logNoticeRegime",
+                (NoticeKind::CrankAngleJump, Model::Input) => "logNoticeCrankAngleJump",
+                (_, Model::Input) => "logNoticeIgnoredInput",
+            };
+            assert_eq!(category_of(&notice).name(), name, "{kind:?}");
         }
     }
 }

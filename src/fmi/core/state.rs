@@ -30,7 +30,8 @@ use serde::{Deserialize, Serialize};
 pub const MAGIC: [u8; 8] = *b"STIRLFMU";
 /// Bumped whenever [`InstanceState`]'s serialized shape or anything inside it changes. Version 6
 /// keeps the shaft position as an integer grid index and a fraction of a substep (and the
-/// substeps turned likewise) instead of one unwrapped angle; version 5
+/// substeps turned likewise) instead of one unwrapped angle, and the notices raised by their
+/// kind (an enum index) instead of a string key; version 5
 /// adds the recorded pV loop (which inputs were in force along the last completed revolution);
 /// version 4 holds the parameters once (registry) and the model's notices as data (envelope);
 /// versions 2 and 3 each had one of the two, version 1 neither.

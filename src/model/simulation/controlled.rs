@@ -7,7 +7,7 @@ use super::electrical::steady_cycle_with_drive;
 use super::march::steady_cycle;
 use super::{ModelError, Simulation};
 use crate::model::control::{self, ControlMode};
-use crate::model::envelope::Category;
+use crate::model::envelope::NoticeKind;
 use crate::model::params::Inputs;
 
 impl Simulation {
@@ -27,7 +27,7 @@ impl Simulation {
         }
         if inputs.speed.to_bits() != self.state.control.start_input.to_bits() {
             let mode = self.state.parameters.control.mode;
-            self.state.notice(Category::Input, "speed_ignored", || format!(
+            self.state.notice(NoticeKind::SpeedIgnored, || format!(
                 "the speed input is ignored with control.mode = {}: the controller sets the speed (output speed_command); set control.mode = speed to drive it",
                 match mode { ControlMode::ColdTemperature => "cold_temperature", _ => "bus_power" }
             ));

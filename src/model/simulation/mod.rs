@@ -8,7 +8,7 @@
 use super::balance::{self, Energies};
 use super::cycle::pv_loop::{PvLoop, PV_LOOP_POINTS};
 use super::cycle::{CycleConstants, Instant, Model};
-use super::envelope::{self, Category, Notice};
+use super::envelope::{self, Notice, NoticeKind};
 use super::outputs::{CycleAverages, EnergyTotals, Outputs};
 use super::params::{CrankAngleSource, Inputs, ParameterError, Parameters, TimeResolution};
 use march::{accumulate, instant_at, march, CompensatedSum, Grid, RevolutionIntegral};
@@ -55,7 +55,8 @@ struct State {
     totals_compensation: EnergyTotals,
     /// Substeps turned since the start.
     turned: Turned,
-    warned: BTreeSet<String>,
+    /// The notices raised so far (each is raised once).
+    warned: BTreeSet<NoticeKind>,
     pending_notices: Vec<Notice>,
     /// Which inputs were in force along the revolution shown by the pV outputs and along the
     /// one under way, if that began at a boundary (then it is a whole one when it closes).
@@ -68,12 +69,6 @@ struct State {
 }
 
 impl State {
-    /// Records the warning `key` as raised; true the first time. No allocation once raised (the
-    /// check comes every step a driven crank angle or an operating point outside a range does).
-    fn first_warning(&mut self, key: &str) -> bool {
-        !self.warned.contains(key) && self.warned.insert(key.to_string())
-    }
-
     /// Adds the energies `input` and `net_cooling` \[J\] to the running totals, compensated.
     #[inline(always)]
     fn add_totals(&mut self, input: f64, net_cooling: f64) {
@@ -111,12 +106,12 @@ impl State {
         };
     }
 
-    /// Queues a notice the first time its key is raised.
-    fn notice(&mut self, category: Category, key: &str, message: impl FnOnce() -> String) {
-        if self.first_warning(key) {
+    /// Queues a notice the first time its kind is raised. No allocation once raised (the check
+    /// comes every step a driven crank angle or an operating point outside a range does).
+    fn notice(&mut self, kind: NoticeKind, message: impl FnOnce() -> String) {
+        if self.warned.insert(kind) {
             self.pending_notices.push(Notice {
-                category,
-                key: key.to_string(),
+                kind,
                 message: message(),
             });
         }
@@ -305,7 +300,7 @@ impl Simulation {
         };
         let integrated = self.state.parameters.crank_angle_source == CrankAngleSource::Integrated;
         if integrated && inputs.crank_angle.to_bits() != self.state.inputs.crank_angle.to_bits() {
-            self.state.notice(Category::Input, "crank_angle_ignored", || {
+            self.state.notice(NoticeKind::CrankAngleIgnored, || {
                 "the crank_angle input is ignored with crank_angle_source = integrated (the shaft turns with speed from the start angle); set crank_angle_source = input to drive it".into()
             });
         }
@@ -405,7 +400,7 @@ impl Simulation {
             self.state.inputs.crank_angle,
             self.state.shaft.angle(self.constants.substeps),
         );
-        self.state.notice(Category::Input, "crank_angle_jump", || format!(
+        self.state.notice(NoticeKind::CrankAngleJump, || format!(
             "the crank_angle input ({driven} rad) does not continue the shaft path ({reached} rad, modulo 2 pi): the revolution under way restarts; drive crank_angle as theta(t) or set crank_angle_source = integrated"
         ));
         start
@@ -593,7 +588,7 @@ impl Simulation {
     }
 
     /// Notices raised since the last call, oldest first: a correlation's or the gas fits' range
-    /// left, a regime entered (T_cold ≥ T_hot, reversed rotation), an input ignored. Each key is
+    /// left, a regime entered (T_cold ≥ T_hot, reversed rotation), an input ignored. Each kind is
     /// raised once per simulation; none of them is an error.
     pub fn take_notices(&mut self) -> Vec<Notice> {
         std::mem::take(&mut self.state.pending_notices)
@@ -605,8 +600,8 @@ impl Simulation {
     }
 
     fn check_envelope(&mut self) {
-        for w in envelope::check(&self.model, &self.constants) {
-            self.state.notice(w.category, w.key, || w.message);
+        for n in envelope::check(&self.model, &self.constants) {
+            self.state.notice(n.kind, || n.message);
         }
     }
 
