@@ -263,8 +263,8 @@ def control_modes(fmu: Fmu, steps: int = 200) -> None:
     if "control.mode" not in fmu.vr:
         out("us_per_dostep_1s_changing_control", "n/a (no control.mode in this FMU)")
         return
-    enums = {v.name: {i.name: int(i.value) for i in v.declaredType.items}
-             for v in fmu.description.modelVariables if v.name in ("control.mode", "time_resolution", "drive.model")}
+    enums = {name: {i.name: i.value for i in fmu.description.variable(name).items}
+             for name in ("control.mode", "time_resolution", "drive.model")}
 
     def median_us(mode: str, resolution: str) -> float:
         slave = fmu.slave()
@@ -275,7 +275,7 @@ def control_modes(fmu: Fmu, steps: int = 200) -> None:
             slave.setInteger([fmu.vr[name]], [enums[name][item]])
         slave.exitInitializationMode()
         t_cold = [fmu.vr["T_cold"]]
-        base = float(fmu.start["T_cold"])
+        base = float(fmu.description.variable("T_cold").start)
         clock = time.perf_counter_ns
         t, times = 0.0, []
         gc.disable()

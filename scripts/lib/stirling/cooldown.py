@@ -204,7 +204,7 @@ def cooldown(stop_time: float = 1800.0, step: float = 0.1, t_hot: float = 300.0,
     head = head or DetectorHead()
     controller = controller or SpeedController()
     md = fmu.model_description(fmu_path)
-    vr = {v.name: v.valueReference for v in md.modelVariables}
+    vr = {v.name: v.value_reference for v in md.variables}
     overrides = {"charge_mode": "fixed_mass", "T_hot": t_hot, "T_cold": t_start, "speed": 0.0}
     overrides.update(fmu_control(control, power, controller))
     own = control != "python"
@@ -213,19 +213,18 @@ def cooldown(stop_time: float = 1800.0, step: float = 0.1, t_hot: float = 300.0,
     values = fmu.start_values(preset, overrides, fmu_path)
     log = cli.FmuLog()
     unzipped = fmpy.extract(str(fmu_path))
-    slave = fmpy.instantiate_fmu(unzipped, md, "CoSimulation", logger=log)
+    slave = fmpy.instantiate_fmu(unzipped, fmu.fmpy_description(fmu_path), "CoSimulation", logger=log)
     try:
         slave.setupExperiment(startTime=0.0)
         slave.enterInitializationMode()
-        by_name = {v.name: v for v in md.modelVariables}
         for name, value in values.items():
-            v = by_name[name]
+            v = md.variable(name)
             if v.type in ("Integer", "Enumeration"):
-                slave.setInteger([v.valueReference], [int(value)])
+                slave.setInteger([v.value_reference], [int(value)])
             elif v.type == "Boolean":
-                slave.setBoolean([v.valueReference], [bool(value)])
+                slave.setBoolean([v.value_reference], [bool(value)])
             else:
-                slave.setReal([v.valueReference], [float(value)])
+                slave.setReal([v.value_reference], [float(value)])
         slave.exitInitializationMode()
     except Exception as e:  # noqa: BLE001 - fmpy raises on a refusal; the FMU says why
         raise log.refusal(e) from None

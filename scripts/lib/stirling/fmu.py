@@ -14,17 +14,23 @@ from .errors import UserError
 from .paths import FMU_PATH, PRESETS, ROOT  # noqa: F401 - re-exported for the verbs
 from .values import resolved, start_values  # noqa: F401 - re-exported
 
-_description_cache: dict[str, object] = {}
+_fmpy_cache: dict[str, object] = {}
 
 
-def model_description(fmu: Path = FMU_PATH):
-    """fmpy's model description of the FMU (cached)."""
+def model_description(fmu: Path = FMU_PATH) -> desc.Description:
+    """The FMU's model description, read by the project's one reader (stirling.description)."""
+    return desc.read(fmu)
+
+
+def fmpy_description(fmu: Path = FMU_PATH):
+    """fmpy's own object for the FMU's description (cached), only to hand to fmpy's functions
+    that require it (fmpy.instantiate_fmu); every fact is read from model_description."""
     key = str(fmu)
-    if key not in _description_cache:
+    if key not in _fmpy_cache:
         if not Path(fmu).exists():
             raise UserError(f"{fmu} does not exist: build it with scripts/build-fmu")
-        _description_cache[key] = fmpy.read_model_description(str(fmu))
-    return _description_cache[key]
+        _fmpy_cache[key] = fmpy.read_model_description(str(fmu))
+    return _fmpy_cache[key]
 
 
 def period(values: dict) -> float:

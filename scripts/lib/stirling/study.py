@@ -31,7 +31,7 @@ import zipfile
 from dataclasses import dataclass
 from pathlib import Path
 
-from . import cli, paths
+from . import cli, description, paths
 
 fmpy = cli.lazy("fmpy")
 np = cli.lazy("numpy")
@@ -66,8 +66,10 @@ class _Extracted:
         archive = Path(self.dir) / "model.fmu"
         archive.write_bytes(package.data)
         self.unzipdir = fmpy.extract(str(archive), unzipdir=str(Path(self.dir) / "unzipped"))
+        # fmpy's own object only for fmpy's instantiate_fmu and simulate_fmu, which require it;
+        # the facts come from the project's reader
         self.md = fmpy.read_model_description(self.unzipdir, validate=False)
-        self.speed_start = float(next(v.start for v in self.md.modelVariables if v.name == "speed"))
+        self.speed_start = float(description.read(archive).variable("speed").start)
         self.local = threading.local()
 
     def instance(self):
