@@ -1,7 +1,6 @@
 //! The conformance harness of the C ABI, the same for every standard (test builds only): one
 //! alphabet of calls ([`Call`]), one executor ([`Harness`]) with the invariants that hold after
-//! every call, and two generators of call sequences: a fixed-seed one for many cheap sequences
-//! ([`sequences`]) and proptest's, with shrinking and the costlier invariants ([`properties`]).
+//! every call, and one generator of call sequences: proptest's, with shrinking ([`properties`]).
 //!
 //! A standard enters through a small adapter, an [`Abi`]: each neutral call made through that
 //! standard's exported functions. Value references are the core's (one space per type, as in
@@ -9,7 +8,6 @@
 //! `fmi3::conformance` instantiate the same tests with their adapter.
 
 pub(crate) mod properties;
-pub(crate) mod sequences;
 pub(crate) mod suite;
 
 use crate::fmi::core::instance::Instance;

@@ -1,18 +1,10 @@
 //! The conformance tests of one standard, instantiated by its shell with its adapter. Apart from
 //! the harness (`super`) so that the harness's file names none of the generators that use it.
 
-/// The tests of a standard, from its adapter: the random call sequences
-/// ([`super::sequences::random_call_sequences_never_crash`]) and the property tests
+/// The tests of a standard, from its adapter: the property tests
 /// ([`super::properties::random_sequences_keep_the_properties`]) through its ABI.
 macro_rules! conformance_tests {
     ($abi:ty) => {
-        /// Random call sequences through this standard's ABI never crash (see
-        /// `conformance::sequences` for what they check).
-        #[test]
-        fn random_call_sequences_never_crash() {
-            $crate::fmi::conformance::sequences::random_call_sequences_never_crash::<$abi>();
-        }
-
         /// Random call sequences through this standard's ABI keep the properties of
         /// `conformance::properties`.
         #[test]

@@ -1,5 +1,5 @@
 //! The FMI 2.0 adapter of the conformance harness (`crate::fmi::conformance`), and its tests:
-//! the random call sequences and the property tests through the fmi2 ABI.
+//! the property tests (random call sequences) through the fmi2 ABI.
 
 use super::abi::*;
 use super::types::*;

@@ -1,5 +1,5 @@
 //! The FMI 3.0 adapter of the conformance harness (`crate::fmi::conformance`), and its tests:
-//! the random call sequences and the property tests through the fmi3 ABI, the pV-loop arrays
+//! the property tests (random call sequences) through the fmi3 ABI, the pV-loop arrays
 //! included.
 
 use super::abi::*;
