@@ -15,7 +15,13 @@
 //!   and the standard's form (FMI 2: a printf format, every `%` escaped).
 //!
 //! And over all the cases, every kind of outcome is reached (OK, Warning, Discard, Error), not
-//! only refusals. The case count (2048 per standard, about 0.2 s) is small enough for the
+//! only refusals.
+//!
+//! It replaced two generators (a hand-rolled one with the message checks, logging on; this one
+//! with the state checks, logging off), which found different defects. Injected one at a time:
+//! FMI 2's `%` left unescaped was found by the hand-rolled one only, SetFMUstate not rewinding
+//! the simulation by this one only, and a refused two-value Set that kept the first value by
+//! neither (it needs two values and the state check together); this generator finds all three. The case count (2048 per standard, about 0.2 s) is small enough for the
 //! valgrind memcheck of `scripts/test`, which halves it; `PROPTEST_CASES` sets it.
 
 use super::{references, Abi, Call, Harness};
