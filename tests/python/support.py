@@ -31,12 +31,13 @@ if not FMU.exists():
 
 DECLARED_CATEGORIES = {name for name, _ in description.read(FMU).categories}
 
-MD = fmpy.read_model_description(str(FMU))
-VARS = {v.name: v for v in MD.modelVariables}
-REALS = [v for v in MD.modelVariables if v.type == "Real"]
-OUTPUTS = [v.name for v in MD.modelVariables if v.causality == "output"]
+# The FMU's description through the project's one reader (stirling.description).
+MD = description.read(FMU)
+VARS = MD.by_name
+REALS = [v for v in MD.variables if v.type == "Real"]
+OUTPUTS = [v.name for v in MD.variables if v.causality == "output"]
 CYCLE = [n for n in OUTPUTS if n.startswith("cycle.")]
-ENUMS = {t.name: {i.name: int(i.value) for i in t.items} for t in MD.typeDefinitions}
+ENUMS = {name: {i.name: i.value for i in items} for name, items in MD.types.items()}
 
 _unzipped = None
 
@@ -76,7 +77,7 @@ class Slave:
         self.fmu = FMU2Slave(
             guid=guid or MD.guid,
             unzipDirectory=unzip_dir(),
-            modelIdentifier=MD.coSimulation.modelIdentifier,
+            modelIdentifier=MD.identifier,
             instanceName=name,
         )
         self.callbacks = make_callbacks(self.key)
@@ -93,18 +94,18 @@ class Slave:
 
     # values by name
     def vr(self, name):
-        return VARS[name].valueReference
+        return VARS[name].value_reference
 
     def get(self, *names):
         out = []
         for n in names:
             v = VARS[n]
             if v.type == "Real":
-                out.append(self.fmu.getReal([v.valueReference])[0])
+                out.append(self.fmu.getReal([v.value_reference])[0])
             elif v.type == "Boolean":
-                out.append(bool(self.fmu.getBoolean([v.valueReference])[0]))
+                out.append(bool(self.fmu.getBoolean([v.value_reference])[0]))
             else:
-                out.append(self.fmu.getInteger([v.valueReference])[0])
+                out.append(self.fmu.getInteger([v.value_reference])[0])
         return out[0] if len(out) == 1 else out
 
     def set(self, **values):
@@ -113,11 +114,11 @@ class Slave:
         for key, value in values.items():
             v = VARS[key.replace("__", ".")]
             if v.type == "Real":
-                s = status_of(self.fmu.setReal, [v.valueReference], [value])
+                s = status_of(self.fmu.setReal, [v.value_reference], [value])
             elif v.type == "Boolean":
-                s = status_of(self.fmu.setBoolean, [v.valueReference], [value])
+                s = status_of(self.fmu.setBoolean, [v.value_reference], [value])
             else:
-                s = status_of(self.fmu.setInteger, [v.valueReference], [value])
+                s = status_of(self.fmu.setInteger, [v.value_reference], [value])
             worst = max(worst, s)
         return worst
 
@@ -130,7 +131,7 @@ class Slave:
 
     def reals(self):
         """Every Real variable, in one batched call."""
-        return self.fmu.getReal([v.valueReference for v in REALS])
+        return self.fmu.getReal([v.value_reference for v in REALS])
 
     def start(self, start_time=0.0, stop_time=None, values=None):
         assert status_of(self.fmu.setupExperiment, None, start_time, stop_time) == OK
@@ -192,7 +193,7 @@ def make_callbacks(key):
 
 def library():
     """The shared library itself (for the functions fmpy's slave class does not bind)."""
-    path = Path(unzip_dir()) / "binaries" / "linux64" / f"{MD.coSimulation.modelIdentifier}.so"
+    path = Path(unzip_dir()) / "binaries" / "linux64" / f"{MD.identifier}.so"
     return ctypes.CDLL(str(path))
 
 

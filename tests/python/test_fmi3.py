@@ -44,10 +44,13 @@ def test_the_descriptions_agree_variable_by_variable():
     for name, v2 in VARS.items():
         v3 = VARS3[name]
         assert v3.type == kinds[v2.type], name
-        for attr in ("causality", "variability", "unit", "min", "max", "start", "declaredType"):
-            a, b = getattr(v2, attr, None), getattr(v3, attr, None)
+        # the project's reader of the FMI 2 description against fmpy's of the FMI 3 one
+        for ours, attr in (("causality", "causality"), ("variability", "variability"), ("unit", "unit"),
+                           ("min_text", "min"), ("max_text", "max"), ("start_text", "start"),
+                           ("declared_type", "declaredType")):
+            a, b = getattr(v2, ours) or None, getattr(v3, attr, None)
             if attr == "declaredType":
-                a, b = a and a.name, b and b.name
+                b = b and b.name
             if attr == "start" and v2.type == "Boolean":
                 a, b = str(a).lower() in ("true", "1"), str(b).lower() in ("true", "1")
             assert str(a) == str(b), (name, attr, a, b)
@@ -408,7 +411,7 @@ def test_each_fmus_documentation_names_its_own_references_and_types(tmp_path):
         assert "fmi2" not in z.read("modelDescription.xml").decode(), "FMI 3 names in the FMI 3 description"
     assert rows3 == {v.name: (v.valueReference, v.type + (f"[{v.dimensions[0].start}]" if v.dimensions else ""))
                      for v in MD3.modelVariables}
-    assert rows2 == {v.name: (v.valueReference, v.type) for v in VARS.values()}
+    assert rows2 == {v.name: (v.value_reference, v.type) for v in VARS.values()}
     (snippet,) = [html.unescape(c) for c in re.findall(r"<pre><code>(.*?)</code></pre>", page3, re.S) if "FMU3Slave" in c]
     shutil.copy(FMU3, tmp_path / "StirlingCryocooler.fmu")
     run = subprocess.run([sys.executable, "-c", snippet + "\nprint(len(p), len(v_c), len(v_e), min(p) > 0)"],

@@ -188,8 +188,8 @@ def test_batched_gets_of_every_variable_in_any_order_with_duplicates():
     s = started()
     assert s.step(0.0, H) == OK
     by_type = {}
-    for v in MD.modelVariables:
-        by_type.setdefault("Integer" if v.type == "Enumeration" else v.type, []).append(v.valueReference)
+    for v in MD.variables:
+        by_type.setdefault("Integer" if v.type == "Enumeration" else v.type, []).append(v.value_reference)
     get = {"Real": s.fmu.getReal, "Integer": s.fmu.getInteger, "Boolean": s.fmu.getBoolean}
     for kind, vrs in by_type.items():
         forward = get[kind](vrs)

@@ -10,7 +10,7 @@ import pytest
 
 from support import FMU, MD, ROOT, VARS, preset
 
-IDENTIFIER = MD.coSimulation.modelIdentifier
+IDENTIFIER = MD.identifier
 SO = f"binaries/linux64/{IDENTIFIER}.so"
 
 COMMON = """GetTypesPlatform GetVersion SetDebugLogging Instantiate FreeInstance SetupExperiment
@@ -51,7 +51,7 @@ def test_resources_are_the_presets(archive):
 
 def test_start_values_are_the_omega_preset():
     for name, value in preset("omega").items():
-        start = VARS[name].start
+        start = VARS[name].start_text
         if VARS[name].type == "Real":
             assert float(start) == value, name
         elif VARS[name].type == "Boolean":
@@ -92,7 +92,7 @@ def test_the_library_needs_only_the_c_runtime(archive, tmp_path):
 def test_documentation_covers_the_model_variables_presets_and_calibration(archive):
     # variable names may wrap after their dots and underscores (<wbr>)
     doc = archive.read("documentation/index.html").decode("utf-8").replace("<wbr>", "")
-    for v in MD.modelVariables:
+    for v in MD.variables:
         assert f"<code>{v.name}</code>" in doc, v.name
     for heading in ("Model reference", "Assumptions", "Variables", "Presets", "Calibration"):
         assert heading in doc, heading

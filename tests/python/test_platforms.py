@@ -20,7 +20,7 @@ import pytest
 from support import FMU, MD, ROOT, VARS, preset
 from test_package import COMMON, COSIMULATION, MODEL_EXCHANGE
 
-IDENTIFIER = MD.coSimulation.modelIdentifier
+IDENTIFIER = MD.identifier
 BINARIES = {
     "linux64": f"binaries/linux64/{IDENTIFIER}.so",
     "win64": f"binaries/win64/{IDENTIFIER}.dll",
@@ -151,14 +151,14 @@ def importer_arguments():
     for name, value in preset("omega").items():
         var = VARS[name]
         if var.type == "Real":
-            args.append(f"r:{var.valueReference}={value!r}")
+            args.append(f"r:{var.value_reference}={value!r}")
         elif var.type == "Boolean":
-            args.append(f"b:{var.valueReference}={int(value)}")
+            args.append(f"b:{var.value_reference}={int(value)}")
         else:
-            args.append(f"i:{var.valueReference}={value}")
-    outputs = [v for v in MD.modelVariables if v.causality == "output" and v.type == "Real"]
+            args.append(f"i:{var.value_reference}={value}")
+    outputs = [v for v in MD.variables if v.causality == "output" and v.type == "Real"]
     assert len(outputs) > 20
-    return args + [f"o:{v.valueReference}" for v in outputs], {str(v.valueReference): v.name for v in outputs}
+    return args + [f"o:{v.value_reference}" for v in outputs], {str(v.value_reference): v.name for v in outputs}
 
 
 def parse(stdout):

@@ -146,7 +146,7 @@ def test_contents_and_coupling_guide():
     table = table[:table.index("</table>")].replace("<wbr>", "")
     from support import MD
 
-    for v in MD.modelVariables:
+    for v in MD.variables:
         if v.causality in ("input", "output") and not v.name.split(".")[0] in ("loss",) \
                 and not v.name.startswith(("cycle.loss.", "cycle.exergy_loss.")):
             assert f"<code>{v.name}</code>" in table, v.name
