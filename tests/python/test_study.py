@@ -3,6 +3,7 @@ and scripts/reproduce front ends): a Dask sweep equals the serial one bit for bi
 instance equals a fresh one, and the optima land where the model puts them (model reference
 §13.3)."""
 
+import gc
 import json
 import math
 import subprocess
@@ -72,6 +73,23 @@ def test_a_refused_point_is_a_row_with_the_reason():
     # the next point on the same worker is unaffected
     (good,) = study.points("omega", [{}], fmu_path=FMU)
     assert 0.05 < study.evaluate_point(package, good, ["cycle.COP"])["cycle.COP"] < 0.07
+
+
+def test_a_study_instance_keeps_its_messages_while_other_instances_come_and_go():
+    """fmpy routes an FMI 2 logger through one proxy per process that the latest instance takes
+    over: the study's long-lived instance must log through its own callback, or its refusals
+    reach a later instance's freed one (a segfault in the whole suite, a missing reason here)."""
+    package = study.Package.load(FMU)
+    (bad,) = study.points("omega", [{"displacer.gap": -1.0}], fmu_path=FMU)
+    (good,) = study.points("omega", [{}], fmu_path=FMU)
+    study.evaluate_point(package, good, ["cycle.COP"])  # the instance this thread keeps
+    md = fmpy.read_model_description(str(FMU))
+    other = fmpy.instantiate_fmu(fmpy.extract(str(FMU)), md, "CoSimulation", logger=lambda *a: None)
+    other.freeInstance()
+    del other
+    gc.collect()
+    row = study.evaluate_point(package, bad, ["cycle.COP"])
+    assert "displacer.gap" in row["error"] and "below its minimum" in row["error"]
 
 
 def test_the_parabola_refines_an_optimum_between_samples():

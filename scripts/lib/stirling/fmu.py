@@ -33,6 +33,31 @@ def fmpy_description(fmu: Path = FMU_PATH):
     return _fmpy_cache[key]
 
 
+def instantiate(unzipdir: str, md, logger, name: str = "instance"):
+    """An fmpy co-simulation instance whose log messages reach `logger(env, name, status,
+    category, message)` through its own callback. fmpy's instantiate_fmu routes an FMI 2
+    logger through one proxy per process that the latest instance takes over: a long-lived
+    instance then logs into a later one's callback, freed with it (a crash). The FMU writes its
+    messages as printf formats with every `%` doubled, so they are undoubled here."""
+    if not str(md.fmiVersion).startswith("2"):
+        return fmpy.instantiate_fmu(unzipdir, md, "CoSimulation", logger=logger)
+    from fmpy import calloc, free
+    from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
+                           fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
+
+    def log(env, instance, status, category, message):
+        logger(env, instance, status, category, message.replace(b"%%", b"%") if message else message)
+
+    callbacks = fmi2CallbackFunctions()
+    callbacks.logger = fmi2CallbackLoggerTYPE(log)
+    callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+    callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+    slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=md.coSimulation.modelIdentifier,
+                      instanceName=name)
+    slave.instantiate(callbacks=callbacks)  # the slave keeps `callbacks` (and so `log`) alive
+    return slave
+
+
 def period(values: dict) -> float:
     """One revolution (s), in either direction of rotation; at rest (speed 0) there is none:
     math.inf."""

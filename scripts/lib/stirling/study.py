@@ -75,7 +75,7 @@ class _Extracted:
     def instance(self):
         inst = getattr(self.local, "instance", None)
         if inst is None:
-            inst = fmpy.instantiate_fmu(self.unzipdir, self.md, "CoSimulation", logger=_log_message)
+            inst = fmu_module.instantiate(self.unzipdir, self.md, _log_message, "study")
             self.local.instance = inst
         return inst
 
