@@ -90,6 +90,28 @@ def test_a_study_instance_keeps_its_messages_while_other_instances_come_and_go()
     gc.collect()
     row = study.evaluate_point(package, bad, ["cycle.COP"])
     assert "displacer.gap" in row["error"] and "below its minimum" in row["error"]
+    fmu._repoint_fmpy_log_proxy()  # fmpy's proxy still names the freed logger
+
+
+def test_an_fmpy_run_after_one_with_a_logger_of_ours_logs_safely():
+    """After stirling.fmu.simulate (its logger freed with the run), a plain fmpy run whose FMU
+    logs goes through fmpy's C proxy: the message must reach a live logger (fmpy's printer).
+    Before the proxy was repointed this process died (SIGSEGV here, SIGILL in the suite); in a
+    subprocess, so that a crash is this test's failure."""
+    script = f"""
+import gc, fmpy
+from stirling import fmu
+fmu.simulate(fmu.start_values("omega", {{}}), 0.01, 0.01, ["cycle.COP"], fmu={str(FMU)!r})
+gc.collect()
+try:
+    fmpy.simulate_fmu({str(FMU)!r}, stop_time=0.01, step_size=0.01, start_values={{"displacer.gap": -1.0}})
+except Exception as e:
+    print("raised", type(e).__name__)
+"""
+    r = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, (r.returncode, r.stderr[-2000:])
+    assert "'displacer.gap' (vr 14) = -1 refused: below its minimum" in r.stdout, r.stdout
+    assert "raised FMICallException" in r.stdout, r.stdout
 
 
 def test_the_parabola_refines_an_optimum_between_samples():

@@ -213,7 +213,7 @@ def cooldown(stop_time: float = 1800.0, step: float = 0.1, t_hot: float = 300.0,
     values = fmu.start_values(preset, overrides, fmu_path)
     log = cli.FmuLog()
     unzipped = fmpy.extract(str(fmu_path))
-    slave = fmpy.instantiate_fmu(unzipped, fmu.fmpy_description(fmu_path), "CoSimulation", logger=log)
+    slave = fmu.instantiate(unzipped, fmu.fmpy_description(fmu_path), log, "cooldown")
     try:
         slave.setupExperiment(startTime=0.0)
         slave.enterInitializationMode()

@@ -35,10 +35,10 @@ def fmpy_description(fmu: Path = FMU_PATH):
 
 def instantiate(unzipdir: str, md, logger, name: str = "instance"):
     """An fmpy co-simulation instance whose log messages reach `logger(env, name, status,
-    category, message)` through its own callback. fmpy's instantiate_fmu routes an FMI 2
-    logger through one proxy per process that the latest instance takes over: a long-lived
-    instance then logs into a later one's callback, freed with it (a crash). The FMU writes its
-    messages as printf formats with every `%` doubled, so they are undoubled here."""
+    category, message)` through its own callback, for instances that outlive other fmpy runs.
+    fmpy's instantiate_fmu routes an FMI 2 logger through one C proxy per process that the
+    latest instance takes over (see `_repoint_fmpy_log_proxy`). The FMU writes its messages as
+    printf formats with every `%` doubled, so they are undoubled here."""
     if not str(md.fmiVersion).startswith("2"):
         return fmpy.instantiate_fmu(unzipdir, md, "CoSimulation", logger=logger)
     from fmpy import calloc, free
@@ -58,6 +58,40 @@ def instantiate(unzipdir: str, md, logger, name: str = "instance"):
     return slave
 
 
+_PERMANENT_LOGGER = None
+
+
+def _repoint_fmpy_log_proxy() -> None:
+    """fmpy's C logger proxy calls ONE Python logger per process, the last one an FMI 2
+    instance registered, and fmpy's default callbacks (a simulate_fmu without a logger) go
+    through it too. A logger handed to simulate_fmu or instantiate_fmu dies with its run, so
+    afterwards the proxy would call freed memory (SIGILL or SIGSEGV at the next message). This
+    points it back to a logger that lives as long as the process: fmpy's own printer."""
+    global _PERMANENT_LOGGER
+    try:
+        from fmpy.fmi1 import printLogMessage
+        from fmpy.fmi2 import fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
+        from fmpy.logging import addLoggerProxy
+    except Exception:  # noqa: BLE001 - no proxy on this platform: nothing to repoint
+        return
+    import ctypes
+
+    if _PERMANENT_LOGGER is None:
+        _PERMANENT_LOGGER = fmi2CallbackLoggerTYPE(printLogMessage)
+    callbacks = fmi2CallbackFunctions()  # addLoggerProxy swaps its logger: a new one each time
+    callbacks.logger = _PERMANENT_LOGGER
+    addLoggerProxy(ctypes.byref(callbacks))
+
+
+def fmpy_simulate(fmu: Path, logger, **kwargs):
+    """fmpy.simulate_fmu with `logger`, and fmpy's logger proxy repointed after it, so that the
+    logger's death with the run cannot crash a later fmpy instance."""
+    try:
+        return fmpy.simulate_fmu(str(fmu), logger=logger, **kwargs)
+    finally:
+        _repoint_fmpy_log_proxy()
+
+
 def period(values: dict) -> float:
     """One revolution (s), in either direction of rotation; at rest (speed 0) there is none:
     math.inf."""
@@ -73,9 +107,9 @@ def simulate(values: dict, stop_time: float, step: float, outputs: list[str] | N
     the FMU is a UserError with the FMU's reason; its notices are kept in `log`."""
     log = log if log is not None else FmuLog()
     try:
-        return fmpy.simulate_fmu(
-            str(fmu), start_time=0.0, stop_time=stop_time, step_size=step, output_interval=interval or step,
-            start_values=values, output=outputs, logger=log, **kwargs,
+        return fmpy_simulate(
+            fmu, log, start_time=0.0, stop_time=stop_time, step_size=step, output_interval=interval or step,
+            start_values=values, output=outputs, **kwargs,
         )
     except Exception as e:  # noqa: BLE001 - fmpy raises FMICallException (and others) on a refusal
         if type(e).__name__ == "FMICallException" or log.errors:

@@ -66,8 +66,7 @@ def read_csv(path_or_text) -> dict[str, "np.ndarray"]:
 def simulate(name: str, fmu: Path) -> dict[str, "np.ndarray"]:
     """The experiment through fmpy on `fmu` (FMI 2 or 3): the preset's start values, the inputs
     of its _in.csv, one communication step every StepSize."""
-    import fmpy
-
+    from .fmu import fmpy_simulate
     from .values import start_values
 
     start = {k: v for k, v in start_values(name, fmu=None).items() if k not in INPUTS}
@@ -75,8 +74,8 @@ def simulate(name: str, fmu: Path) -> dict[str, "np.ndarray"]:
     signals = np.array([tuple(r) for r in rows], dtype=[("time", float)] + [(n, float) for n in INPUTS])
     # fmpy prints a line for each input the table leaves out (crank_angle, unused here)
     with contextlib.redirect_stdout(io.StringIO()):
-        result = fmpy.simulate_fmu(str(fmu), start_time=START, stop_time=STOP, output_interval=STEP,
-                                   start_values=start, input=signals, output=OUTPUTS, logger=lambda *args: None)
+        result = fmpy_simulate(fmu, lambda *args: None, start_time=START, stop_time=STOP, output_interval=STEP,
+                               start_values=start, input=signals, output=OUTPUTS)
     return {n: np.asarray(result[n], dtype=float) for n in result.dtype.names}
 
 
