@@ -11,6 +11,7 @@ use super::losses::{
 };
 use super::params::*;
 use std::f64::consts::PI;
+use std::sync::{Arc, Mutex};
 
 mod constants;
 pub mod pv_loop;
@@ -61,6 +62,31 @@ struct Flows {
 #[inline]
 pub fn grid_angle(k: i64, n: usize) -> f64 {
     k as f64 * (2.0 * PI / n as f64)
+}
+
+/// (sin θ_k, cos θ_k) of the grid's points, k = 0..n − 1.
+type GridTrig = Arc<[(f64, f64)]>;
+
+/// (sin θ_k, cos θ_k) on the grid of `n` points a revolution: a pure function of `n`,
+/// shared by every model on that grid. A batch of design points builds a model a point, and
+/// their sines were 29 % of a point's instructions (the optimiser's evaluator): the last few grids are
+/// kept (16 B a point each).
+fn grid_trig(n: usize) -> GridTrig {
+    const KEPT: usize = 4;
+    static RECENT: Mutex<Vec<GridTrig>> = Mutex::new(Vec::new());
+    // A panic elsewhere while the lock was held leaves the tables whole: use them.
+    let mut recent = RECENT
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner());
+    if let Some(trig) = recent.iter().find(|trig| trig.len() == n) {
+        return Arc::clone(trig);
+    }
+    let trig: GridTrig = (0..n as i64).map(|k| grid_angle(k, n).sin_cos()).collect();
+    if recent.len() == KEPT {
+        recent.remove(0);
+    }
+    recent.push(Arc::clone(&trig));
+    trig
 }
 
 /// Gas properties of one space, at its temperature and the cycle-mean pressure.
@@ -231,9 +257,10 @@ impl Model {
     pub fn new(parameters: Parameters) -> Result<Model, ParameterError> {
         parameters.validate()?;
         let mechanism = Mechanism::new(&parameters);
-        let n = parameters.substeps as usize;
-        let grid: Vec<Volumes> = (0..n as i64)
-            .map(|k| mechanism.at(grid_angle(k, n)))
+        // Bit for bit mechanism.at(grid_angle(k, n)), which is at_trig of the same sin_cos.
+        let grid: Vec<Volumes> = grid_trig(parameters.substeps as usize)
+            .iter()
+            .map(|&(sin, cos)| mechanism.at_trig(sin, cos))
             .collect();
         let mut model = Model {
             gas: Gas::new(parameters.gas),
@@ -482,6 +509,43 @@ impl Model {
             indicated_power: -(heat_flow_expansion + heat_flow_compression),
             loss,
             shaft_torque: gas_torque + loss_torque,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The shared sines give every grid point the volumes of `Mechanism::at` at its angle, bit
+    /// for bit, also for a grid built again after its table was dropped from the memo.
+    #[test]
+    fn grid_from_shared_sines_is_the_direct_evaluation() {
+        let mut parameters = crate::presets::omega();
+        let direct = |model: &Model| {
+            let n = model.substeps();
+            (0..n as i64)
+                .map(|k| model.mechanism.at(grid_angle(k, n)))
+                .collect::<Vec<_>>()
+        };
+        let bits = |grid: &[Volumes]| {
+            grid.iter()
+                .flat_map(|v| {
+                    [
+                        v.compression,
+                        v.expansion,
+                        v.d_compression,
+                        v.d_expansion,
+                        v.d_piston,
+                    ]
+                })
+                .map(f64::to_bits)
+                .collect::<Vec<_>>()
+        };
+        for substeps in [360, 7, 1000, 90, 33, 360] {
+            parameters.substeps = substeps;
+            let model = Model::new(parameters).unwrap();
+            assert_eq!(bits(&model.grid), bits(&direct(&model)), "{substeps}");
         }
     }
 }
