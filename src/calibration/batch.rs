@@ -9,13 +9,14 @@
 //! be built) is flagged, not fatal: an optimiser explores the edges of the feasible set.
 
 use super::{ssv, Measure};
-use crate::model::cycle::{CycleConstants, Model};
+use crate::model::cycle::{grid_sines, CycleConstants, Model};
 use crate::model::envelope::{self, Category};
 use crate::model::outputs::Outputs;
 use crate::model::params::{Inputs, Parameters};
 use crate::model::simulation::steady_cycle;
 use crate::presets::{self, Preset};
 use crate::variables::{self, BaseType, Causality, NamedValue, VariableInfo};
+use std::cell::RefCell;
 
 /// Row flag: the model refused the point (its outputs are NaN).
 pub const REFUSED: u32 = 1;
@@ -219,7 +220,19 @@ pub fn steady_outputs(
     parameters: &Parameters,
     inputs: &Inputs,
 ) -> Result<(Model, CycleConstants, Outputs), String> {
-    let model = Model::new(*parameters).map_err(|e| e.to_string())?;
+    thread_local! {
+        /// The last grid's sines on this thread: every point of a batch is on the same grid.
+        static SINES: RefCell<Vec<(f64, f64)>> = const { RefCell::new(Vec::new()) };
+    }
+    let n = parameters.substeps.max(0) as usize;
+    let model = SINES
+        .with_borrow_mut(|sines| {
+            if sines.len() != n && parameters.validate().is_ok() {
+                *sines = grid_sines(n);
+            }
+            Model::with_grid_sines(*parameters, sines)
+        })
+        .map_err(|e| e.to_string())?;
     let constants = model.cycle_constants(*inputs).map_err(|e| e.to_string())?;
     let (_, averages, _) = steady_cycle(&model, &constants);
     let outputs = Outputs {

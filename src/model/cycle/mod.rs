@@ -11,7 +11,6 @@ use super::losses::{
 };
 use super::params::*;
 use std::f64::consts::PI;
-use std::sync::{Arc, Mutex};
 
 mod constants;
 pub mod pv_loop;
@@ -64,29 +63,10 @@ pub fn grid_angle(k: i64, n: usize) -> f64 {
     k as f64 * (2.0 * PI / n as f64)
 }
 
-/// (sin θ_k, cos θ_k) of the grid's points, k = 0..n − 1.
-type GridTrig = Arc<[(f64, f64)]>;
-
-/// (sin θ_k, cos θ_k) on the grid of `n` points a revolution: a pure function of `n`,
-/// shared by every model on that grid. A batch of design points builds a model a point, and
-/// their sines were 29 % of a point's instructions (the optimiser's evaluator): the last few grids are
-/// kept (16 B a point each).
-fn grid_trig(n: usize) -> GridTrig {
-    const KEPT: usize = 4;
-    static RECENT: Mutex<Vec<GridTrig>> = Mutex::new(Vec::new());
-    // A panic elsewhere while the lock was held leaves the tables whole: use them.
-    let mut recent = RECENT
-        .lock()
-        .unwrap_or_else(|poisoned| poisoned.into_inner());
-    if let Some(trig) = recent.iter().find(|trig| trig.len() == n) {
-        return Arc::clone(trig);
-    }
-    let trig: GridTrig = (0..n as i64).map(|k| grid_angle(k, n).sin_cos()).collect();
-    if recent.len() == KEPT {
-        recent.remove(0);
-    }
-    recent.push(Arc::clone(&trig));
-    trig
+/// (sin θ_k, cos θ_k) of the `n` grid points of a revolution, k = 0..n − 1 \[1\]: what a model's
+/// grid is built from, a function of `n` only.
+pub fn grid_sines(n: usize) -> Vec<(f64, f64)> {
+    (0..n as i64).map(|k| grid_angle(k, n).sin_cos()).collect()
 }
 
 /// Gas properties of one space, at its temperature and the cycle-mean pressure.
@@ -255,10 +235,28 @@ pub fn log_mean_temperature(t_hot: f64, t_cold: f64) -> f64 {
 impl Model {
     /// Validates the parameters and derives the geometry.
     pub fn new(parameters: Parameters) -> Result<Model, ParameterError> {
+        Model::with_grid_sines(parameters, &[])
+    }
+
+    /// [`Model::new`] with the grid's sines given, [`grid_sines`]`(parameters.substeps)`, for a
+    /// caller that builds many models on one grid (they were 29 % of a design point's
+    /// instructions in the optimiser's evaluator); sines of another length are not used.
+    pub fn with_grid_sines(
+        parameters: Parameters,
+        sines: &[(f64, f64)],
+    ) -> Result<Model, ParameterError> {
         parameters.validate()?;
         let mechanism = Mechanism::new(&parameters);
+        let n = parameters.substeps as usize;
+        let own;
+        let sines = if sines.len() == n {
+            sines
+        } else {
+            own = grid_sines(n);
+            &own
+        };
         // Bit for bit mechanism.at(grid_angle(k, n)), which is at_trig of the same sin_cos.
-        let grid: Vec<Volumes> = grid_trig(parameters.substeps as usize)
+        let grid: Vec<Volumes> = sines
             .iter()
             .map(|&(sin, cos)| mechanism.at_trig(sin, cos))
             .collect();
@@ -517,10 +515,10 @@ impl Model {
 mod tests {
     use super::*;
 
-    /// The shared sines give every grid point the volumes of `Mechanism::at` at its angle, bit
-    /// for bit, also for a grid built again after its table was dropped from the memo.
+    /// Given or computed, the sines give every grid point the volumes of `Mechanism::at` at its
+    /// angle, bit for bit; sines of another grid are not used.
     #[test]
-    fn grid_from_shared_sines_is_the_direct_evaluation() {
+    fn grid_from_given_sines_is_the_direct_evaluation() {
         let mut parameters = crate::presets::omega();
         let direct = |model: &Model| {
             let n = model.substeps();
@@ -542,10 +540,15 @@ mod tests {
                 .map(f64::to_bits)
                 .collect::<Vec<_>>()
         };
-        for substeps in [360, 7, 1000, 90, 33, 360] {
+        let sines = grid_sines(360);
+        for substeps in [360, 7, 1000] {
             parameters.substeps = substeps;
-            let model = Model::new(parameters).unwrap();
-            assert_eq!(bits(&model.grid), bits(&direct(&model)), "{substeps}");
+            let given = Model::with_grid_sines(parameters, &sines).unwrap();
+            assert_eq!(bits(&given.grid), bits(&direct(&given)), "{substeps}");
+            assert_eq!(
+                bits(&given.grid),
+                bits(&Model::new(parameters).unwrap().grid)
+            );
         }
     }
 }
