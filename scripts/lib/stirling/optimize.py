@@ -29,18 +29,18 @@ import sys
 import time
 from pathlib import Path
 
-import numpy as np
-
-from . import cli, fmu, optimum_report, study, units
-from .design import RATIO, Design
+from . import cli, units
 from .errors import UserError
-from .evaluator import REFUSED, DaskEvaluator, Evaluator, Spec
-from .search import Infeasible, Search, sensitivities
+
+# numpy, matplotlib (the report's figures), scipy or pymoo and the evaluator are imported in
+# run(), so that --help and a wrong argument answer at once.
 
 
 def split_vary(texts: list[str], d) -> list[str]:
     """`--vary A=1:2,B=3:4` (and repeated --vary) -> specs; a piece that is neither NAME=... nor a
     variable's name is an item of the choice before it (`options.X=a,b`)."""
+    from .design import RATIO
+
     out: list[str] = []
     for text in texts:
         for piece in (p.strip() for p in text.split(",")):
@@ -77,7 +77,13 @@ def run(args, argv) -> dict:
     if args.budget < 50:
         raise UserError("--budget must be at least 50 evaluations")
     started = time.perf_counter()
+    import numpy as np
+
     from . import description as desc
+    from . import fmu, optimum_report, study
+    from .design import Design
+    from .evaluator import REFUSED, DaskEvaluator, Evaluator, Spec
+    from .search import Infeasible, Search, sensitivities
 
     d = desc.read()
     design = Design(args.preset, args.set, split_vary(args.vary, d), args.objective, args.constraint)
