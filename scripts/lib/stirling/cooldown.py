@@ -334,7 +334,8 @@ def plot(result: dict, path: Path) -> None:
     control = result.get("control", "python")
     how = {"python": "", "cold_temperature": ", the FMU's own T_cold control",
            "bus_power": ", the FMU at a commanded bus power"}[control]
-    ax1.set_title(f"{result.get('title', 'cooldown')} (fixed gas charge, T_hot = {result.get('t_hot', 300):.0f} K, "
+    # Two lines: one would run off both edges of the figure.
+    ax1.set_title(f"{result.get('title', 'cooldown')}\n(fixed gas charge, T_hot = {result.get('t_hot', 300):.0f} K, "
                   f"set point {set_point:g} K{how})", fontsize=10)
     if control != "python":
         twin.fill_between(minutes, 0, 1, where=s["saturated"], transform=twin.get_xaxis_transform(),
