@@ -157,3 +157,23 @@ def test_run_prints_no_trailing_spaces_and_plain_intervals(tmp_path):
     from stirling.run import duration
 
     assert [duration(x) for x in (0.000463, 1.0, 90.0, 600.0)] == ["0.463 ms", "1 s", "90 s", "10 min"]
+
+
+def test_cooldown_tells_a_speed_ripple_from_a_drift():
+    """At the set point in crank_angle resolution the cold tip sees the cycle's heat flow and the
+    FMU's controller passes that ripple on to the speed: steady, with the ripple reported. A
+    speed whose mean still moves is not steady."""
+    import numpy as np
+
+    from stirling import cooldown
+
+    t = np.arange(0.0, 300.0, 0.1)
+    rpm = np.pi / 30
+    rippling = {"time": t, "T_cold": 80.0 + 0.02 * np.sin(20 * t), "speed": (1380 + 25 * np.sin(20 * t)) * rpm}
+    assert cooldown.steady_state(rippling, 80.0) is None
+    assert cooldown.ripple_rpm(rippling) == pytest.approx(50.0, rel=1e-3)
+    drifting = {"time": t, "T_cold": 80.0 + 0 * t, "speed": (1380 + 0.5 * t) * rpm}
+    why = cooldown.steady_state(drifting, 80.0)
+    assert why is not None and "the speed still drifts: its mean moved by +30 rpm" in why, why
+    steady = {"time": t, "T_cold": 80.0 + 0 * t, "speed": 1380 * rpm + 0 * t}
+    assert cooldown.steady_state(steady, 80.0) is None and cooldown.ripple_rpm(steady) is None

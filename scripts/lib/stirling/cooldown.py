@@ -439,8 +439,10 @@ def head_of(args) -> tuple[DetectorHead, str]:
 
 
 def steady_state(series, set_point: float, window: float = 120.0) -> str | None:
-    """None when the last `window` seconds hold the set point (within 0.1 K, and the speed within
-    2 % of its mean), else why not."""
+    """None when the last `window` seconds hold the set point (within 0.1 K) and the speed does
+    not drift (the means of the window's two halves within 1 % of each other), else why not. A
+    ripple about a steady mean is steady: in crank_angle resolution the cold tip sees the cycle's
+    heat flow, and a controller on T_cold passes that ripple on to the speed."""
     t = series["time"]
     if t[-1] - t[0] < window:
         return f"the run is shorter than the {window:g} s the check needs"
@@ -450,9 +452,18 @@ def steady_state(series, set_point: float, window: float = 120.0) -> str | None:
         trend = (temperature[-1] - temperature[0]) / window * 60
         return (f"T_cold is {temperature[-1]:.2f} K at the end, {trend:+.3g} K/min over the last {window:g} s, "
                 f"against the set point {set_point:g} K")
-    if np.ptp(speed) > 0.02 * abs(np.mean(speed)):
-        return f"the speed still moves by {np.ptp(speed) / RPM:.0f} rpm over the last {window:g} s"
+    half = len(speed) // 2
+    drift = np.mean(speed[half:]) - np.mean(speed[:half])
+    if abs(drift) > 0.01 * abs(np.mean(speed)):
+        return f"the speed still drifts: its mean moved by {drift / RPM:+.0f} rpm over the last {window:g} s"
     return None
+
+
+def ripple_rpm(series, window: float = 120.0) -> float | None:
+    """The speed's peak-to-peak over the last `window` seconds [rpm] when it exceeds 2 % of its
+    mean, else None."""
+    speed = series["speed"][series["time"] >= series["time"][-1] - window]
+    return np.ptp(speed) / RPM if np.ptp(speed) > 0.02 * abs(np.mean(speed)) else None
 
 
 def arguments(argv=None):
@@ -557,6 +568,10 @@ def main(argv=None) -> None:
     why = steady_state(s, args.setpoint)
     if why is None:
         print(f"  steady state: input power {steady_input_power(s):.4f} W (mean of the last 120 s)")
+        ripple = ripple_rpm(s)
+        if ripple is not None:
+            print(f"  the speed ripples by {ripple:.0f} rpm peak to peak about its mean (the controller follows "
+                  "the cycle's ripple of T_cold)")
     else:
         print(f"  steady state not reached: {why}")
     if args.control != "python":
