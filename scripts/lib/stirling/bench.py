@@ -77,7 +77,7 @@ def criterion(directory: Path, since: float | None) -> None:
     def median_ns(bench: str) -> float:
         path = directory / bench / "new" / "estimates.json"
         if not path.exists():
-            sys.exit(f"bench: {path} missing: did `cargo bench --bench model` run?")
+            sys.exit(f"bench: {path} missing: did `cargo bench --features bench --bench model` run?")
         if since is not None and path.stat().st_mtime < since:
             sys.exit(f"bench: {path} is older than this run: the criterion bench {bench} did not run")
         return json.loads(path.read_text())["median"]["point_estimate"]
