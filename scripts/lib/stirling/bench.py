@@ -198,6 +198,41 @@ def realtime(fmu: Fmu, stop_time: float = 60.0, runs: int = 5) -> None:
     out("us_per_revolution_fmpy", f"{wall / revolutions * 1e6:.2f}")
 
 
+def median_dostep_us(fmu: Fmu, integers: dict[str, int], h: float, changing: bool, steps: int,
+                     warm_up: int) -> float:
+    """The median [us] over `steps` calls of fmi2DoStep alone (FMU2Slave.doStep) of `h` seconds,
+    after `warm_up` calls, on an instance started with the integer or enumeration values
+    `integers`; with `changing`, T_cold is changed (fmi2SetReal, outside the timing) before each
+    step."""
+    slave = fmu.slave()
+    slave.instantiate()
+    slave.setupExperiment(startTime=0.0)
+    slave.enterInitializationMode()
+    for name, value in integers.items():
+        slave.setInteger([fmu.vr[name]], [value])
+    slave.exitInitializationMode()
+    t_cold = [fmu.vr["T_cold"]]
+    base = float(fmu.description.variable("T_cold").start)
+    clock = time.perf_counter_ns
+    t, times = 0.0, []
+    gc.disable()
+    try:
+        for k in range(steps + warm_up):
+            if changing:
+                slave.setReal(t_cold, [base + 0.01 * (k % 7)])
+            t0 = clock()
+            slave.doStep(t, h)
+            t1 = clock()
+            t += h
+            if k >= warm_up:
+                times.append(t1 - t0)
+    finally:
+        gc.enable()
+    slave.terminate()
+    slave.freeInstance()
+    return statistics.median(times) / 1e3
+
+
 def long_steps(fmu: Fmu, steps: int = 300) -> None:
     """Issue 12: what a doStep costs as a thermal master drives it. Each figure is the median
     over `steps` calls of fmi2DoStep alone (FMU2Slave.doStep), after a warm-up: one substep
@@ -209,33 +244,8 @@ def long_steps(fmu: Fmu, steps: int = 300) -> None:
         items = {i.name: i.value for i in fmu.description.variable("time_resolution").items}
 
     def median_us(h: float, changing: bool, mode: str | None = None) -> float:
-        slave = fmu.slave()
-        slave.instantiate()
-        slave.setupExperiment(startTime=0.0)
-        slave.enterInitializationMode()
-        if mode is not None:
-            slave.setInteger([fmu.vr["time_resolution"]], [items[mode]])
-        slave.exitInitializationMode()
-        t_cold = [fmu.vr["T_cold"]]
-        base = float(fmu.description.variable("T_cold").start)
-        clock = time.perf_counter_ns
-        t, times = 0.0, []
-        gc.disable()
-        try:
-            for k in range(steps + 20):
-                if changing:
-                    slave.setReal(t_cold, [base + 0.01 * (k % 7)])
-                t0 = clock()
-                slave.doStep(t, h)
-                t1 = clock()
-                t += h
-                if k >= 20:
-                    times.append(t1 - t0)
-        finally:
-            gc.enable()
-        slave.terminate()
-        slave.freeInstance()
-        return statistics.median(times) / 1e3
+        integers = {} if mode is None else {"time_resolution": items[mode]}
+        return median_dostep_us(fmu, integers, h, changing, steps, warm_up=20)
 
     one = median_us(2.0 * math.pi / fmu.speed / fmu.substeps, False)
     constant = median_us(1.0, False)
@@ -267,32 +277,9 @@ def control_modes(fmu: Fmu, steps: int = 200) -> None:
              for name in ("control.mode", "time_resolution", "drive.model")}
 
     def median_us(mode: str, resolution: str) -> float:
-        slave = fmu.slave()
-        slave.instantiate()
-        slave.setupExperiment(startTime=0.0)
-        slave.enterInitializationMode()
-        for name, item in (("control.mode", mode), ("time_resolution", resolution), ("drive.model", "bldc")):
-            slave.setInteger([fmu.vr[name]], [enums[name][item]])
-        slave.exitInitializationMode()
-        t_cold = [fmu.vr["T_cold"]]
-        base = float(fmu.description.variable("T_cold").start)
-        clock = time.perf_counter_ns
-        t, times = 0.0, []
-        gc.disable()
-        try:
-            for k in range(steps + 5):
-                slave.setReal(t_cold, [base + 0.01 * (k % 7)])
-                t0 = clock()
-                slave.doStep(t, 1.0)
-                t1 = clock()
-                t += 1.0
-                if k >= 5:
-                    times.append(t1 - t0)
-        finally:
-            gc.enable()
-        slave.terminate()
-        slave.freeInstance()
-        return statistics.median(times) / 1e3
+        integers = {name: enums[name][item] for name, item in
+                    (("control.mode", mode), ("time_resolution", resolution), ("drive.model", "bldc"))}
+        return median_dostep_us(fmu, integers, 1.0, True, steps, warm_up=5)
 
     for resolution in ("crank_angle", "cycle_average"):
         for mode in ("speed", "cold_temperature", "bus_power"):
