@@ -61,13 +61,7 @@ fn parse_args() -> Result<Args, String> {
                 }
             }
             "--preset" => args.preset = value()?,
-            "--set" => {
-                let v = value()?;
-                let (n, x) = v
-                    .split_once('=')
-                    .ok_or(format!("--set {v}: expected NAME=VALUE"))?;
-                args.set.push((n.trim().into(), x.trim().into()));
-            }
+            "--set" => args.set.push(batch::parse_setting(&value()?)?),
             "--out" => args.out = Some(value()?),
             "--json" => args.json = Some(value()?),
             "--label" => args.label = Some(value()?),

@@ -51,13 +51,7 @@ fn parse_args() -> Result<Args, String> {
         let mut value = || it.next().ok_or(format!("{flag} needs a value"));
         match flag.as_str() {
             "--preset" => args.preset = value()?,
-            "--set" => {
-                let v = value()?;
-                let (n, x) = v
-                    .split_once('=')
-                    .ok_or(format!("--set {v}: expected NAME=VALUE"))?;
-                args.set.push((n.trim().into(), x.trim().into()));
-            }
+            "--set" => args.set.push(batch::parse_setting(&value()?)?),
             "--vary" => args.vary.extend(list(value()?)),
             "--outputs" => args.outputs.extend(list(value()?)),
             "--threads" => {

@@ -244,6 +244,14 @@ pub fn steady_outputs(
     Ok((model, constants, outputs))
 }
 
+/// One `--set` argument, `NAME=VALUE`, as (name, value) with the blanks around each trimmed.
+pub fn parse_setting(text: &str) -> Result<(String, String), String> {
+    let (name, value) = text
+        .split_once('=')
+        .ok_or(format!("--set {text}: expected NAME=VALUE"))?;
+    Ok((name.trim().into(), value.trim().into()))
+}
+
 /// A built-in preset or an `.ssv` file with `NAME=VALUE` settings (SI, items by name) applied
 /// and recorded in its value list.
 pub fn base_preset(preset: &str, set: &[(String, String)]) -> Result<Preset, String> {
