@@ -107,7 +107,10 @@ def test_documentation_covers_the_model_variables_presets_and_calibration(archiv
 
 
 def test_packaging_is_reproducible(tmp_path):
-    """build-fmu writes the same bytes for the same build (fixed entry times)."""
-    before = FMU.read_bytes()
-    subprocess.run([str(ROOT / "scripts" / "build-fmu")], check=True, capture_output=True)
-    assert FMU.read_bytes() == before
+    """build-fmu writes the same bytes for the same build (fixed entry times): both FMUs and the
+    wheel, built again beside the tested ones (not over them, which other tests read)."""
+    subprocess.run([str(ROOT / "scripts" / "build-fmu"), "--out", str(tmp_path)], check=True, capture_output=True)
+    wheels = sorted(p.name for p in FMU.parent.glob("*.whl"))
+    assert wheels and wheels == sorted(p.name for p in tmp_path.glob("*.whl"))
+    for name in [FMU.name, f"fmi3/{FMU.name}", *wheels]:
+        assert (tmp_path / name).read_bytes() == (FMU.parent / name).read_bytes(), name
