@@ -326,7 +326,7 @@ def test_rust_fmi3_gives_fmpys_fmi3_outputs_bit_for_bit(name):
     binary, the same calls: no tolerance)."""
     steps, h = 50, 0.01
     run = subprocess.run(
-        ["cargo", "run", "--release", "--quiet", "--example", "rust_fmi3_run", "--", str(FMU3), name, str(steps),
+        ["cargo", "run", "--release", "--quiet", "--features", "calibration", "--example", "rust_fmi3_run", "--", str(FMU3), name, str(steps),
          str(h), *RUST_COMPARED],
         cwd=ROOT, capture_output=True, text=True, check=True,
     )

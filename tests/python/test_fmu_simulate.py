@@ -97,7 +97,7 @@ def test_a_driven_crank_angle_gives_the_integrated_result():
 def library_cycle(name):
     """The Rust library's steady cycle of a preset (examples/cycle.rs), as JSON."""
     out = subprocess.run(
-        ["cargo", "run", "--release", "--quiet", "--example", "cycle", "--", name],
+        ["cargo", "run", "--release", "--quiet", "--features", "calibration", "--example", "cycle", "--", name],
         cwd=ROOT,
         capture_output=True,
         text=True,

@@ -80,7 +80,7 @@ def same(got, expected):
 @pytest.mark.parametrize("name", PRESETS)
 def test_rust_fmi_gives_fmpys_outputs_bit_for_bit(name):
     run = subprocess.run(
-        ["cargo", "run", "--release", "--quiet", "--example", "rust_fmi_run", "--", str(FMU), name, str(N), str(H),
+        ["cargo", "run", "--release", "--quiet", "--features", "calibration", "--example", "rust_fmi_run", "--", str(FMU), name, str(N), str(H),
          *COMPARED],
         cwd=ROOT, capture_output=True, text=True, check=True,
     )
