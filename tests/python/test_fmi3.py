@@ -134,11 +134,13 @@ def test_fmi3_refusals_states_bound_and_envelope():
     assert last == 0.04 + 1e9 and np.isfinite(s.get("cycle.net_cooling_power"))
     s.fmu.freeInstance()
     assert not [m for _, _, m in s.log if "fmi2" in m], "FMI 2 names in an FMI 3 log"
-    # The bound of work per call: at 10^6 substeps a revolution the same step stops with
-    # Discard and the time reached.
+    # The bound of work per call: with the lumped cold head at 10^6 substeps a revolution (a
+    # pass over the grid at every 0.05 s instant) the same step stops with Discard and the time
+    # reached.
     s = Slave3()
     s.fmu.enterInitializationMode(startTime=0.0)
     s.set("substeps", 1000000)
+    s.set("cold_head.model", 2)
     s.fmu.exitInitializationMode()
     assert s.status(s.fmu.doStep, 0.0, 1e9) == DISCARD
     bound = [m for _, _, m in s.log if "bound of work per call" in m]

@@ -665,11 +665,13 @@ def test_a_huge_step_is_whole_revolutions_and_returns_ok():
 
 
 def test_a_step_past_the_bound_of_work_stops_there_and_the_instance_goes_on():
-    """With 10^6 substeps a revolution, a 1e9 s step must march more than the bound of work per
-    call (10^6 substeps: the partial revolutions and the cache's one revolution): it stops at the
-    bound with fmi2Discard and the time reached (FMI 2.0 section 4.2.3); the importer goes on."""
+    """With the lumped cold head at 10^6 substeps a revolution, each 0.05 s instant of the
+    internal grid is a new operating point, a pass over 10^6 grid points: a 1e9 s step needs
+    more than the bound of work per call (2.5e7 substeps), stops at an instant of the grid with
+    fmi2Discard and the time reached (FMI 2.0 section 4.2.3), and the importer goes on."""
     s = Slave()
-    assert s.start(values={"speed": 314.159, "substeps": 1000000}) == OK
+    values = {"speed": 314.159, "substeps": 1000000, "cold_head.model": 2}
+    assert s.start(values=values) == OK
     assert s.step(0.0, 1e9) == DISCARD
     reached = s.fmu.getRealStatus(fmi2LastSuccessfulTime)
     assert 0.0 < reached < 1e9

@@ -56,7 +56,7 @@ pub use super::vocabulary::{Codes, FmuType, FunctionName, StatusKind, Variables,
 use super::logger::{Category, Logger, Sink, Status};
 use super::state::{self, Experiment, InstanceState};
 use crate::model::outputs::Outputs;
-use crate::model::simulation::Simulation;
+use crate::model::simulation::{Simulation, WorkBound};
 use crate::variables::{self, BaseType, Causality, SetError, VariableInfo};
 
 use Phase::*;
@@ -155,8 +155,8 @@ pub struct Instance {
     state: InstanceState,
     /// Built on demand in Initialization Mode to answer output getters; dropped on any set.
     provisional: Option<Simulation>,
-    /// The most crank-angle substeps one fmi2DoStep marches ([`MAX_SUBSTEPS_PER_STEP`]).
-    max_substeps: f64,
+    /// The most work one fmi2DoStep does ([`MAX_SUBSTEPS_PER_STEP`], [`MAX_INSTANTS_PER_STEP`]).
+    bound: WorkBound,
     /// Substeps marched by the steps so far, by the model's count: test builds only (the tests
     /// of the bound read it; the FMU does not keep it).
     #[cfg(test)]
@@ -183,9 +183,18 @@ fn list<T: std::fmt::Display>(values: &[T]) -> String {
     format!("{{{}}}", items.join(", "))
 }
 
-/// The most crank-angle substeps one step call (`fmi2DoStep`, `fmi3DoStep`) marches: the bound of
-/// work per call.
-pub const MAX_SUBSTEPS_PER_STEP: f64 = 1.0e6;
+/// The most crank-angle substeps one step call (`fmi2DoStep`, `fmi3DoStep`) marches, by the
+/// model's count ([`Simulation::substeps_for`]: the segments evaluated, 45–90 ns each at the
+/// default grid): the bound of work per call, about 1–2 s. It admits a 1000 s step with the
+/// lumped cold head at the default `control.period` (up to 1.1e7 substeps: a new operating point
+/// at every instant of the grid).
+pub const MAX_SUBSTEPS_PER_STEP: f64 = 2.5e7;
+
+/// The most control instants one step call evaluates on the internal grid (the regulating modes
+/// and the lumped cold head; settled instants passed in `cycle_average` do not count): a
+/// 50 000 s step at the default `control.period` of 0.05 s, about 0.6 s where each instant
+/// keeps the operating point (what costs more counts in substeps).
+pub const MAX_INSTANTS_PER_STEP: u64 = 1_000_000;
 
 /// What a refused call returns after logging.
 type Refused = Status;
@@ -251,7 +260,10 @@ impl Instance {
             logger,
             state: InstanceState::start(),
             provisional: None,
-            max_substeps: MAX_SUBSTEPS_PER_STEP,
+            bound: WorkBound {
+                substeps: MAX_SUBSTEPS_PER_STEP,
+                instants: MAX_INSTANTS_PER_STEP,
+            },
             #[cfg(test)]
             marched: 0.0,
             vocabulary: words,

@@ -5,7 +5,7 @@
 //! the cold head's temperature an input, nothing here runs.
 
 use super::electrical::{DriveTable, SteadyPoint};
-use super::{ModelError, Simulation};
+use super::{ModelError, Simulation, Work, WorkBound};
 use crate::model::control::{self, Control, ControlLimit, ControlMode, Controller};
 use crate::model::cycle::{CycleConstants, Rates};
 use crate::model::envelope::NoticeKind;
@@ -78,7 +78,12 @@ impl Simulation {
     /// a regulating mode); after each part the node takes what the part did. In a regulating mode
     /// `inputs.speed` is ignored, with the lumped node `inputs.T_cold` (a notice the first time
     /// each differs from its value at the start).
-    pub(super) fn advance_on_grid(&mut self, inputs: Inputs, h: f64) -> Result<(), ModelError> {
+    pub(super) fn advance_on_grid(
+        &mut self,
+        inputs: Inputs,
+        h: f64,
+        bound: WorkBound,
+    ) -> Result<Work, ModelError> {
         inputs.validate()?;
         if !(h.is_finite() && h > 0.0) {
             return Err(ModelError::Step(format!(
@@ -90,9 +95,15 @@ impl Simulation {
         let end = self.state.time + h;
         // Instants within this of a step's end fall on it (the time's round-off).
         let slack = 1e-9 * c.period;
+        let mut work = Work::default();
         loop {
             let instant = self.state.time >= self.state.control.next_update(&c) - slack;
+            if instant && !work.instant_fits(&bound) {
+                work.stopped_at = Some(self.state.time);
+                return Ok(work);
+            }
             if instant {
+                work.instants += 1;
                 self.hold_cold_head();
             }
             let mut at = inputs;
@@ -108,13 +119,23 @@ impl Simulation {
             }
             let next = self.state.control.next_update(&c);
             let until = if next < end - slack { next } else { end };
+            let Some((dt, short)) = self.part_fits(&at, until - self.state.time, &work, &bound)
+            else {
+                work.stopped_at = Some(self.state.time);
+                return Ok(work);
+            };
+            work.substeps += self.substeps_for(&at, dt);
+            work.parts += 1;
             self.set_inputs(at)?;
-            let dt = until - self.state.time;
             let before = self.state.net_cooling_total().value();
             self.step(dt)?;
             self.take_into_cold_head(&at, before, dt);
+            if short {
+                work.stopped_at = Some(self.state.time);
+                return Ok(work);
+            }
             if until == end {
-                return Ok(());
+                return Ok(work);
             }
         }
     }

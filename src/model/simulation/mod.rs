@@ -18,6 +18,7 @@ use shaft::Turned;
 use std::collections::BTreeSet;
 use std::f64::consts::PI;
 
+mod bound;
 mod checks;
 mod cold_head;
 mod controlled;
@@ -28,6 +29,7 @@ mod revolution;
 mod shaft;
 mod span;
 
+pub use bound::{Work, WorkBound};
 pub use march::steady_cycle;
 pub use shaft::{ShaftPosition, MAX_GRID_INDEX};
 
@@ -362,7 +364,7 @@ impl Simulation {
     /// refused step leaves no trace).
     pub fn advance(&mut self, inputs: Inputs, h: f64) -> Result<(), ModelError> {
         if self.on_grid() {
-            return self.advance_on_grid(inputs, h);
+            return self.advance_on_grid(inputs, h, WorkBound::NONE).map(|_| ());
         }
         inputs.validate()?;
         let (start, _) = self.start_for(&inputs);
@@ -441,49 +443,6 @@ impl Simulation {
             "the crank_angle input ({driven} rad) does not continue the shaft path ({reached} rad, modulo 2 pi): the revolution under way restarts; drive crank_angle as theta(t) or set crank_angle_source = integrated"
         ));
         start
-    }
-
-    /// Grid segments a step of `h` \[s\] marches at the inputs in force, about 55 ns each: the
-    /// work a [`Simulation::step`] does, and what a caller that bounds its work per call counts
-    /// (infinite or NaN for an invalid `h`). Only the segments actually marched count: the
-    /// partial revolutions at the step's ends, plus one revolution when the revolution cache must
-    /// be built for new inputs; whole revolutions from the cache are free, and in
-    /// `cycle_average` nothing is marched but that one revolution.
-    pub fn substeps_in(&self, h: f64) -> f64 {
-        self.substeps_for(&self.state.inputs, h)
-    }
-
-    /// As [`Simulation::substeps_in`], for a step with `inputs` set first (the cache counts only
-    /// if they keep the operating point): what [`Simulation::advance`] will march.
-    pub fn substeps_for(&self, inputs: &Inputs, h: f64) -> f64 {
-        let grid = Grid::new(self.constants.substeps);
-        let omega = inputs.speed;
-        let cached =
-            self.revolution_cache.is_some() && inputs.same_operating_point(&self.state.inputs);
-        let build = if cached || omega == 0.0 {
-            0.0
-        } else {
-            grid.n as f64
-        };
-        if self.state.parameters.time_resolution == TimeResolution::CycleAverage {
-            return if h.is_finite() && h > 0.0 {
-                build
-            } else {
-                h / 0.0
-            };
-        }
-        let all = (omega.abs() * h / grid.substep).ceil() + 1.0;
-        if !(self.use_revolution_cache && all.is_finite() && omega != 0.0) {
-            return all;
-        }
-        let (from, _) = self.start_for(inputs);
-        let Some(to) = from.advanced(grid.substeps(omega * h)) else {
-            return all;
-        };
-        match revolution::whole_revolutions(grid.n, from, to) {
-            Some(w) => w.marched_segments(from, to) + build,
-            None => all,
-        }
     }
 
     /// Whether whole revolutions at constant inputs come from one cached revolution (the

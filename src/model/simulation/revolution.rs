@@ -59,11 +59,12 @@ pub(super) fn revolution_position(n: usize, at: ShaftPosition, forwards: bool) -
 }
 
 impl WholeRevolutions {
-    /// The segments marched at the two ends of the span (an upper bound).
-    pub fn marched_segments(&self, from: ShaftPosition, to: ShaftPosition) -> f64 {
+    /// The segments of the partial revolutions at the two ends of the span, from `from` to the
+    /// first boundary and from the last one to `to` (each an upper bound).
+    pub fn end_segments(&self, from: ShaftPosition, to: ShaftPosition) -> (f64, f64) {
         let head = from.substeps_to(ShaftPosition::grid(self.first)).abs();
         let tail = ShaftPosition::grid(self.last).substeps_to(to).abs();
-        head.ceil() + tail.ceil() + 2.0
+        (head.ceil() + 1.0, tail.ceil() + 1.0)
     }
 }
 

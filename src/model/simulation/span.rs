@@ -21,6 +21,10 @@ use crate::model::params::{Inputs, TimeResolution};
 /// Spans with fewer grid points inside are marched (the sums' bookkeeping would not pay).
 const MIN_GRID_POINTS: i64 = 8;
 
+/// The most segments a span summed from the table evaluates (an upper bound: one span marched
+/// below [`MIN_GRID_POINTS`] grid points, two end segments and the end's instant above).
+pub(super) const SUMMED_SPAN_SEGMENTS: f64 = MIN_GRID_POINTS as f64 + 2.0;
+
 /// The integrands at the grid points of one operating point and their running sums.
 #[derive(Clone, Debug, PartialEq)]
 pub(super) struct SpanTable {
@@ -288,6 +292,14 @@ impl Simulation {
             state.close_revolution();
         }
         Some(end)
+    }
+
+    /// Whether the spans of a step at `inputs` in `crank_angle` will be summed from a span
+    /// table (the regulating modes build one with each operating point's drive table; otherwise
+    /// only the one in force counts), so that each costs at most [`SUMMED_SPAN_SEGMENTS`].
+    pub(super) fn spans_summed(&self, inputs: &Inputs) -> bool {
+        let kept = self.has_span_table() && inputs.same_operating_point(&self.state.inputs);
+        self.use_revolution_cache && inputs.speed > 0.0 && (self.controlled() || kept)
     }
 
     /// Whether the span table is for the constants in force.

@@ -254,6 +254,93 @@ fn the_default_bound_stops_a_huge_step() {
     }
 }
 
+/// OMEGA with its drive holding a lumped 0.1 kg copper tip at 80 K under 0.3 W from 300 K, in
+/// `resolution`: every instant of the internal grid (0.05 s) a new operating point.
+fn lumped_instance(resolution: crate::model::params::TimeResolution) -> (Instance, Records) {
+    use crate::model::cold_head::{ColdHeadModel, Material};
+    let (mut inst, records) = with_preset("omega");
+    let p = &mut inst.state.parameters;
+    p.time_resolution = resolution;
+    p.drive.model = crate::model::drive::DriveModel::Bldc;
+    p.control.mode = crate::model::control::ControlMode::ColdTemperature;
+    p.cold_head.model = ColdHeadModel::Lumped;
+    p.cold_head.material = Material::CopperOfhc;
+    p.cold_head.mass = 0.1;
+    p.cold_head.start_temperature = 300.0;
+    inst.state.inputs.T_setpoint = 80.0;
+    inst.state.inputs.heat_load = 0.3;
+    assert_eq!(inst.exit_initialization_mode(), Status::Ok);
+    (inst, records)
+}
+
+/// On the internal grid (the lumped cold head, a regulating mode) the bound counts the
+/// instants' work too: a step past it stops at an instant of the grid with fmi2Discard, and
+/// the calls that go on from there end where one unbounded call ends, bit for bit (the state's
+/// bytes). Both time resolutions; the default bound takes a 1000 s step at the default
+/// control period whole.
+#[test]
+fn grid_steps_stop_at_the_bound_and_go_on_bit_for_bit() {
+    use crate::model::params::TimeResolution;
+    for resolution in [TimeResolution::CycleAverage, TimeResolution::CrankAngle] {
+        let (mut whole, _) = lumped_instance(resolution);
+        assert_eq!(
+            whole.do_step(0.0, 100.0, false),
+            Status::Ok,
+            "{resolution:?}"
+        );
+        let (mut bounded, records) = lumped_instance(resolution);
+        bounded.set_max_substeps(50_000.0);
+        let (mut t, mut calls) = (0.0, 0);
+        while t < 100.0 {
+            let status = bounded.do_step(t, 100.0 - t, false);
+            let reached = bounded.time();
+            calls += 1;
+            if status == Status::Discard {
+                assert!(last_message(&records).contains("bound of work per call"));
+                assert_eq!(
+                    bounded.get_real_status(StatusKind::LastSuccessfulTime),
+                    Ok(reached)
+                );
+                let k = reached / 0.05;
+                assert!(
+                    (k - k.round()).abs() < 1e-6,
+                    "{resolution:?}: at {reached} s"
+                );
+            } else {
+                assert_eq!(status, Status::Ok);
+            }
+            assert!(reached > t, "{resolution:?}: no progress at {t} s");
+            t = reached;
+        }
+        assert!(calls >= 10, "{resolution:?}: {calls} calls");
+        assert_eq!(bytes(&mut bounded), bytes(&mut whole), "{resolution:?}");
+        let (mut long, _) = lumped_instance(resolution);
+        assert_eq!(
+            long.do_step(0.0, 1000.0, false),
+            Status::Ok,
+            "{resolution:?}"
+        );
+    }
+}
+
+/// Instants that keep the operating point count too: held at its set point in `crank_angle`
+/// (where each instant ends a span), a long step stops at the bound on instants.
+#[test]
+fn cheap_instants_are_bounded_too() {
+    use crate::model::params::TimeResolution;
+    let (mut inst, records) = with_preset("omega");
+    inst.state.parameters.time_resolution = TimeResolution::CrankAngle;
+    inst.state.parameters.control.mode = crate::model::control::ControlMode::ColdTemperature;
+    inst.state.inputs.T_setpoint = inst.state.inputs.T_cold;
+    assert_eq!(inst.exit_initialization_mode(), Status::Ok);
+    inst.set_max_instants(1000);
+    assert_eq!(inst.do_step(0.0, 1e9, false), Status::Discard);
+    assert!(last_message(&records).contains("1000 control instants"));
+    let reached = inst.time();
+    assert!((reached - 1000.0 * 0.05).abs() < 1e-9, "{reached}");
+    assert_eq!(inst.do_step(reached, 1.0, false), Status::Ok);
+}
+
 /// A driven crank angle far out (beyond the input's declared range; 1.6e17 rad and more is
 /// beyond what a shaft position holds) is refused, never marched (it once looped for ever).
 #[test]

@@ -2,9 +2,14 @@
 //! recorded on the way): the arguments, the inputs and the step are all checked before anything
 //! changes ([`Simulation::advance`]), and the step's work is bounded.
 //!
-//! - Bounded work: one call marches at most [`MAX_SUBSTEPS_PER_STEP`](super::MAX_SUBSTEPS_PER_STEP) crank-angle substeps
-//!   (measured 0.13 to 0.21 s for such a call on the 2-core development machine). A
-//!   longer step is taken up to the time the bound allows and returns fmi2Discard:
+//! [`Simulation::advance`]: crate::model::simulation::Simulation::advance
+//! [`Simulation::advance_within`]: crate::model::simulation::Simulation::advance_within
+//!
+//! - Bounded work: one call marches at most [`MAX_SUBSTEPS_PER_STEP`](super::MAX_SUBSTEPS_PER_STEP)
+//!   crank-angle substeps and evaluates at most
+//!   [`MAX_INSTANTS_PER_STEP`](super::MAX_INSTANTS_PER_STEP) instants of the internal grid
+//!   ([`Simulation::advance_within`]). A longer step is taken up to the time the bound allows
+//!   (on the internal grid: to an instant of it) and returns fmi2Discard:
 //!   `fmi2GetRealStatus(fmi2LastSuccessfulTime)` gives the time reached (FMI 2.0 §4.2.3),
 //!   `fmi2GetBooleanStatus(fmi2Terminated)` stays false and the instance stays in Step Complete,
 //!   so the importer may go on from the time reached (or restore a state) with smaller steps.
@@ -15,7 +20,7 @@
 use super::{close, non_finite_outputs, Instance, Operation, Phase, Refused, Status};
 use crate::fmi::core::notices;
 use crate::model::envelope::Notice;
-use crate::model::simulation::{ModelError, Simulation};
+use crate::model::simulation::ModelError;
 
 impl Instance {
     /// `fmi2DoStep`.
@@ -37,7 +42,8 @@ impl Instance {
         let mut status = self.log_notices(f, raised);
         if let Some(reached) = stopped_at {
             let read = self.vocabulary.last_successful_time;
-            let m = format!("{f}: the step from t = {t} by {h} needs more than {} crank-angle substeps, the bound of work per call: it stopped at t = {reached} ({read}); go on from there, or with smaller steps", self.max_substeps);
+            let b = self.bound;
+            let m = format!("{f}: the step from t = {t} by {h} needs more than {} crank-angle substeps or {} control instants, the bound of work per call: it stopped at t = {reached} ({read}); go on from there, or with smaller steps", b.substeps, b.instants);
             status = status.max(self.refuse(Status::Discard, m));
         }
         status
@@ -46,7 +52,13 @@ impl Instance {
     /// Lowers the bound of work per call (tests that hit it cheaply).
     #[cfg(test)]
     pub fn set_max_substeps(&mut self, n: f64) {
-        self.max_substeps = n;
+        self.bound.substeps = n;
+    }
+
+    /// Lowers the bound on control instants per call (tests that hit it cheaply).
+    #[cfg(test)]
+    pub fn set_max_instants(&mut self, n: u64) {
+        self.bound.instants = n;
     }
 
     /// Crank-angle substeps the steps of this instance marched, by the model's count (whole
@@ -101,7 +113,7 @@ impl Instance {
         let f = self.called(Operation::DoStep);
         let go_on = [Operation::Reset, Operation::SetFMUState].map(|op| self.named(op));
         let inputs = self.state.inputs;
-        let max_substeps = self.max_substeps;
+        let bound = self.bound;
         let Some(simulation) = self.state.simulation.as_mut() else {
             return Err(self.refuse(
                 Status::Error,
@@ -109,8 +121,7 @@ impl Instance {
             ));
         };
         let t = simulation.time();
-        let (run, bounded, work) = bounded_run(simulation, &inputs, step, max_substeps);
-        let failure = match simulation.advance(inputs, run) {
+        let (done, failure) = match simulation.advance_within(inputs, step, bound) {
             Err(ModelError::Parameter(e)) => {
                 return Err(self.refuse(
                     Status::Error,
@@ -123,16 +134,17 @@ impl Instance {
                     format!("{f}: {e}; the step was not taken"),
                 ))
             }
-            Ok(()) => non_finite_outputs(simulation).map(|bad| format!("non-finite outputs {bad}")),
+            Ok(work) => (
+                work,
+                non_finite_outputs(simulation).map(|bad| format!("non-finite outputs {bad}")),
+            ),
         };
         let raised = simulation.take_notices();
         let reached = simulation.time();
         #[cfg(test)]
         {
-            self.marched += work;
+            self.marched += done.substeps;
         }
-        #[cfg(not(test))]
-        let _ = work;
         if let Some(e) = failure {
             self.state.phase = Phase::Error;
             return Err(self.refuse(
@@ -140,7 +152,7 @@ impl Instance {
                 format!("{f}: the model failed in the step from t = {t} by {step}: {e}; the instance is in the Error state ({} or {} to go on)", go_on[0], go_on[1]),
             ));
         }
-        Ok((raised, bounded.then_some(reached)))
+        Ok((raised, done.stopped_at.map(|_| reached)))
     }
 
     /// Logs each notice in its category with the status `notice_status` chooses; that status
@@ -160,26 +172,5 @@ impl Instance {
                 .log_in(category, status, &format!("{function}: {}", notice.message));
         }
         status
-    }
-}
-
-/// The part of a step of `step` \[s\] with `inputs` that marches at most `max_substeps` grid
-/// substeps (the model's count: whole revolutions from its cache are free), and whether the
-/// bound shortened it, and the substeps that part marches. In floating point, so it cannot
-/// overflow.
-fn bounded_run(
-    simulation: &Simulation,
-    inputs: &crate::model::params::Inputs,
-    step: f64,
-    max_substeps: f64,
-) -> (f64, bool, f64) {
-    let needed = simulation.substeps_for(inputs, step);
-    if needed > max_substeps {
-        // As if every substep were marched: a shorter step than the bound needs, never longer.
-        let run = (max_substeps - 1.0).max(0.0) * simulation.substep_angle() / inputs.speed.abs();
-        let run = run.min(step);
-        (run, true, simulation.substeps_for(inputs, run))
-    } else {
-        (step, false, needed)
     }
 }
