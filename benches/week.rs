@@ -19,6 +19,13 @@
 //! thread's CPU time over the loop (the doSteps and the fmi2SetReal calls, a few ns each): what
 //! the FMU itself costs.
 //!
+//! - `lumped_steady`, `lumped_cooldown`: the FMU's own cold head (`cold_head.model = lumped`,
+//!   0.1 kg of OFHC copper, 0.3 W of heat load, T_cold ignored), in `speed` and
+//!   `cold_temperature` mode: settled (started at 80 K and run 20 000 s before the timing: at its
+//!   set point, or in `speed` mode near its own equilibrium) or cooling down from 300 K. Every
+//!   instant of the node's grid (`control.period`, 0.05 s) holds a new temperature while it
+//!   moves.
+//!
 //! A run stops at a simulated week, or at a wall-time budget: the first simulated hour is always
 //! run; if the week would take more than `BUDGET_S` of FMU time at that rate, the rest is not run
 //! and the week is extrapolated from the hour (both input sequences repeat within a minute, so
@@ -29,6 +36,7 @@ use std::time::Instant as Clock;
 use stirling_fmu::fmi::core::instance::{FmuType, Instance, Instantiation};
 use stirling_fmu::fmi::core::logger::Status;
 use stirling_fmu::fmi::fmi2::abi::VOCABULARY;
+use stirling_fmu::model::cold_head::ColdHeadModel;
 use stirling_fmu::model::params::{ControlMode, DriveModel, TimeResolution};
 use stirling_fmu::variables;
 
@@ -36,6 +44,9 @@ use stirling_fmu::variables;
 const WEEK_STEPS: usize = 7 * 24 * 3600;
 /// Steps always run before the week is extrapolated: one simulated hour.
 const HOUR_STEPS: usize = 3600;
+/// 1 s steps run before a settled node's week: the loop's slowest mode decays a decade in some
+/// 1000 s, and the node settles to its last bits in about 12 000 s.
+const SETTLE_STEPS: usize = 20_000;
 /// A week projected to take longer than this [s] of FMU time is extrapolated from its first hour.
 const BUDGET_S: f64 = 60.0;
 
@@ -46,7 +57,12 @@ fn vr(name: &str) -> u32 {
 }
 
 /// An instance in Step Complete at t = 0 with the bench's settings in `mode` and `resolution`.
-fn started(mode: ControlMode, resolution: TimeResolution, bus_power_demand: f64) -> Instance {
+fn started(
+    mode: ControlMode,
+    resolution: TimeResolution,
+    bus_power_demand: f64,
+    node: Node,
+) -> Instance {
     let args = Instantiation {
         vocabulary: &VOCABULARY,
         instance_name: Some("week"),
@@ -73,8 +89,38 @@ fn started(mode: ControlMode, resolution: TimeResolution, bus_power_demand: f64)
     for (r, value) in reals {
         assert_eq!(inst.set_real(&[r], &[value]), Status::Ok);
     }
+    if node != Node::Input {
+        let lumped = ColdHeadModel::Lumped.to_fmi();
+        assert_eq!(
+            inst.set_integer(&[vr("cold_head.model")], &[lumped]),
+            Status::Ok
+        );
+        let start = match node {
+            Node::Cooldown => 300.0,
+            _ => set_point(),
+        };
+        for (name, value) in [("cold_head.start_temperature", start), ("heat_load", 0.3)] {
+            assert_eq!(inst.set_real(&[vr(name)], &[value]), Status::Ok);
+        }
+    }
     assert_eq!(inst.exit_initialization_mode(), Status::Ok);
+    if node == Node::Settled {
+        for k in 0..SETTLE_STEPS {
+            assert!(matches!(
+                inst.do_step(k as f64, 1.0, true),
+                Status::Ok | Status::Warning
+            ));
+        }
+    }
     inst
+}
+
+/// The cold head: the T_cold input, or the FMU's lumped node settled or cooling down.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Node {
+    Input,
+    Settled,
+    Cooldown,
 }
 
 /// T_setpoint's start value [K].
@@ -84,7 +130,7 @@ fn set_point() -> f64 {
 
 /// The speed mode's cycle.bus_power at the set point after a minute [W]: the bus_power demand.
 fn feasible_demand(resolution: TimeResolution) -> f64 {
-    let mut inst = started(ControlMode::Speed, resolution, 0.0);
+    let mut inst = started(ControlMode::Speed, resolution, 0.0, Node::Input);
     for k in 0..60 {
         assert_eq!(inst.do_step(k as f64, 1.0, true), Status::Ok);
     }
@@ -109,20 +155,28 @@ fn thread_cpu_seconds() -> f64 {
     t.tv_sec as f64 + 1e-9 * t.tv_nsec as f64
 }
 
-/// One run: the FMU time of the week [s], the steps run, and whether the week is extrapolated.
-fn week(mode: ControlMode, resolution: TimeResolution, cooldown: bool, demand: f64) -> Record {
-    let mut inst = started(mode, resolution, demand);
+/// One run: the FMU time of the week [s], the steps run, and whether the week is extrapolated,
+/// with the cold head `node`.
+fn week(
+    mode: ControlMode,
+    resolution: TimeResolution,
+    cooldown: bool,
+    demand: f64,
+    node: Node,
+) -> Record {
+    let mut inst = started(mode, resolution, demand, node);
+    let t0 = inst.time();
     let t_cold = [vr("T_cold")];
     let mut fmu = 0.0;
     let mut steps = 0;
     let cpu_start = thread_cpu_seconds();
     while steps < WEEK_STEPS {
-        if cooldown {
+        if cooldown && node == Node::Input {
             let value = set_point() + 0.01 * (steps % 7) as f64;
             assert_eq!(inst.set_real(&t_cold, &[value]), Status::Ok);
         }
         let start = Clock::now();
-        let status = inst.do_step(steps as f64, 1.0, true);
+        let status = inst.do_step(t0 + steps as f64, 1.0, true);
         fmu += start.elapsed().as_secs_f64();
         assert!(matches!(status, Status::Ok | Status::Warning), "{status:?}");
         steps += 1;
@@ -132,9 +186,10 @@ fn week(mode: ControlMode, resolution: TimeResolution, cooldown: bool, demand: f
     }
     Record {
         name: format!(
-            "week_fmu_s_{}_{}_{}",
+            "week_fmu_s_{}_{}_{}{}",
             mode.name(),
             resolution.name(),
+            if node == Node::Input { "" } else { "lumped_" },
             if cooldown { "cooldown" } else { "steady" }
         ),
         seconds: fmu * WEEK_STEPS as f64 / steps as f64,
@@ -166,8 +221,16 @@ fn main() {
             ControlMode::ColdTemperature,
             ControlMode::BusPower,
         ] {
-            for cooldown in [false, true] {
-                let r = week(mode, resolution, cooldown, demand);
+            let nodes: &[Node] = match mode {
+                ControlMode::BusPower => &[Node::Input],
+                _ => &[Node::Input, Node::Settled, Node::Cooldown],
+            };
+            for (cooldown, node) in nodes.iter().flat_map(|&n| match n {
+                Node::Input => vec![(false, n), (true, n)],
+                Node::Settled => vec![(false, n)],
+                Node::Cooldown => vec![(true, n)],
+            }) {
+                let r = week(mode, resolution, cooldown, demand, node);
                 eprintln!(
                     "{}: {:.3} s, CPU {:.3} s ({} steps{})",
                     r.name,

@@ -168,3 +168,57 @@ fn the_t_cold_input_is_ignored_with_a_notice() {
     );
     assert!((s.outputs().cold_head.temperature - before).abs() < 1.0);
 }
+
+/// Settled at its set point the node and its controller move by a few ulps an instant, and a
+/// part then keeps the operating point in force (`Simulation::set_regulation_shortcuts`): every
+/// output agrees with the full evaluation, which builds each new one, to 1e-12 relative (the
+/// shortcuts' tolerance; the kept point differs by 1e-14 of itself, the rates by their slopes
+/// times that). Started at the set point on a 0.5 s grid (so that it settles within 10 000 s in a
+/// short test), 10 s steps, then a load step; both resolutions (in `crank_angle` the node moves
+/// with the cycle's ripple and nothing is kept: the comparison shows that nothing else changed).
+#[test]
+fn a_settled_node_keeps_its_operating_point_and_agrees() {
+    for resolution in [TimeResolution::CycleAverage, TimeResolution::CrankAngle] {
+        let (mut p, mut i) = lumped(resolution);
+        p.cold_head.start_temperature = 80.0;
+        let mut fast = Simulation::new(p, i, 0.0).unwrap();
+        let mut full = Simulation::new(p, i, 0.0).unwrap();
+        full.set_regulation_shortcuts(false);
+        let mut largest = [0.0_f64; 8];
+        let mut worst = 0.0_f64;
+        for k in 0..1200 {
+            if k == 1100 {
+                i.heat_load = 0.35;
+            }
+            fast.advance(i, 10.0).unwrap();
+            full.advance(i, 10.0).unwrap();
+            let v = |s: &Simulation| {
+                let o = s.outputs();
+                [
+                    o.cold_head.temperature,
+                    o.speed_command,
+                    o.cycle.net_cooling_power,
+                    o.cycle.bus_power,
+                    o.energy.net_cooling,
+                    o.energy.bus,
+                    o.energy.heat_load,
+                    o.energy.parasitic,
+                ]
+            };
+            for (j, (x, y)) in v(&fast).into_iter().zip(v(&full)).enumerate() {
+                largest[j] = largest[j].max(x.abs()).max(y.abs());
+                let error = if x == y {
+                    0.0
+                } else {
+                    (x - y).abs() / largest[j]
+                };
+                worst = worst.max(error);
+                assert!(
+                    error <= 1e-12,
+                    "{resolution:?} step {k}, output {j}: {x} vs {y}"
+                );
+            }
+        }
+        eprintln!("{resolution:?}: largest relative difference {worst:e}");
+    }
+}

@@ -358,6 +358,28 @@ def week_fmu(path: Path | None) -> None:
                        else f"extrapolated from its first {r['steps']} steps")
                 out(name, f"{r['seconds']:.3f} ({how}; CPU time {r['cpu_seconds']:.3f} s; "
                           f"{goal(r['seconds'], bound, ' s')})")
+    lumped_weeks(records)
+
+
+def lumped_weeks(records: dict) -> None:
+    """week_fmu_s_{mode}_{resolution}_lumped_{steady|cooldown}: the same week with the FMU's
+    own cold head (benches/week.rs: 0.1 kg of copper, 0.3 W), settled at its set point or
+    cooling down from 300 K, with the goals of the week (<= 2 s, <= 10 s) and, per 1 s step, the
+    ratio to the speed mode's week with the T_cold input (<= 1.5 settled, <= 3 cooling down)."""
+    for resolution in RESOLUTIONS:
+        for mode in ("speed", "cold_temperature"):
+            for kind, bound, ratio_bound in (("steady", 2.0, 1.5), ("cooldown", 10.0, 3.0)):
+                name = f"week_fmu_s_{mode}_{resolution}_lumped_{kind}"
+                r = records[name]
+                how = ("a whole week" if r["steps"] == r["week_steps"]
+                       else f"extrapolated from its first {r['steps']} steps")
+                out(name, f"{r['seconds']:.3f} ({how}; CPU time {r['cpu_seconds']:.3f} s; "
+                          f"{goal(r['seconds'], bound, ' s')})")
+                base = records[f"week_fmu_s_speed_{resolution}_{kind}"]["seconds"]
+                ratio = r["seconds"] / base
+                out(f"ratio_week_{mode}_{resolution}_lumped_{kind}_speed",
+                    f"{ratio:.2f} ({1e6 * r['seconds'] / r['week_steps']:.1f} us a 1 s step; "
+                    f"{goal(ratio, ratio_bound)})")
 
 
 def cooldown_fmu(fmu: Fmu) -> None:

@@ -29,7 +29,13 @@ pub(super) struct Regulation {
     passed: u64,
     /// The last bus-power solve's dP/dω [W/(rad/s)]: the next solve's first step.
     slope: Option<f64>,
+    /// Parts that kept the operating point in force ([`Simulation::keep_operating_point`]).
+    kept: u64,
 }
+
+/// How close [relative] a part's cold-head temperature and speed must be to the operating point
+/// in force for it to be kept: some 45 ulps, where a settled node and its controller move.
+const KEEP_RELATIVE: f64 = 1e-14;
 
 /// A bus-power solve's inputs and result.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -117,6 +123,7 @@ impl Simulation {
             if self.controlled() {
                 at.speed = self.state.control.speed;
             }
+            self.keep_operating_point(&mut at);
             let next = self.state.control.next_update(&c);
             let until = if next < end - slack { next } else { end };
             let Some((dt, short)) = self.part_fits(&at, until - self.state.time, &work, &bound)
@@ -223,6 +230,40 @@ impl Simulation {
         Ok((speed, saturated))
     }
 
+    /// A part of the grid whose held cold-head temperature and speed command are within
+    /// [`KEEP_RELATIVE`] of the operating point in force (in `crank_angle` the same speed), all
+    /// its other inputs equal, keeps that
+    /// operating point instead of building a new one (a pass over the grid): what a settled
+    /// node and its controller do, moving by a few ulps from instant to instant. The cycle's
+    /// rates then differ from the full evaluation's by that much times their slopes in T_cold
+    /// and ω (a few), some 1e-13 at most; the controller's command and the node's energy go on
+    /// exactly. During a cooldown the node moves by 1e-5 of itself an instant: nothing is kept.
+    fn keep_operating_point(&mut self, at: &mut Inputs) {
+        if *at != self.state.inputs && self.keeps(at) {
+            *at = self.state.inputs;
+            self.regulation.kept += 1;
+        }
+    }
+
+    /// Whether a part at `at` keeps the operating point in force
+    /// ([`Simulation::keep_operating_point`]; not with the shortcuts off).
+    fn keeps(&self, at: &Inputs) -> bool {
+        let now = self.state.inputs;
+        let close = |a: f64, b: f64| (a - b).abs() <= KEEP_RELATIVE * b.abs();
+        // In `crank_angle` the instantaneous outputs follow the shaft's angle, which a kept
+        // speed would move by 1e-14 of the angle turned: the speed must be the same.
+        let crank_angle = self.state.parameters.time_resolution == TimeResolution::CrankAngle;
+        if crank_angle && at.speed != now.speed {
+            return false;
+        }
+        let mut kept = *at;
+        (kept.T_cold, kept.speed) = (now.T_cold, now.speed);
+        !self.regulation.off
+            && kept == now
+            && close(at.T_cold, now.T_cold)
+            && close(at.speed, now.speed)
+    }
+
     /// In `cycle_average`, after a control instant that left the operating point as it was:
     /// when the next instant would leave the controller exactly as it is (the sensor settled,
     /// the same command, integral and limit; in `bus_power` the same solve), so would every
@@ -245,7 +286,7 @@ impl Simulation {
         let c = p.control;
         let mut at = *inputs;
         at.speed = self.state.control.speed;
-        if at != self.state.inputs {
+        if !self.keeps(&at) {
             return;
         }
         let supply = self.supply_bound();
@@ -362,6 +403,46 @@ fn first_instant_at_or_after(c: &Control, k: &Controller, time: f64) -> u64 {
 mod tests {
     use super::*;
     use crate::model::drive::DriveModel;
+
+    /// A lumped node settled at its set point in `cycle_average` keeps its operating point in
+    /// most parts; while it moves, in none. In `crank_angle` the node takes each part's
+    /// share of the cycle's ripple and moves by some 1e-4 K from instant to instant: nothing
+    /// is kept (0.5 s grid, so that it settles within 10 000 s in a short test).
+    #[test]
+    fn a_settled_node_keeps_its_operating_point() {
+        use crate::model::cold_head::ColdHeadModel;
+        for resolution in [TimeResolution::CycleAverage, TimeResolution::CrankAngle] {
+            let preset = crate::presets::built_in("omega").unwrap();
+            let (mut p, mut inputs) = (preset.parameters, preset.inputs);
+            p.drive.model = DriveModel::Bldc;
+            p.control.mode = ControlMode::ColdTemperature;
+            p.control.period = 0.5;
+            p.time_resolution = resolution;
+            p.cold_head.model = ColdHeadModel::Lumped;
+            p.cold_head.start_temperature = 80.0;
+            inputs.T_setpoint = 80.0;
+            inputs.heat_load = 0.3;
+            let mut s = Simulation::new(p, inputs, 0.0).unwrap();
+            s.advance(inputs, 100.0).unwrap();
+            // The bumpless start may round the first command by an ulp: that part keeps.
+            assert!(s.regulation.kept <= 1, "{resolution:?}: settling");
+            s.advance(inputs, 9900.0).unwrap();
+            let before = s.regulation.kept;
+            s.advance(inputs, 1000.0).unwrap();
+            let kept = s.regulation.kept - before;
+            let held = s.outputs.cold_head.temperature - 80.0;
+            match resolution {
+                TimeResolution::CycleAverage => {
+                    assert!(kept > 1000, "{kept} of 2000 parts kept");
+                    assert!(held.abs() < 1e-9, "{held} K");
+                }
+                TimeResolution::CrankAngle => {
+                    assert_eq!(kept, 0);
+                    assert!(held.abs() < 1e-2, "{held} K");
+                }
+            }
+        }
+    }
 
     /// Held at the set point (cold_temperature) or at a constant demand (bus_power), a
     /// `cycle_average` step of 1 s ends one span, not twenty: the instants after the first
