@@ -824,8 +824,8 @@
     <ScalarVariable name="control.slew_rate" valueReference="344" description="Largest rate of change of the speed command in both regulating modes" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="1e-3" max="1e9" start="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="control.period" valueReference="345" description="Internal control period: the command is updated at startTime + k period, whatever the communication step" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="1e-4" max="100" start="0.05"/>
+    <ScalarVariable name="control.period" valueReference="345" description="Internal control period, the sample period of the thermal loop: the command (and the lumped cold head) is updated at startTime + k period, whatever the communication step; keep it below half of h_max = 2 C / (dQ/dT + K_p dQ/domega), about 9 s per J/K of cold mass for OMEGA at 80 K (shorten it for masses under 0.2 J/K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1e-4" max="100" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="control.sensor_time_constant" valueReference="346" description="Time constant of the cold-tip sensor's first-order filter, through which cold_temperature mode reads T_cold (continuous in time, before the control instants sample it: it removes the cycle's ripple without aliasing); 0: unfiltered" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="1e4" start="1.0"/>

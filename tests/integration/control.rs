@@ -126,6 +126,8 @@ fn bus_power_follows_the_demand() {
         p.drive.model = DriveModel::Bldc;
         p.control.mode = ControlMode::BusPower;
         p.control.slew_rate = slew_rate;
+        // An instant at every 0.1 s step, so that each step's demand is the one solved.
+        p.control.period = 0.1;
         let mut s = Simulation::new(p, inputs, 0.0).unwrap();
         let (mut at_max, mut slewed) = (false, false);
         for k in 0..160 {

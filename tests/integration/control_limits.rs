@@ -85,6 +85,8 @@ fn the_sensor_filter_removes_the_ripple() {
     let speed_ripple = |tau: f64| {
         let mut p = controlled(TimeResolution::CrankAngle);
         p.control.sensor_time_constant = tau;
+        // Instants every 0.05 s, 1.5 revolutions apart: the ripple they would alias.
+        p.control.period = 0.05;
         let h = 10.0f64.to_radians() / 188.5;
         let run = closed_loop(p, 1.2, 0.15, 80.0, 40.0, h);
         // Less the line through their ends: the ripple, not the loop's slow drift.

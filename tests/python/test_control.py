@@ -93,9 +93,10 @@ def test_the_speed_input_is_ignored_with_a_notice():
 def test_bus_power_follows_a_demand_ramp_until_the_speed_limit():
     """The demand is met to 1e-9 while nothing binds; control.limit (an Enumeration output) says
     slew while the command ramps at control.slew_rate and speed_max at the limit, and
-    control.saturated is true exactly then."""
+    control.saturated is true exactly then. The controller acts at every 0.1 s step."""
     values = support.preset("omega")
-    values.update({"time_resolution": support.ENUMS["TimeResolution"]["cycle_average"],
+    values.update({"control.period": 0.1,
+                   "time_resolution": support.ENUMS["TimeResolution"]["cycle_average"],
                    "control.mode": support.ENUMS["ControlMode"]["bus_power"],
                    "drive.model": support.ENUMS["DriveModel"]["bldc"]})
     limits = support.ENUMS["ControlLimit"]

@@ -186,14 +186,14 @@ fn list<T: std::fmt::Display>(values: &[T]) -> String {
 /// The most crank-angle substeps one step call (`fmi2DoStep`, `fmi3DoStep`) marches, by the
 /// model's count ([`Simulation::substeps_for`]: the segments evaluated, 45–90 ns each at the
 /// default grid): the bound of work per call, about 1–2 s. It admits a 1000 s step with the
-/// lumped cold head at the default `control.period` (up to 1.1e7 substeps: a new operating point
-/// at every instant of the grid).
+/// lumped cold head even at a `control.period` of 0.05 s (up to 1.1e7 substeps: a new
+/// operating point at every instant of the grid; 5.5e5 at the default 1 s).
 pub const MAX_SUBSTEPS_PER_STEP: f64 = 2.5e7;
 
 /// The most control instants one step call evaluates on the internal grid (the regulating modes
-/// and the lumped cold head; settled instants passed in `cycle_average` do not count): a
-/// 50 000 s step at the default `control.period` of 0.05 s, about 0.6 s where each instant
-/// keeps the operating point (what costs more counts in substeps).
+/// and the lumped cold head; settled instants passed in `cycle_average` do not count): 11.6
+/// days at the default `control.period` of 1 s (50 000 s at 0.05 s), about 0.6 s where each
+/// instant keeps the operating point (what costs more counts in substeps).
 pub const MAX_INSTANTS_PER_STEP: u64 = 1_000_000;
 
 /// What a refused call returns after logging.

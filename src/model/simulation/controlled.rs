@@ -5,7 +5,8 @@
 //! the cold head's temperature an input, nothing here runs.
 
 use super::electrical::{DriveTable, SteadyPoint};
-use super::{ModelError, Simulation, Work, WorkBound};
+use super::work::{Work, WorkBound};
+use super::{ModelError, Simulation};
 use crate::model::control::{self, Control, ControlLimit, ControlMode, Controller};
 use crate::model::cycle::{CycleConstants, Rates};
 use crate::model::envelope::NoticeKind;
@@ -459,6 +460,7 @@ mod tests {
                 let (mut p, mut inputs) = (preset.parameters, preset.inputs);
                 p.drive.model = DriveModel::Bldc;
                 p.control.mode = mode;
+                p.control.period = 0.05;
                 p.time_resolution = resolution;
                 inputs.T_setpoint = inputs.T_cold;
                 let mut s = Simulation::new(p, inputs, 0.0).unwrap();

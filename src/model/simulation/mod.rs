@@ -28,10 +28,11 @@ mod pv_record;
 mod revolution;
 mod shaft;
 mod span;
+mod work;
 
-pub use bound::{Work, WorkBound};
 pub use march::steady_cycle;
 pub use shaft::{ShaftPosition, MAX_GRID_INDEX};
+pub use work::{Work, WorkBound};
 
 /// Why the model refused.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]

@@ -255,7 +255,7 @@ fn the_default_bound_stops_a_huge_step() {
 }
 
 /// OMEGA with its drive holding a lumped 0.1 kg copper tip at 80 K under 0.3 W from 300 K, in
-/// `resolution`: every instant of the internal grid (0.05 s) a new operating point.
+/// `resolution`: every instant of a 0.05 s internal grid a new operating point.
 fn lumped_instance(resolution: crate::model::params::TimeResolution) -> (Instance, Records) {
     use crate::model::cold_head::{ColdHeadModel, Material};
     let (mut inst, records) = with_preset("omega");
@@ -263,6 +263,7 @@ fn lumped_instance(resolution: crate::model::params::TimeResolution) -> (Instanc
     p.time_resolution = resolution;
     p.drive.model = crate::model::drive::DriveModel::Bldc;
     p.control.mode = crate::model::control::ControlMode::ColdTemperature;
+    p.control.period = 0.05;
     p.cold_head.model = ColdHeadModel::Lumped;
     p.cold_head.material = Material::CopperOfhc;
     p.cold_head.mass = 0.1;
@@ -276,8 +277,8 @@ fn lumped_instance(resolution: crate::model::params::TimeResolution) -> (Instanc
 /// On the internal grid (the lumped cold head, a regulating mode) the bound counts the
 /// instants' work too: a step past it stops at an instant of the grid with fmi2Discard, and
 /// the calls that go on from there end where one unbounded call ends, bit for bit (the state's
-/// bytes). Both time resolutions; the default bound takes a 1000 s step at the default
-/// control period whole.
+/// bytes). Both time resolutions; the default bound takes a 1000 s step at a control period
+/// of 0.05 s whole.
 #[test]
 fn grid_steps_stop_at_the_bound_and_go_on_bit_for_bit() {
     use crate::model::params::TimeResolution;
@@ -331,6 +332,7 @@ fn cheap_instants_are_bounded_too() {
     let (mut inst, records) = with_preset("omega");
     inst.state.parameters.time_resolution = TimeResolution::CrankAngle;
     inst.state.parameters.control.mode = crate::model::control::ControlMode::ColdTemperature;
+    inst.state.parameters.control.period = 0.05;
     inst.state.inputs.T_setpoint = inst.state.inputs.T_cold;
     assert_eq!(inst.exit_initialization_mode(), Status::Ok);
     inst.set_max_instants(1000);
