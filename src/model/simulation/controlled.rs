@@ -35,8 +35,11 @@ pub(super) struct Regulation {
 }
 
 /// How close [relative] a part's cold-head temperature and speed must be to the operating point
-/// in force for it to be kept: some 45 ulps, where a settled node and its controller move.
-const KEEP_RELATIVE: f64 = 1e-14;
+/// in force for it to be kept: some 135 ulps. A settled node moves by an ulp of its temperature
+/// (1.4e-14 K at 80 K) from instant to instant, and its controller's command by K_p times that,
+/// up to 2e-14 of itself. The net cooling, a difference, moves by up to 16 times the speed's
+/// relative change: 5e-13 at this bound, within the shortcuts' 1e-12 (1e-13 gave 1.6e-12).
+const KEEP_RELATIVE: f64 = 3e-14;
 
 /// A bus-power solve's inputs and result.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -237,7 +240,7 @@ impl Simulation {
     /// operating point instead of building a new one (a pass over the grid): what a settled
     /// node and its controller do, moving by a few ulps from instant to instant. The cycle's
     /// rates then differ from the full evaluation's by that much times their slopes in T_cold
-    /// and ω (a few), some 1e-13 at most; the controller's command and the node's energy go on
+    /// and ω (up to 16 for the net cooling), 5e-13 at most; the controller's command and the node's energy go on
     /// exactly. During a cooldown the node moves by 1e-5 of itself an instant: nothing is kept.
     fn keep_operating_point(&mut self, at: &mut Inputs) {
         if *at != self.state.inputs && self.keeps(at) {
