@@ -3,7 +3,8 @@
 //! (`Simulation::set_regulation_shortcuts`), the partial revolutions between control instants
 //! from the grid's running sums (`Simulation::set_revolution_cache`). Over runs that cool down, hold the set point, step the
 //! demand within and beyond reach and take steps of several lengths, in both time resolutions:
-//! every output compared after every step to 1e-12 relative (the bus-power solve's tolerance).
+//! every output compared after every step to 1e-12 relative (ten times the bus-power solve's
+//! tolerance), through the shaft's angle where the solves' round-off moves it.
 
 use crate::common;
 use common::preset;
@@ -13,7 +14,8 @@ use stirling_fmu::model::outputs::Outputs;
 use stirling_fmu::model::params::{Inputs, TimeResolution};
 use stirling_fmu::model::simulation::Simulation;
 
-/// The shortcuts' tolerance: the bus-power solve converges to 1e-12 of the demand.
+/// The shortcuts' tolerance: the bus-power solve converges to 1e-13 of the demand, so that two
+/// solves from different starts agree to this.
 const TOLERANCE: f64 = 1e-12;
 
 /// The inputs and step of each step of the run: a cooldown from 100 K, the set point held (a
@@ -74,9 +76,24 @@ fn values(s: &Simulation) -> Vec<(&'static str, f64)> {
 /// The instantaneous outputs: functions of the shaft's angle at the operating point in force.
 const AT_THE_ANGLE: [&str; 3] = ["pressure", "shaft_torque", "drive.current"];
 
+/// The largest slope of an instantaneous output along the shaft's angle, in its scale per
+/// radian (OMEGA: the pressure 0.2, the shaft torque and the motor current about 1.5).
+const ANGLE_SLOPE: f64 = 4.0;
+
 /// The outputs of two runs compared step after step, each difference relative to the largest
 /// magnitude the output has had so far (the shaft torque and the motor current cross zero in a
 /// revolution: their scale is their swing, not their value at one angle).
+///
+/// The shaft's angle integrates the speed: two bus-power solves that meet the tolerance from
+/// different starts give speeds some 1e-14 apart, and the angles then drift apart by that times
+/// the angle turned since (1e-11 rad in a second at 200 rad/s; the angle itself is compared to
+/// the tolerance of itself; below the resolution of a double, ε θ, once the speeds have
+/// differed). What depends on where the shaft is is compared through the angle:
+/// the instantaneous outputs to the tolerance plus [`ANGLE_SLOPE`] times the angles'
+/// difference Δθ; the cycle means (of the last completed revolution, which may span two
+/// operating points) to the tolerance plus Δθ/π (the share Δθ/2π of the revolution on the
+/// other side of a change, times at most two scales). In the modes and resolutions where the
+/// angles agree bit for bit, that is the tolerance alone.
 #[derive(Default)]
 struct Differences {
     largest: Vec<f64>,
@@ -86,24 +103,44 @@ struct Differences {
     /// 1e-12 rad after thousands of radians), which the instantaneous outputs amplify by their
     /// slope; they are compared through the angle (to 1e-12 of itself) and the cycle's means.
     spans_differ: bool,
+    /// Whether the two runs' speeds have differed.
+    speeds_differed: bool,
+    /// The largest difference of the angles \[rad\].
+    drift: f64,
 }
 
 impl Differences {
     /// Asserts that `a` and `b` agree to the tolerance.
     fn check(&mut self, a: &Simulation, b: &Simulation, context: &str) {
+        let (speed_a, speed_b) = (a.outputs().speed_command, b.outputs().speed_command);
+        self.speeds_differed |= speed_a.to_bits() != speed_b.to_bits();
+        let resolution = match self.speeds_differed {
+            true => f64::EPSILON * a.crank_angle().abs(),
+            false => 0.0,
+        };
+        let drift = (a.crank_angle() - b.crank_angle()).abs().max(resolution);
+        self.drift = self.drift.max(drift);
         let (a, b) = (values(a), values(b));
         self.largest.resize(a.len(), 0.0);
         for (k, ((name, x), (_, y))) in a.into_iter().zip(b).enumerate() {
-            if self.spans_differ && AT_THE_ANGLE.contains(&name) {
+            let at_the_angle = AT_THE_ANGLE.contains(&name);
+            if self.spans_differ && at_the_angle {
                 continue;
             }
             let scale = &mut self.largest[k];
             *scale = scale.max(x.abs()).max(y.abs());
             let error = if x == y { 0.0 } else { (x - y).abs() / *scale };
+            let allowed = if at_the_angle {
+                TOLERANCE + ANGLE_SLOPE * drift
+            } else if name.starts_with("cycle.") {
+                TOLERANCE + drift / std::f64::consts::PI
+            } else {
+                TOLERANCE
+            };
             self.worst = self.worst.max(error);
             assert!(
-                error <= TOLERANCE,
-                "{context}: {name} {x} in the first run, {y} in the second"
+                error <= allowed,
+                "{context}: {name} {x} in the first run, {y} in the second (angles {drift:e} rad apart)"
             );
         }
     }
@@ -111,9 +148,25 @@ impl Differences {
 
 fn compare(mode: ControlMode, resolution: TimeResolution) {
     compare_with(mode, resolution, |s| s.set_regulation_shortcuts(false));
-    compare_schedule(mode, resolution, held_from_the_start(), |s| {
-        s.set_regulation_shortcuts(false)
-    });
+    for schedule in [held_from_the_start(), slow_cooldown()] {
+        compare_schedule(mode, resolution, schedule, |s| {
+            s.set_regulation_shortcuts(false)
+        });
+    }
+}
+
+/// A slow cooldown below the slew limit, T_cold down 0.003 K a step with scripts/bench's ripple
+/// of 0.01 (k mod 7) K on it: every bus-power solve starts from the predicted root.
+fn slow_cooldown() -> Vec<(Inputs, f64)> {
+    let (_, mut inputs) = preset("omega");
+    inputs.bus_power_demand = 3.0;
+    let base = inputs.T_cold;
+    let mut steps = vec![(inputs, 1.0); 20];
+    for k in 0..60 {
+        inputs.T_cold = base - 0.003 * k as f64 + 0.01 * (k % 7) as f64;
+        steps.push((inputs, 1.0));
+    }
+    steps
 }
 
 /// Held at the set point from the start (the sensor settled from the first instant), a few
@@ -165,8 +218,8 @@ fn compare_schedule(
         differences.check(&fast, &full, &format!("{mode:?} {resolution:?} step {k}"));
     }
     eprintln!(
-        "{mode:?} {resolution:?}: largest relative difference {:e}",
-        differences.worst
+        "{mode:?} {resolution:?}: largest relative difference {:e}, of the angles {:e} rad",
+        differences.worst, differences.drift
     );
 }
 

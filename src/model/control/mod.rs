@@ -256,11 +256,13 @@ impl Controller {
 
 /// The speed in [speed_min, speed_max] at which `bus_power(ω)` \[W\] equals `demand` \[W\], and
 /// whether a limit binds (the demand is out of reach: the nearer limit), starting from `guess`
-/// [rad/s] (the speed in force: between control instants the demand and the temperatures move
-/// little). Secant steps from the guess while they stay within the limits and shrink (typically
-/// 3 or 4 evaluations); otherwise regula falsi with the Illinois modification on the bracket of
-/// the limits, which cannot fail on a monotonic curve. Converged at |P − demand| ≤ 1e-12 ×
-/// demand or a step of 1e-14 ω.
+/// [rad/s] (the speed in force, or where the root is expected: between control instants the
+/// demand and the temperatures move little). Secant steps from the guess while they stay within
+/// the limits and shrink (typically 3 or 4 evaluations); otherwise regula falsi with the
+/// Illinois modification on the bracket of the limits, which cannot fail on a monotonic curve.
+/// Converged at |P − demand| ≤ 1e-13 × demand or a step of 1e-14 ω: ten times inside the
+/// 1e-12 two solves from different guesses must agree to (ω dP/dω ≈ 0.6 P, so 1e-12 of the
+/// demand would be ~1.7e-12 of the speed), and some ten times above the round-off of P.
 pub fn solve_speed<E>(
     c: &Control,
     demand: f64,
@@ -273,7 +275,9 @@ pub fn solve_speed<E>(
 /// [`solve_speed`] with the slope dP/dω [W/(rad/s)] of an earlier solve nearby (`slope`): the
 /// second point is the Newton step from the guess with that slope instead of a step of 1e-3 ω,
 /// which saves about one evaluation when the demand or the temperatures moved a little. Also
-/// returns the last secant's slope (for the next solve), when there was one.
+/// returns the slope this solve measured: the last secant across a change of P of at least
+/// 1e-9 of the demand (P's round-off, ~1e-14 of it, then moves the slope by ≤ 1e-5 of itself;
+/// a secant across the last few ulps before the root would be noise), None without one.
 pub fn solve_speed_with_slope<E>(
     c: &Control,
     demand: f64,
@@ -281,12 +285,13 @@ pub fn solve_speed_with_slope<E>(
     slope: Option<f64>,
     mut bus_power: impl FnMut(f64) -> Result<f64, E>,
 ) -> Result<(f64, bool, Option<f64>), E> {
-    let tolerance = 1e-12 * demand.abs().max(1e-300);
+    let tolerance = 1e-13 * demand.abs().max(1e-300);
+    let conditioned = |df: f64| df.abs() >= 1e-9 * demand.abs();
     let (lo, hi) = (c.speed_min, c.speed_max);
     let x0 = guess.clamp(lo, hi);
     let mut f0 = bus_power(x0)? - demand;
     if f0.abs() <= tolerance {
-        return Ok((x0, false, slope));
+        return Ok((x0, false, None));
     }
     let newton = slope
         .filter(|s| s.is_finite() && *s > 0.0)
@@ -304,10 +309,14 @@ pub fn solve_speed_with_slope<E>(
     x1 = x1.clamp(lo, hi);
     let mut f1 = bus_power(x1)? - demand;
     let mut x0 = x0;
+    let mut measured = None;
     for _ in 0..8 {
         let secant = (f1 - f0) / (x1 - x0);
+        if conditioned(f1 - f0) && secant.is_finite() {
+            measured = Some(secant);
+        }
         if f1.abs() <= tolerance {
-            return Ok((x1, false, Some(secant)));
+            return Ok((x1, false, measured));
         }
         if f1 == f0 {
             break;
@@ -317,7 +326,7 @@ pub fn solve_speed_with_slope<E>(
             break;
         }
         if (x2 - x1).abs() <= 1e-14 * x2 {
-            return Ok((x2, false, Some(secant)));
+            return Ok((x2, false, measured));
         }
         (x0, f0) = (x1, f1);
         x1 = x2;

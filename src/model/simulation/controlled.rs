@@ -13,8 +13,8 @@ use crate::model::params::{Inputs, TimeResolution};
 
 /// What the regulating modes remember between control instants (derived, not part of the
 /// state: a restored state starts without it). Each shortcut gives what the full evaluation
-/// gives, to the bus-power solve's tolerance of 1e-12 (tested in tests/regulating_cost.rs with
-/// [`Simulation::set_regulation_shortcuts`]).
+/// gives, to 1e-12 (ten times the bus-power solve's tolerance; tested in
+/// tests/regulating_cost.rs with [`Simulation::set_regulation_shortcuts`]).
 #[derive(Clone, Debug, Default)]
 pub(super) struct Regulation {
     /// Shortcuts off: every instant solves again and builds what it needs (verification only).
@@ -27,8 +27,22 @@ pub(super) struct Regulation {
     prepared: Option<SteadyPoint>,
     /// Control instants passed without ending a span ([`Simulation::pass_settled_instants`]).
     passed: u64,
-    /// The last bus-power solve's dP/dω [W/(rad/s)]: the next solve's first step.
+    /// The latest dP/dω [W/(rad/s)] a bus-power solve measured at its root.
     slope: Option<f64>,
+    /// How the root and the slope moved with the cold end between the last two solves.
+    trend: Option<Trend>,
+    /// Steady cycles the bus-power solves evaluated \[1\] (for the tests and the profile).
+    evaluations: u64,
+}
+
+/// The secants in T_cold of the last two bus-power solves at one demand, hot end and winding
+/// resistance, roots within the limits: dω*/dT_cold [rad/(s K)] of the root and
+/// d(dP/dω)/dT_cold [W/(rad/s K)] of the slope there. During a cooldown the next solve starts
+/// from the root and slope moved along them ([`Simulation::predicted_start`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Trend {
+    root: f64,
+    slope: f64,
 }
 
 /// A bus-power solve's inputs and result.
@@ -40,12 +54,18 @@ struct Solved {
     resistance: f64,
     speed: f64,
     saturated: bool,
+    /// dP/dω [W/(rad/s)] at the root, when this solve measured it.
+    slope: Option<f64>,
 }
 
 impl Solved {
     fn is_for(&self, demand: f64, inputs: &Inputs, resistance: f64) -> bool {
-        (self.demand, self.t_cold, self.t_hot, self.resistance)
-            == (demand, inputs.T_cold, inputs.T_hot, resistance)
+        self.t_cold == inputs.T_cold && self.is_near(demand, inputs, resistance)
+    }
+
+    /// The same demand, hot end and resistance (the cold end may differ).
+    fn is_near(&self, demand: f64, inputs: &Inputs, resistance: f64) -> bool {
+        (self.demand, self.t_hot, self.resistance) == (demand, inputs.T_hot, resistance)
     }
 }
 
@@ -178,28 +198,72 @@ impl Simulation {
             }
         }
         let mut last = None;
-        let guess = self.state.control.speed;
-        let slope = self.regulation.slope;
-        let (speed, saturated, slope) =
+        let (guess, slope) = self.predicted_start(demand, inputs, resistance);
+        let mut evaluations = 0;
+        let (speed, saturated, measured) =
             control::solve_speed_with_slope(&c, demand, guess, slope, |omega| {
                 let mut at = *inputs;
                 at.speed = omega;
                 let point = self.steady_point(&at)?;
                 let bus_power = point.bus_power;
                 last = Some(point);
+                evaluations += 1;
                 Ok::<_, ModelError>(bus_power)
             })?;
-        self.regulation.prepared = last;
-        self.regulation.slope = slope;
-        self.regulation.solved = Some(Solved {
+        let solved = Solved {
             demand,
             t_cold: inputs.T_cold,
             t_hot: inputs.T_hot,
             resistance,
             speed,
             saturated,
-        });
+            slope: measured,
+        };
+        let r = &mut self.regulation;
+        r.evaluations += evaluations;
+        r.prepared = last;
+        r.slope = measured.or(r.slope);
+        let near = |b: &Solved| !b.saturated && b.is_near(demand, inputs, resistance);
+        let change = r.solved.filter(near).map(|b| (b, solved.t_cold - b.t_cold));
+        r.trend = match change {
+            Some((b, dt)) if !saturated && dt != 0.0 => {
+                let root = (speed - b.speed) / dt;
+                let slope = match (measured, b.slope) {
+                    (Some(now), Some(then)) => (now - then) / dt,
+                    _ => r.trend.map_or(0.0, |t| t.slope),
+                };
+                Some(Trend { root, slope }).filter(|t| t.root.is_finite() && t.slope.is_finite())
+            }
+            Some(_) => r.trend,
+            None => None,
+        };
+        r.solved = Some(solved);
         Ok((speed, saturated))
+    }
+
+    /// Where this instant's bus-power solve starts: the speed in force and the latest slope
+    /// dP/dω; after a solve at the same demand, hot end and resistance whose root ω*₀ was within
+    /// the limits, the root and slope moved along the cold end's change ΔT_cold by their
+    /// [`Trend`]: ω*₀ + (dω*/dT_cold) ΔT_cold [rad/s] (unless that moves by more than 5 % of
+    /// ω*₀) and dP/dω + d(dP/dω)/dT_cold ΔT_cold [W/(rad/s)]. Only where the solve starts: it
+    /// ends at the same tolerance from anywhere ([`control::solve_speed`]); from here, during
+    /// a cooldown, usually in two evaluations instead of three or four.
+    fn predicted_start(&self, demand: f64, inputs: &Inputs, resistance: f64) -> (f64, Option<f64>) {
+        let r = &self.regulation;
+        let plain = (self.state.control.speed, r.slope);
+        let (Some(s), Some(trend)) = (r.solved, r.trend) else {
+            return plain;
+        };
+        if s.saturated || !s.is_near(demand, inputs, resistance) {
+            return plain;
+        }
+        let dt = inputs.T_cold - s.t_cold;
+        let step = trend.root * dt;
+        if step.abs() > 0.05 * s.speed {
+            return plain;
+        }
+        let slope = r.slope.map(|k| k + trend.slope * dt).filter(|&k| k > 0.0);
+        (s.speed + step, slope.or(r.slope))
     }
 
     /// In `cycle_average`, after a control instant that left the operating point as it was:
@@ -341,6 +405,45 @@ fn first_instant_at_or_after(c: &Control, k: &Controller, time: f64) -> u64 {
 mod tests {
     use super::*;
     use crate::model::drive::DriveModel;
+
+    /// During a cooldown (T_cold down 0.003 K a step with the bench's ripple of 0.01 (k mod 7) K
+    /// on it), each bus-power solve starts from the last root and slope moved along their trend
+    /// and takes about two steady cycles, not three or four; its speeds are the full
+    /// evaluation's to 1e-12 (the solve's tolerance is 1e-13 of the demand, some 2e-13 of the
+    /// speed), in both resolutions.
+    #[test]
+    fn a_cooldown_solves_in_two_evaluations() {
+        for resolution in [TimeResolution::CycleAverage, TimeResolution::CrankAngle] {
+            let run = |shortcuts: bool| {
+                let preset = crate::presets::built_in("omega").unwrap();
+                let (mut p, mut inputs) = (preset.parameters, preset.inputs);
+                p.drive.model = DriveModel::Bldc;
+                p.control.mode = ControlMode::BusPower;
+                p.time_resolution = resolution;
+                let mut s = Simulation::new(p, inputs, 0.0).unwrap();
+                s.set_regulation_shortcuts(shortcuts);
+                let base = inputs.T_cold;
+                // The first steps slew to the root.
+                for _ in 0..20 {
+                    s.advance(inputs, 1.0).unwrap();
+                }
+                let before = s.regulation.evaluations;
+                let mut speeds = Vec::new();
+                for k in 0..60 {
+                    inputs.T_cold = base - 0.003 * k as f64 + 0.01 * (k % 7) as f64;
+                    s.advance(inputs, 1.0).unwrap();
+                    assert_eq!(s.state.control.limit, ControlLimit::None);
+                    speeds.push(s.state.control.speed);
+                }
+                (speeds, s.regulation.evaluations - before)
+            };
+            let ((fast, evaluations), (full, _)) = (run(true), run(false));
+            assert!(evaluations <= 2 * 60 + 12, "{evaluations} in 60 solves");
+            for (a, b) in fast.iter().zip(&full) {
+                assert!((a / b - 1.0).abs() <= 1e-12, "{a} against {b} rad/s");
+            }
+        }
+    }
 
     /// Held at the set point (cold_temperature) or at a constant demand (bus_power), a
     /// `cycle_average` step of 1 s ends one span, not twenty: the instants after the first
