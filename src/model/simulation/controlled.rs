@@ -78,6 +78,15 @@ impl Regulation {
             _ => None,
         }
     }
+
+    /// The integrands at the grid points the last solve evaluated at `op`, if it kept them.
+    pub(super) fn take_rates(&mut self, op: &Inputs) -> Option<Vec<Rates>> {
+        let p = self.prepared.as_mut()?;
+        match p.constants.operating_point.same_operating_point(op) {
+            true => p.rates.take(),
+            false => None,
+        }
+    }
 }
 
 impl Simulation {
@@ -200,11 +209,14 @@ impl Simulation {
         let mut last = None;
         let (guess, slope) = self.predicted_start(demand, inputs, resistance);
         let mut evaluations = 0;
+        // In `crank_angle` the speed the solve settles on needs the span table's integrands:
+        // kept from the second evaluation on (the first, at the guess, is rarely the root).
+        let spans = self.state.parameters.time_resolution == TimeResolution::CrankAngle;
         let (speed, saturated, measured) =
             control::solve_speed_with_slope(&c, demand, guess, slope, |omega| {
                 let mut at = *inputs;
                 at.speed = omega;
-                let point = self.steady_point(&at)?;
+                let point = self.steady_point(&at, spans && evaluations > 0)?;
                 let bus_power = point.bus_power;
                 last = Some(point);
                 evaluations += 1;

@@ -441,6 +441,9 @@ pub(super) struct SteadyPoint {
     /// [`Model::grid_rate_sums`] at the constants, bit for bit.
     pub sums: Option<Rates>,
     pub table: Option<DriveTable>,
+    /// The integrands at the grid points, when asked for: the span table's
+    /// ([`Simulation::ensure_span_table`]), bit for bit.
+    pub rates: Option<Vec<Rates>>,
     /// The steady cycle's mean bus power \[W\].
     pub bus_power: f64,
 }
@@ -448,8 +451,13 @@ pub(super) struct SteadyPoint {
 impl Simulation {
     /// [`Simulation::steady_bus_power`] in one pass over the grid (the drive's table and the
     /// revolution's integrals from the same instants; the same sums in another order, so equal
-    /// to round-off), keeping what it built. At rest, the full evaluation.
-    pub(super) fn steady_point(&self, inputs: &Inputs) -> Result<SteadyPoint, super::ModelError> {
+    /// to round-off), keeping what it built, with the grid's integrands if `keep_rates`. At
+    /// rest, the full evaluation.
+    pub(super) fn steady_point(
+        &self,
+        inputs: &Inputs,
+        keep_rates: bool,
+    ) -> Result<SteadyPoint, super::ModelError> {
         let (constants, sums) = self.model.cycle_constants_and_sums(*inputs)?;
         let resistance = self.winding_resistance();
         if inputs.speed == 0.0 {
@@ -458,13 +466,18 @@ impl Simulation {
                 constants,
                 sums,
                 table: None,
+                rates: None,
                 bus_power,
             });
         }
         let constant = constants.constant_loss;
         let mut grid = GridSums::default();
+        let mut rates = Vec::with_capacity(if keep_rates { constants.substeps } else { 0 });
         let table = DriveTable::with_rate_sums(&self.model, &constants, resistance, |r| {
-            grid.add(r, &constant)
+            grid.add(r, &constant);
+            if keep_rates {
+                rates.push(*r);
+            }
         });
         let total = grid.finish(&constant, self.model.substeps());
         debug_assert!(sums.is_none_or(|s| s == total));
@@ -476,6 +489,7 @@ impl Simulation {
             constants,
             sums: Some(total),
             table: Some(table),
+            rates: keep_rates.then_some(rates),
             bus_power,
         })
     }
@@ -560,7 +574,7 @@ mod tests {
                     let mut at = preset.inputs;
                     (at.speed, at.T_cold) = (speed, t_cold);
                     let full = s.steady_bus_power(&at).unwrap();
-                    let point = s.steady_point(&at).unwrap();
+                    let point = s.steady_point(&at, true).unwrap();
                     assert_eq!(
                         point.bus_power.to_bits(),
                         full.to_bits(),
@@ -573,6 +587,9 @@ mod tests {
                     assert!(sums.is_none_or(|s| s == grid));
                     let table = DriveTable::new(&s.model, &constants, s.winding_resistance());
                     assert_eq!(point.table, Some(table));
+                    let n = constants.substeps;
+                    let rates = (0..n).map(|k| s.model.rates_on_grid(&constants, k));
+                    assert_eq!(point.rates, Some(rates.collect()), "{name} at {at:?}");
                 }
             }
         }

@@ -296,21 +296,31 @@ impl Simulation {
         matches!(&self.span_table, Some(t) if t.operating_point.same_operating_point(&op))
     }
 
-    /// The span table at the constants in force, with the drive's points at the drive table's.
-    fn ensure_span_table(&mut self) {
+    /// The span table at the constants in force, with the drive's points at the drive table's;
+    /// its integrands those the bus-power solve evaluated at this operating point when it kept
+    /// them (the same grid points at the same constants: bit for bit), else a pass over the grid.
+    pub(super) fn ensure_span_table(&mut self) {
         if !self.has_span_table() {
             let revolution = self.lacks_revolution();
             let (model, c) = (&self.model, &self.constants);
             let mut sums = GridSums::default();
-            let rates = (0..c.substeps)
-                .map(|k| {
-                    let r = model.rates_on_grid(c, k);
+            let rates = match self.regulation.take_rates(&c.operating_point) {
+                Some(rates) => {
                     if revolution {
-                        sums.add(&r, &c.constant_loss);
+                        rates.iter().for_each(|r| sums.add(r, &c.constant_loss));
                     }
-                    r
-                })
-                .collect();
+                    rates
+                }
+                None => (0..c.substeps)
+                    .map(|k| {
+                        let r = model.rates_on_grid(c, k);
+                        if revolution {
+                            sums.add(&r, &c.constant_loss);
+                        }
+                        r
+                    })
+                    .collect(),
+            };
             self.keep_pass(Some(rates), revolution.then_some(sums));
         }
         if let (Some(s), Some(t)) = (self.span_table.as_mut(), self.drive_table.as_ref()) {
