@@ -142,12 +142,22 @@ impl Controller {
     /// (τ = 0: T_s = T). Exact for a temperature held over each interval, so the sensor at a
     /// control instant does not depend on how the time up to it was split into steps; and it
     /// filters the cycle's ripple before the control instants sample it (no aliasing).
+    ///
+    /// Once the update rounds back to T_s (the decay of |T_s − T| is below half an ulp) with
+    /// T_s within 1e-12 of T, the sensor takes T: a change at round-off, without which it would
+    /// stall some ulps short for good (ten at Δ = 0.05 s and τ = 1 s), the error T_s − T_setpoint
+    /// would never reach 0 and the PI's integral would creep by an ulp or two at every instant,
+    /// a new operating point each time, where the cold tip is held at the set point.
     pub fn sense(&mut self, c: &Control, temperature: f64, dt: f64) {
-        self.sensor = if c.sensor_time_constant > 0.0 {
-            temperature + (self.sensor - temperature) * (-dt / c.sensor_time_constant).exp()
-        } else {
-            temperature
-        };
+        if c.sensor_time_constant <= 0.0 {
+            self.sensor = temperature;
+            return;
+        }
+        let exact =
+            temperature + (self.sensor - temperature) * (-dt / c.sensor_time_constant).exp();
+        let stalled =
+            exact == self.sensor && (self.sensor - temperature).abs() <= 1e-12 * temperature.abs();
+        self.sensor = if stalled { temperature } else { exact };
     }
 
     /// The command `wanted` [rad/s] within the limits, in their order: the speed range, the
@@ -475,6 +485,25 @@ mod tests {
         c.sensor_time_constant = 0.0;
         one.sense(&c, 81.5, 1e-3);
         assert_eq!(one.sensor, 81.5);
+    }
+
+    /// Held at T, the sensor reaches T bit for bit (the exact update alone stalls ten ulps
+    /// short at Δ/τ = 0.05); a tiny step far from T still moves it by the exact update only.
+    #[test]
+    fn the_sensor_reaches_a_held_temperature() {
+        let mut c = control();
+        c.sensor_time_constant = 1.0;
+        let mut k = Controller::new(&c, 100.0, 85.0, 0.0);
+        for _ in 0..2000 {
+            k.sense(&c, 80.0, 0.05);
+        }
+        assert_eq!(k.sensor, 80.0);
+        let mut far = Controller::new(&c, 100.0, 80.001, 0.0);
+        far.sense(&c, 80.0, 1e-15);
+        assert_eq!(far.sensor, 80.001);
+        let mut near = Controller::new(&c, 100.0, 80.0 + 1e-10, 0.0);
+        near.sense(&c, 80.0, 1e-12);
+        assert_eq!(near.sensor, 80.0 + 1e-10);
     }
 
     /// The slew limit bounds each update's change of speed.

@@ -457,6 +457,37 @@ mod tests {
         }
     }
 
+    /// A cooldown to the set point, then T_cold held there: the sensor reaches T_cold bit for
+    /// bit (its filter's exact update stalls some ten ulps short), the error is 0, the command
+    /// settles, and the settled instants are passed again (19 of the 20 a 1 s step).
+    #[test]
+    fn instants_are_passed_after_a_cooldown() {
+        let preset = crate::presets::built_in("omega").unwrap();
+        let (mut p, mut inputs) = (preset.parameters, preset.inputs);
+        p.drive.model = DriveModel::Bldc;
+        p.control.mode = ControlMode::ColdTemperature;
+        p.time_resolution = TimeResolution::CycleAverage;
+        inputs.T_setpoint = 80.0;
+        inputs.T_cold = 85.0;
+        let mut s = Simulation::new(p, inputs, 0.0).unwrap();
+        for k in 0..10 {
+            inputs.T_cold = 85.0 - 0.5 * k as f64;
+            s.advance(inputs, 1.0).unwrap();
+        }
+        inputs.T_cold = inputs.T_setpoint;
+        // τ = 1 s: the sensor is within an ulp of T_cold after some 40 s.
+        for _ in 0..100 {
+            s.advance(inputs, 1.0).unwrap();
+        }
+        let (before, speed) = (s.regulation.passed, s.state.control.speed);
+        for _ in 0..20 {
+            s.advance(inputs, 1.0).unwrap();
+        }
+        assert_eq!(s.regulation.passed - before, 19 * 20);
+        assert_eq!(s.state.control.speed, speed);
+        assert_eq!(s.state.control.sensor, inputs.T_cold);
+    }
+
     /// Held at the set point (cold_temperature) or at a constant demand (bus_power), a
     /// `cycle_average` step of 1 s ends one span, not twenty: the instants after the first
     /// are passed; with the shortcuts off, none; in `crank_angle`, none.
