@@ -107,6 +107,8 @@ struct Differences {
     speeds_differed: bool,
     /// The largest difference of the angles \[rad\].
     drift: f64,
+    /// The largest relative difference of what is compared through the angle.
+    through_the_angle: f64,
 }
 
 impl Differences {
@@ -137,7 +139,11 @@ impl Differences {
             } else {
                 TOLERANCE
             };
-            self.worst = self.worst.max(error);
+            if allowed == TOLERANCE {
+                self.worst = self.worst.max(error);
+            } else {
+                self.through_the_angle = self.through_the_angle.max(error);
+            }
             assert!(
                 error <= allowed,
                 "{context}: {name} {x} in the first run, {y} in the second (angles {drift:e} rad apart)"
@@ -218,8 +224,8 @@ fn compare_schedule(
         differences.check(&fast, &full, &format!("{mode:?} {resolution:?} step {k}"));
     }
     eprintln!(
-        "{mode:?} {resolution:?}: largest relative difference {:e}, of the angles {:e} rad",
-        differences.worst, differences.drift
+        "{mode:?} {resolution:?}: largest relative difference {:e}; of the angles {:e} rad, of what depends on them {:e}",
+        differences.worst, differences.drift, differences.through_the_angle
     );
 }
 

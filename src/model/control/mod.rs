@@ -12,6 +12,9 @@
 
 use serde::{Deserialize, Serialize};
 
+mod trend;
+pub use trend::RootTrend;
+
 /// What sets the speed (FMU parameter `control.mode`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum ControlMode {
@@ -306,10 +309,11 @@ pub fn solve_speed_with_slope<E>(
     let newton = slope
         .filter(|s| s.is_finite() && *s > 0.0)
         .map(|s| x0 - f0 / s)
-        // Within the limits, and a step the secant can be taken on (a hint is not a root).
+        // Within the limits, and a step of more than a few ulps (two points for the secant; a
+        // start predicted to 1e-12 needs a step of about that).
         .filter(|x| {
             let step = (x - x0).abs();
-            *x > lo && *x < hi && step <= 0.1 * x0.max(1.0) && step > 1e-12 * x0.max(1.0)
+            *x > lo && *x < hi && step <= 0.1 * x0.max(1.0) && step > 1e-15 * x0.max(1.0)
         });
     let mut x1 = newton.unwrap_or(if x0 < hi {
         x0 + 1e-3 * x0.max(1.0)

@@ -6,7 +6,7 @@
 
 use super::electrical::{DriveTable, SteadyPoint};
 use super::{ModelError, Simulation};
-use crate::model::control::{self, Control, ControlLimit, ControlMode, Controller};
+use crate::model::control::{self, Control, ControlLimit, ControlMode, Controller, RootTrend};
 use crate::model::cycle::{CycleConstants, Rates};
 use crate::model::envelope::NoticeKind;
 use crate::model::params::{Inputs, TimeResolution};
@@ -29,20 +29,11 @@ pub(super) struct Regulation {
     passed: u64,
     /// The latest dP/dω [W/(rad/s)] a bus-power solve measured at its root.
     slope: Option<f64>,
-    /// How the root and the slope moved with the cold end between the last two solves.
-    trend: Option<Trend>,
+    /// The roots and slopes of the solves since the demand, the hot end or the winding
+    /// resistance last changed or a root was clipped ([`Simulation::predicted_start`]).
+    trend: RootTrend,
     /// Steady cycles the bus-power solves evaluated \[1\] (for the tests and the profile).
     evaluations: u64,
-}
-
-/// The secants in T_cold of the last two bus-power solves at one demand, hot end and winding
-/// resistance, roots within the limits: dω*/dT_cold [rad/(s K)] of the root and
-/// d(dP/dω)/dT_cold [W/(rad/s K)] of the slope there. During a cooldown the next solve starts
-/// from the root and slope moved along them ([`Simulation::predicted_start`]).
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Trend {
-    root: f64,
-    slope: f64,
 }
 
 /// A bus-power solve's inputs and result.
@@ -54,8 +45,6 @@ struct Solved {
     resistance: f64,
     speed: f64,
     saturated: bool,
-    /// dP/dω [W/(rad/s)] at the root, when this solve measured it.
-    slope: Option<f64>,
 }
 
 impl Solved {
@@ -209,14 +198,14 @@ impl Simulation {
         let mut last = None;
         let (guess, slope) = self.predicted_start(demand, inputs, resistance);
         let mut evaluations = 0;
-        // In `crank_angle` the speed the solve settles on needs the span table's integrands:
-        // kept from the second evaluation on (the first, at the guess, is rarely the root).
+        // In `crank_angle` the speed the solve settles on needs the span table's integrands
+        // (from a predicted start the first evaluation is usually the root).
         let spans = self.state.parameters.time_resolution == TimeResolution::CrankAngle;
         let (speed, saturated, measured) =
             control::solve_speed_with_slope(&c, demand, guess, slope, |omega| {
                 let mut at = *inputs;
                 at.speed = omega;
-                let point = self.steady_point(&at, spans && evaluations > 0)?;
+                let point = self.steady_point(&at, spans)?;
                 let bus_power = point.bus_power;
                 last = Some(point);
                 evaluations += 1;
@@ -229,53 +218,49 @@ impl Simulation {
             resistance,
             speed,
             saturated,
-            slope: measured,
         };
         let r = &mut self.regulation;
         r.evaluations += evaluations;
         r.prepared = last;
         r.slope = measured.or(r.slope);
-        let near = |b: &Solved| !b.saturated && b.is_near(demand, inputs, resistance);
-        let change = r.solved.filter(near).map(|b| (b, solved.t_cold - b.t_cold));
-        r.trend = match change {
-            Some((b, dt)) if !saturated && dt != 0.0 => {
-                let root = (speed - b.speed) / dt;
-                let slope = match (measured, b.slope) {
-                    (Some(now), Some(then)) => (now - then) / dt,
-                    _ => r.trend.map_or(0.0, |t| t.slope),
-                };
-                Some(Trend { root, slope }).filter(|t| t.root.is_finite() && t.slope.is_finite())
+        let near = |b: Solved| !b.saturated && b.is_near(demand, inputs, resistance);
+        if saturated || !r.solved.is_some_and(near) {
+            r.trend = RootTrend::default();
+        }
+        if !saturated {
+            r.trend.add_root(solved.t_cold, speed);
+            if let Some(k) = measured {
+                r.trend.add_slope(solved.t_cold, k);
             }
-            Some(_) => r.trend,
-            None => None,
-        };
+        }
         r.solved = Some(solved);
         Ok((speed, saturated))
     }
 
     /// Where this instant's bus-power solve starts: the speed in force and the latest slope
     /// dP/dω; after a solve at the same demand, hot end and resistance whose root ω*₀ was within
-    /// the limits, the root and slope moved along the cold end's change ΔT_cold by their
-    /// [`Trend`]: ω*₀ + (dω*/dT_cold) ΔT_cold [rad/s] (unless that moves by more than 5 % of
-    /// ω*₀) and dP/dω + d(dP/dω)/dT_cold ΔT_cold [W/(rad/s)]. Only where the solve starts: it
-    /// ends at the same tolerance from anywhere ([`control::solve_speed`]); from here, during
-    /// a cooldown, usually in two evaluations instead of three or four.
+    /// the limits, the root and slope the [`RootTrend`] of the solves since expects at this
+    /// T_cold (unless that root is more than 5 % from ω*₀). Only where the solve starts: it
+    /// ends at the same tolerance from anywhere ([`control::solve_speed`]); from there, during
+    /// a cooldown of 0.01 K a step, in one or two evaluations instead of three or four.
     fn predicted_start(&self, demand: f64, inputs: &Inputs, resistance: f64) -> (f64, Option<f64>) {
         let r = &self.regulation;
         let plain = (self.state.control.speed, r.slope);
-        let (Some(s), Some(trend)) = (r.solved, r.trend) else {
+        let Some(s) = r
+            .solved
+            .filter(|s| !s.saturated && s.is_near(demand, inputs, resistance))
+        else {
             return plain;
         };
-        if s.saturated || !s.is_near(demand, inputs, resistance) {
+        let t = inputs.T_cold;
+        let Some(root) = r
+            .trend
+            .root_at(t)
+            .filter(|w| (w - s.speed).abs() <= 0.05 * s.speed)
+        else {
             return plain;
-        }
-        let dt = inputs.T_cold - s.t_cold;
-        let step = trend.root * dt;
-        if step.abs() > 0.05 * s.speed {
-            return plain;
-        }
-        let slope = r.slope.map(|k| k + trend.slope * dt).filter(|&k| k > 0.0);
-        (s.speed + step, slope.or(r.slope))
+        };
+        (root, r.trend.slope_at(t).filter(|&k| k > 0.0).or(r.slope))
     }
 
     /// In `cycle_average`, after a control instant that left the operating point as it was:
@@ -419,12 +404,12 @@ mod tests {
     use crate::model::drive::DriveModel;
 
     /// During a cooldown (T_cold down 0.003 K a step with the bench's ripple of 0.01 (k mod 7) K
-    /// on it), each bus-power solve starts from the last root and slope moved along their trend
-    /// and takes about two steady cycles, not three or four; its speeds are the full
-    /// evaluation's to 1e-12 (the solve's tolerance is 1e-13 of the demand, some 2e-13 of the
-    /// speed), in both resolutions.
+    /// on it), each bus-power solve starts where the trend of the last roots expects the root
+    /// and takes one or two steady cycles (76 in 60 solves; three or four from the speed in
+    /// force); its speeds are the full evaluation's to 1e-12 (the solve's tolerance is 1e-13 of
+    /// the demand, some 2e-13 of the speed), in both resolutions.
     #[test]
-    fn a_cooldown_solves_in_two_evaluations() {
+    fn a_cooldown_solves_in_one_or_two_evaluations() {
         for resolution in [TimeResolution::CycleAverage, TimeResolution::CrankAngle] {
             let run = |shortcuts: bool| {
                 let preset = crate::presets::built_in("omega").unwrap();
@@ -450,7 +435,7 @@ mod tests {
                 (speeds, s.regulation.evaluations - before)
             };
             let ((fast, evaluations), (full, _)) = (run(true), run(false));
-            assert!(evaluations <= 2 * 60 + 12, "{evaluations} in 60 solves");
+            assert!(evaluations <= 80, "{evaluations} in 60 solves");
             for (a, b) in fast.iter().zip(&full) {
                 assert!((a / b - 1.0).abs() <= 1e-12, "{a} against {b} rad/s");
             }
