@@ -323,12 +323,12 @@ impl Simulation {
         &self.state.inputs
     }
 
-    /// Sets the inputs for the next step; refused (and nothing changed) when invalid.
+    /// Sets the next step's inputs (those in force at once); invalid ones refused, nothing changed.
     pub fn set_inputs(&mut self, inputs: Inputs) -> Result<(), ModelError> {
-        inputs.validate()?;
         if inputs == self.state.inputs {
             return Ok(());
         }
+        inputs.validate()?;
         // Everything that can fail comes before the first change.
         let constants = if inputs.same_operating_point(&self.state.inputs) {
             None

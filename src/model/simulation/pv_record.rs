@@ -104,10 +104,13 @@ impl PvRecord {
     /// The shaft reaches a boundary at `inputs`: the revolution under way is shown if it is
     /// complete (recorded from the previous boundary, so not empty), and a new one begins.
     pub fn close(&mut self, inputs: Inputs) {
+        // The two records trade places and the new one reuses its storage: no allocation a
+        // revolution (the regulating modes close one at every boundary).
         if !self.under_way.is_empty() {
-            self.shown = std::mem::take(&mut self.under_way);
+            std::mem::swap(&mut self.shown, &mut self.under_way);
         }
-        self.under_way = whole(inputs);
+        self.under_way.clear();
+        self.under_way.push(Segment { from: 0, inputs });
     }
 
     /// The revolution under way is a whole one at `inputs` (skipped whole revolutions).
