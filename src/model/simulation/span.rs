@@ -225,30 +225,29 @@ impl Simulation {
         let state = &mut self.state;
         let substep_time = Grid::new(n).substep / omega;
         let phase = |k: i64| ShaftPosition::grid(k).phase(n);
-        // One trapezoid into the revolution, the totals and the drive's, as the march's node.
-        let mut segment = |a: &Rates, b: &Rates, dt: f64, boundary: bool| {
-            let e = Energies::trapezoid(a, b, dt);
-            accumulate(&mut state.revolution, &e);
-            state.add_totals(e.input() + e.buffer_work, e.net_cooling());
-            if let Some(t) = drive_table {
-                let (pa, pb) = (
-                    t.point(&drive, a.shaft_torque),
-                    t.point(&drive, b.shaft_torque),
-                );
-                state.drive.add_segment(&pa, &pb, dt);
-            }
-            if boundary {
-                state.close_revolution();
-            }
+        // The drive at a grid point: the table's (the same point of the same drive table).
+        let grid_point = |k: i64, t: &DriveTable| match &table.drive {
+            Some(d) => d.points[phase(k)],
+            None => t.point(&drive, table.rates[phase(k)].shaft_torque),
         };
-        // From `from` to the first grid point.
+        // From `from` to the first grid point: one trapezoid into the revolution, the totals
+        // and the drive's, as the march's node.
         let dt_first = if from.on_grid() {
             substep_time
         } else {
             (1.0 - from.fraction) * substep_time
         };
-        let first_rates = table.rates[phase(first)];
-        segment(&start.rates(), &first_rates, dt_first, phase(first) == 0);
+        let (a, b) = (start.rates(), table.rates[phase(first)]);
+        let e = Energies::trapezoid(&a, &b, dt_first);
+        accumulate(&mut state.revolution, &e);
+        state.add_totals(e.input() + e.buffer_work, e.net_cooling());
+        if let Some(t) = drive_table {
+            let (pa, pb) = (t.point(&drive, a.shaft_torque), grid_point(first, t));
+            state.drive.add_segment(&pa, &pb, dt_first);
+        }
+        if phase(first) == 0 {
+            state.close_revolution();
+        }
         // The grid points between, a revolution's part at a time.
         let mut k = first;
         while k < last {
@@ -271,18 +270,17 @@ impl Simulation {
         } else {
             ShaftPosition::grid(last).substeps_to(to).abs() * substep_time
         };
+        let last_drive = drive_table.map(|t| grid_point(last, t));
+        let last_rates = table.rates[phase(last)];
         let end = instant_at(&self.model, &self.constants, to);
-        let last_rates = self.span_table.as_ref().expect("built").rates[phase(last)];
         let state = &mut self.state;
         let e = Energies::trapezoid(&last_rates, &end.rates(), dt_last);
         accumulate(&mut state.revolution, &e);
         state.add_totals(e.input() + e.buffer_work, e.net_cooling());
-        if let Some(t) = self.drive_table.as_ref() {
-            let (pa, pb) = (
-                t.point(&drive, last_rates.shaft_torque),
-                t.point(&drive, end.shaft_torque),
-            );
-            state.drive.add_segment(&pa, &pb, dt_last);
+        if let (Some(t), Some(pa)) = (self.drive_table.as_ref(), last_drive) {
+            state
+                .drive
+                .add_segment(&pa, &t.point(&drive, end.shaft_torque), dt_last);
         }
         if to.on_boundary(n) {
             state.close_revolution();
