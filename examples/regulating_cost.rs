@@ -1,7 +1,8 @@
 //! What a 1 s step costs in each control mode and time resolution, through
 //! `Simulation::advance` (what the FMU's doStep calls, without fmpy around it): OMEGA with its
 //! drive on, at steady state (T_cold = T_setpoint, a constant feasible bus-power demand) and with
-//! T_cold changed before each step as scripts/bench does (a cooldown's inputs). Prints one
+//! T_cold changed before each step as scripts/bench does (a cooldown's inputs), and held at the
+//! set point after a cooldown to it (`held`). Prints one
 //! `name: median µs (min–max of the repeats)` line a case. A benchmark, not a test.
 //! Usage: `cargo run --release --example regulating_cost -- [STEPS] [REPEATS] [FILTER]`, or
 //! `-- split` for what ending a span at each control instant changes in `crank_angle`.
@@ -20,6 +21,8 @@ enum Case {
     Steady,
     Changing,
     Regulating,
+    /// Cooled down to the set point, then held there (the sensor must settle on T_cold).
+    Held,
 }
 
 /// The median of one run's 1 s steps \[µs\], after a warm-up.
@@ -30,7 +33,7 @@ fn median_us(
     shortcuts: bool,
     steps: usize,
 ) -> f64 {
-    let changing = case != Case::Steady;
+    let changing = matches!(case, Case::Changing | Case::Regulating);
     let preset = presets::built_in("omega").expect("omega");
     let (mut p, mut inputs) = (preset.parameters, preset.inputs);
     p.drive.model = DriveModel::Bldc;
@@ -43,9 +46,18 @@ fn median_us(
         Case::Steady => inputs.T_setpoint = base,
         Case::Changing => {}
         Case::Regulating => inputs.T_setpoint = base + 0.03,
+        Case::Held => inputs.T_setpoint = base,
     }
     let mut s = Simulation::new(p, inputs, 0.0).expect("valid");
     s.set_regulation_shortcuts(shortcuts);
+    if case == Case::Held {
+        // From 5 K above, 0.5 K a step, then a minute for the sensor (τ = 1 s) to settle.
+        for k in 0..70 {
+            let mut at = inputs;
+            at.T_cold = base + (5.0 - 0.5 * k as f64).max(0.0);
+            s.advance(at, 1.0).expect("a step");
+        }
+    }
     let warm_up = 20;
     let mut times = Vec::with_capacity(steps);
     for k in 0..steps + warm_up {
@@ -123,6 +135,7 @@ fn main() {
         ("steady", Case::Steady),
         ("changing", Case::Changing),
         ("regulating", Case::Regulating),
+        ("held", Case::Held),
     ];
     for (case, kind) in cases {
         for (rname, resolution) in resolutions {
