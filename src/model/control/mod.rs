@@ -12,6 +12,9 @@
 
 use serde::{Deserialize, Serialize};
 
+mod trend;
+pub use trend::RootTrend;
+
 /// What sets the speed (FMU parameter `control.mode`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum ControlMode {
@@ -142,12 +145,22 @@ impl Controller {
     /// (τ = 0: T_s = T). Exact for a temperature held over each interval, so the sensor at a
     /// control instant does not depend on how the time up to it was split into steps; and it
     /// filters the cycle's ripple before the control instants sample it (no aliasing).
+    ///
+    /// Once the update rounds back to T_s (the decay of |T_s − T| is below half an ulp) with
+    /// T_s within 1e-12 of T, the sensor takes T: a change at round-off, without which it would
+    /// stall some ulps short for good (ten at Δ = 0.05 s and τ = 1 s), the error T_s − T_setpoint
+    /// would never reach 0 and the PI's integral would creep by an ulp or two at every instant,
+    /// a new operating point each time, where the cold tip is held at the set point.
     pub fn sense(&mut self, c: &Control, temperature: f64, dt: f64) {
-        self.sensor = if c.sensor_time_constant > 0.0 {
-            temperature + (self.sensor - temperature) * (-dt / c.sensor_time_constant).exp()
-        } else {
-            temperature
-        };
+        if c.sensor_time_constant <= 0.0 {
+            self.sensor = temperature;
+            return;
+        }
+        let exact =
+            temperature + (self.sensor - temperature) * (-dt / c.sensor_time_constant).exp();
+        let stalled =
+            exact == self.sensor && (self.sensor - temperature).abs() <= 1e-12 * temperature.abs();
+        self.sensor = if stalled { temperature } else { exact };
     }
 
     /// The command `wanted` [rad/s] within the limits, in their order: the speed range, the
@@ -256,11 +269,13 @@ impl Controller {
 
 /// The speed in [speed_min, speed_max] at which `bus_power(ω)` \[W\] equals `demand` \[W\], and
 /// whether a limit binds (the demand is out of reach: the nearer limit), starting from `guess`
-/// [rad/s] (the speed in force: between control instants the demand and the temperatures move
-/// little). Secant steps from the guess while they stay within the limits and shrink (typically
-/// 3 or 4 evaluations); otherwise regula falsi with the Illinois modification on the bracket of
-/// the limits, which cannot fail on a monotonic curve. Converged at |P − demand| ≤ 1e-12 ×
-/// demand or a step of 1e-14 ω.
+/// [rad/s] (the speed in force, or where the root is expected: between control instants the
+/// demand and the temperatures move little). Secant steps from the guess while they stay within
+/// the limits and shrink (typically 3 or 4 evaluations); otherwise regula falsi with the
+/// Illinois modification on the bracket of the limits, which cannot fail on a monotonic curve.
+/// Converged at |P − demand| ≤ 1e-13 × demand or a step of 1e-14 ω: ten times inside the
+/// 1e-12 two solves from different guesses must agree to (ω dP/dω ≈ 0.6 P, so 1e-12 of the
+/// demand would be ~1.7e-12 of the speed), and some ten times above the round-off of P.
 pub fn solve_speed<E>(
     c: &Control,
     demand: f64,
@@ -273,7 +288,9 @@ pub fn solve_speed<E>(
 /// [`solve_speed`] with the slope dP/dω [W/(rad/s)] of an earlier solve nearby (`slope`): the
 /// second point is the Newton step from the guess with that slope instead of a step of 1e-3 ω,
 /// which saves about one evaluation when the demand or the temperatures moved a little. Also
-/// returns the last secant's slope (for the next solve), when there was one.
+/// returns the slope this solve measured: the last secant across a change of P of at least
+/// 1e-9 of the demand (P's round-off, ~1e-14 of it, then moves the slope by ≤ 1e-5 of itself;
+/// a secant across the last few ulps before the root would be noise), None without one.
 pub fn solve_speed_with_slope<E>(
     c: &Control,
     demand: f64,
@@ -281,20 +298,22 @@ pub fn solve_speed_with_slope<E>(
     slope: Option<f64>,
     mut bus_power: impl FnMut(f64) -> Result<f64, E>,
 ) -> Result<(f64, bool, Option<f64>), E> {
-    let tolerance = 1e-12 * demand.abs().max(1e-300);
+    let tolerance = 1e-13 * demand.abs().max(1e-300);
+    let conditioned = |df: f64| df.abs() >= 1e-9 * demand.abs();
     let (lo, hi) = (c.speed_min, c.speed_max);
     let x0 = guess.clamp(lo, hi);
     let mut f0 = bus_power(x0)? - demand;
     if f0.abs() <= tolerance {
-        return Ok((x0, false, slope));
+        return Ok((x0, false, None));
     }
     let newton = slope
         .filter(|s| s.is_finite() && *s > 0.0)
         .map(|s| x0 - f0 / s)
-        // Within the limits, and a step the secant can be taken on (a hint is not a root).
+        // Within the limits, and a step of more than a few ulps (two points for the secant; a
+        // start predicted to 1e-12 needs a step of about that).
         .filter(|x| {
             let step = (x - x0).abs();
-            *x > lo && *x < hi && step <= 0.1 * x0.max(1.0) && step > 1e-12 * x0.max(1.0)
+            *x > lo && *x < hi && step <= 0.1 * x0.max(1.0) && step > 1e-15 * x0.max(1.0)
         });
     let mut x1 = newton.unwrap_or(if x0 < hi {
         x0 + 1e-3 * x0.max(1.0)
@@ -304,10 +323,14 @@ pub fn solve_speed_with_slope<E>(
     x1 = x1.clamp(lo, hi);
     let mut f1 = bus_power(x1)? - demand;
     let mut x0 = x0;
+    let mut measured = None;
     for _ in 0..8 {
         let secant = (f1 - f0) / (x1 - x0);
+        if conditioned(f1 - f0) && secant.is_finite() {
+            measured = Some(secant);
+        }
         if f1.abs() <= tolerance {
-            return Ok((x1, false, Some(secant)));
+            return Ok((x1, false, measured));
         }
         if f1 == f0 {
             break;
@@ -317,7 +340,7 @@ pub fn solve_speed_with_slope<E>(
             break;
         }
         if (x2 - x1).abs() <= 1e-14 * x2 {
-            return Ok((x2, false, Some(secant)));
+            return Ok((x2, false, measured));
         }
         (x0, f0) = (x1, f1);
         x1 = x2;
@@ -466,6 +489,25 @@ mod tests {
         c.sensor_time_constant = 0.0;
         one.sense(&c, 81.5, 1e-3);
         assert_eq!(one.sensor, 81.5);
+    }
+
+    /// Held at T, the sensor reaches T bit for bit (the exact update alone stalls ten ulps
+    /// short at Δ/τ = 0.05); a tiny step far from T still moves it by the exact update only.
+    #[test]
+    fn the_sensor_reaches_a_held_temperature() {
+        let mut c = control();
+        c.sensor_time_constant = 1.0;
+        let mut k = Controller::new(&c, 100.0, 85.0, 0.0);
+        for _ in 0..2000 {
+            k.sense(&c, 80.0, 0.05);
+        }
+        assert_eq!(k.sensor, 80.0);
+        let mut far = Controller::new(&c, 100.0, 80.001, 0.0);
+        far.sense(&c, 80.0, 1e-15);
+        assert_eq!(far.sensor, 80.001);
+        let mut near = Controller::new(&c, 100.0, 80.0 + 1e-10, 0.0);
+        near.sense(&c, 80.0, 1e-12);
+        assert_eq!(near.sensor, 80.0 + 1e-10);
     }
 
     /// The slew limit bounds each update's change of speed.

@@ -7,15 +7,15 @@
 use super::electrical::{DriveTable, SteadyPoint};
 use super::work::{Work, WorkBound};
 use super::{ModelError, Simulation};
-use crate::model::control::{self, Control, ControlLimit, ControlMode, Controller};
+use crate::model::control::{self, Control, ControlLimit, ControlMode, Controller, RootTrend};
 use crate::model::cycle::{CycleConstants, Rates};
 use crate::model::envelope::NoticeKind;
 use crate::model::params::{Inputs, TimeResolution};
 
 /// What the regulating modes remember between control instants (derived, not part of the
 /// state: a restored state starts without it). Each shortcut gives what the full evaluation
-/// gives, to the bus-power solve's tolerance of 1e-12 (tested in tests/regulating_cost.rs with
-/// [`Simulation::set_regulation_shortcuts`]).
+/// gives, to 1e-12 (ten times the bus-power solve's tolerance; tested in
+/// tests/regulating_cost.rs with [`Simulation::set_regulation_shortcuts`]).
 #[derive(Clone, Debug, Default)]
 pub(super) struct Regulation {
     /// Shortcuts off: every instant solves again and builds what it needs (verification only).
@@ -28,10 +28,15 @@ pub(super) struct Regulation {
     prepared: Option<SteadyPoint>,
     /// Control instants passed without ending a span ([`Simulation::pass_settled_instants`]).
     passed: u64,
-    /// The last bus-power solve's dP/dω [W/(rad/s)]: the next solve's first step.
+    /// The latest dP/dω [W/(rad/s)] a bus-power solve measured at its root.
     slope: Option<f64>,
     /// Parts that kept the operating point in force ([`Simulation::keep_operating_point`]).
     kept: u64,
+    /// The roots and slopes of the solves since the demand, the hot end or the winding
+    /// resistance last changed or a root was clipped ([`Simulation::predicted_start`]).
+    trend: RootTrend,
+    /// Steady cycles the bus-power solves evaluated \[1\] (for the tests and the profile).
+    evaluations: u64,
 }
 
 /// How close [relative] a part's cold-head temperature and speed must be to the operating point
@@ -54,8 +59,12 @@ struct Solved {
 
 impl Solved {
     fn is_for(&self, demand: f64, inputs: &Inputs, resistance: f64) -> bool {
-        (self.demand, self.t_cold, self.t_hot, self.resistance)
-            == (demand, inputs.T_cold, inputs.T_hot, resistance)
+        self.t_cold == inputs.T_cold && self.is_near(demand, inputs, resistance)
+    }
+
+    /// The same demand, hot end and resistance (the cold end may differ).
+    fn is_near(&self, demand: f64, inputs: &Inputs, resistance: f64) -> bool {
+        (self.demand, self.t_hot, self.resistance) == (demand, inputs.T_hot, resistance)
     }
 }
 
@@ -66,6 +75,15 @@ impl Regulation {
         match &p.table {
             Some(t) if t.is_for(op, resistance) => p.table.take(),
             _ => None,
+        }
+    }
+
+    /// The integrands at the grid points the last solve evaluated at `op`, if it kept them.
+    pub(super) fn take_rates(&mut self, op: &Inputs) -> Option<Vec<Rates>> {
+        let p = self.prepared.as_mut()?;
+        match p.constants.operating_point.same_operating_point(op) {
+            true => p.rates.take(),
+            false => None,
         }
     }
 }
@@ -210,38 +228,55 @@ impl Simulation {
             }
         }
         let mut last = None;
-        let guess = self.state.control.speed;
-        let slope = self.regulation.slope;
-        let (speed, saturated, slope) =
+        let (guess, slope) = self.predicted_start(demand, inputs, resistance);
+        let mut evaluations = 0;
+        // In `crank_angle` the speed the solve settles on needs the span table's integrands
+        // (from a predicted start the first evaluation is usually the root).
+        let spans = self.state.parameters.time_resolution == TimeResolution::CrankAngle;
+        let (speed, saturated, measured) =
             control::solve_speed_with_slope(&c, demand, guess, slope, |omega| {
                 let mut at = *inputs;
                 at.speed = omega;
-                let point = self.steady_point(&at)?;
+                let point = self.steady_point(&at, spans)?;
                 let bus_power = point.bus_power;
                 last = Some(point);
+                evaluations += 1;
                 Ok::<_, ModelError>(bus_power)
             })?;
-        self.regulation.prepared = last;
-        self.regulation.slope = slope;
-        self.regulation.solved = Some(Solved {
+        let solved = Solved {
             demand,
             t_cold: inputs.T_cold,
             t_hot: inputs.T_hot,
             resistance,
             speed,
             saturated,
-        });
+        };
+        let r = &mut self.regulation;
+        r.evaluations += evaluations;
+        r.prepared = last;
+        r.slope = measured.or(r.slope);
+        let near = |b: Solved| !b.saturated && b.is_near(demand, inputs, resistance);
+        if saturated || !r.solved.is_some_and(near) {
+            r.trend = RootTrend::default();
+        }
+        if !saturated {
+            r.trend.add_root(solved.t_cold, speed);
+            if let Some(k) = measured {
+                r.trend.add_slope(solved.t_cold, k);
+            }
+        }
+        r.solved = Some(solved);
         Ok((speed, saturated))
     }
 
     /// A part of the grid whose held cold-head temperature and speed command are within
     /// [`KEEP_RELATIVE`] of the operating point in force (in `crank_angle` the same speed), all
-    /// its other inputs equal, keeps that
-    /// operating point instead of building a new one (a pass over the grid): what a settled
-    /// node and its controller do, moving by a few ulps from instant to instant. The cycle's
-    /// rates then differ from the full evaluation's by that much times their slopes in T_cold
-    /// and ω (up to 16 for the net cooling), 5e-13 at most; the controller's command and the node's energy go on
-    /// exactly. During a cooldown the node moves by 1e-5 of itself an instant: nothing is kept.
+    /// its other inputs equal, keeps that operating point instead of building a new one (a pass
+    /// over the grid): what a settled node and its controller do, moving by a few ulps from
+    /// instant to instant. The cycle's rates then differ from the full evaluation's by that much
+    /// times their slopes in T_cold and ω (up to 16 for the net cooling), 5e-13 at most; the
+    /// controller's command and the node's energy go on exactly. During a cooldown the node
+    /// moves by 1e-5 of itself an instant: nothing is kept.
     fn keep_operating_point(&mut self, at: &mut Inputs) {
         if *at != self.state.inputs && self.keeps(at) {
             *at = self.state.inputs;
@@ -266,6 +301,32 @@ impl Simulation {
             && kept == now
             && close(at.T_cold, now.T_cold)
             && close(at.speed, now.speed)
+    }
+
+    /// Where this instant's bus-power solve starts: the speed in force and the latest slope
+    /// dP/dω; after a solve at the same demand, hot end and resistance whose root ω*₀ was within
+    /// the limits, the root and slope the [`RootTrend`] of the solves since expects at this
+    /// T_cold (unless that root is more than 5 % from ω*₀). Only where the solve starts: it
+    /// ends at the same tolerance from anywhere ([`control::solve_speed`]); from there, during
+    /// a cooldown of 0.01 K a step, in one or two evaluations instead of three or four.
+    fn predicted_start(&self, demand: f64, inputs: &Inputs, resistance: f64) -> (f64, Option<f64>) {
+        let r = &self.regulation;
+        let plain = (self.state.control.speed, r.slope);
+        let Some(s) = r
+            .solved
+            .filter(|s| !s.saturated && s.is_near(demand, inputs, resistance))
+        else {
+            return plain;
+        };
+        let t = inputs.T_cold;
+        let Some(root) = r
+            .trend
+            .root_at(t)
+            .filter(|w| (w - s.speed).abs() <= 0.05 * s.speed)
+        else {
+            return plain;
+        };
+        (root, r.trend.slope_at(t).filter(|&k| k > 0.0).or(r.slope))
     }
 
     /// In `cycle_average`, after a control instant that left the operating point as it was:
@@ -446,6 +507,78 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// During a cooldown (T_cold down 0.003 K a step with the bench's ripple of 0.01 (k mod 7) K
+    /// on it), each bus-power solve starts where the trend of the last roots expects the root
+    /// and takes one or two steady cycles (76 in 60 solves; three or four from the speed in
+    /// force); its speeds are the full evaluation's to 1e-12 (the solve's tolerance is 1e-13 of
+    /// the demand, some 2e-13 of the speed), in both resolutions.
+    #[test]
+    fn a_cooldown_solves_in_one_or_two_evaluations() {
+        for resolution in [TimeResolution::CycleAverage, TimeResolution::CrankAngle] {
+            let run = |shortcuts: bool| {
+                let preset = crate::presets::built_in("omega").unwrap();
+                let (mut p, mut inputs) = (preset.parameters, preset.inputs);
+                p.drive.model = DriveModel::Bldc;
+                p.control.mode = ControlMode::BusPower;
+                p.control.period = 0.05;
+                p.time_resolution = resolution;
+                let mut s = Simulation::new(p, inputs, 0.0).unwrap();
+                s.set_regulation_shortcuts(shortcuts);
+                let base = inputs.T_cold;
+                // The first steps slew to the root.
+                for _ in 0..20 {
+                    s.advance(inputs, 1.0).unwrap();
+                }
+                let before = s.regulation.evaluations;
+                let mut speeds = Vec::new();
+                for k in 0..60 {
+                    inputs.T_cold = base - 0.003 * k as f64 + 0.01 * (k % 7) as f64;
+                    s.advance(inputs, 1.0).unwrap();
+                    assert_eq!(s.state.control.limit, ControlLimit::None);
+                    speeds.push(s.state.control.speed);
+                }
+                (speeds, s.regulation.evaluations - before)
+            };
+            let ((fast, evaluations), (full, _)) = (run(true), run(false));
+            assert!(evaluations <= 80, "{evaluations} in 60 solves");
+            for (a, b) in fast.iter().zip(&full) {
+                assert!((a / b - 1.0).abs() <= 1e-12, "{a} against {b} rad/s");
+            }
+        }
+    }
+
+    /// A cooldown to the set point, then T_cold held there: the sensor reaches T_cold bit for
+    /// bit (its filter's exact update stalls some ten ulps short), the error is 0, the command
+    /// settles, and the settled instants are passed again (19 of the 20 a 1 s step).
+    #[test]
+    fn instants_are_passed_after_a_cooldown() {
+        let preset = crate::presets::built_in("omega").unwrap();
+        let (mut p, mut inputs) = (preset.parameters, preset.inputs);
+        p.drive.model = DriveModel::Bldc;
+        p.control.mode = ControlMode::ColdTemperature;
+        p.control.period = 0.05;
+        p.time_resolution = TimeResolution::CycleAverage;
+        inputs.T_setpoint = 80.0;
+        inputs.T_cold = 85.0;
+        let mut s = Simulation::new(p, inputs, 0.0).unwrap();
+        for k in 0..10 {
+            inputs.T_cold = 85.0 - 0.5 * k as f64;
+            s.advance(inputs, 1.0).unwrap();
+        }
+        inputs.T_cold = inputs.T_setpoint;
+        // τ = 1 s: the sensor is within an ulp of T_cold after some 40 s.
+        for _ in 0..100 {
+            s.advance(inputs, 1.0).unwrap();
+        }
+        let (before, speed) = (s.regulation.passed, s.state.control.speed);
+        for _ in 0..20 {
+            s.advance(inputs, 1.0).unwrap();
+        }
+        assert_eq!(s.regulation.passed - before, 19 * 20);
+        assert_eq!(s.state.control.speed, speed);
+        assert_eq!(s.state.control.sensor, inputs.T_cold);
     }
 
     /// Held at the set point (cold_temperature) or at a constant demand (bus_power), a
