@@ -295,6 +295,10 @@ impl Simulation {
         if crank_angle && at.speed != now.speed {
             return false;
         }
+        // The sensor reads the node's temperature, or the operating point's T_cold input.
+        if !self.lumped() && at.T_cold != now.T_cold {
+            return false;
+        }
         let mut kept = *at;
         (kept.T_cold, kept.speed) = (now.T_cold, now.speed);
         !self.regulation.off

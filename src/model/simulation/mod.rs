@@ -476,7 +476,8 @@ impl Simulation {
             self.rest(&start, from, h);
         }
         self.state.time += h;
-        let sensed = self.state.inputs.T_cold;
+        // The node's own temperature: a kept operating point may hold one a few ulps away.
+        let sensed = self.held_cold_temperature(&self.state.inputs);
         self.state
             .control
             .sense(&self.state.parameters.control, sensed, h);
