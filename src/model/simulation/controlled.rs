@@ -43,7 +43,7 @@ pub(super) struct Regulation {
 /// in force for it to be kept: some 135 ulps. A settled node moves by an ulp of its temperature
 /// (1.4e-14 K at 80 K) from instant to instant, and its controller's command by K_p times that,
 /// up to 2e-14 of itself. The net cooling, a difference, moves by up to 16 times the speed's
-/// relative change: 5e-13 at this bound, within the shortcuts' 1e-12 (1e-13 gave 1.6e-12).
+/// relative change: 5e-13 at this bound, within the shortcuts' 1e-12 (measured: 1.0e-13).
 const KEEP_RELATIVE: f64 = 3e-14;
 
 /// A bus-power solve's inputs and result.
@@ -275,7 +275,8 @@ impl Simulation {
     /// over the grid): what a settled node and its controller do, moving by a few ulps from
     /// instant to instant. The cycle's rates then differ from the full evaluation's by that much
     /// times their slopes in T_cold and ω (up to 16 for the net cooling), 5e-13 at most; the
-    /// controller's command and the node's energy go on exactly. During a cooldown the node
+    /// controller's command, its sensor (which reads the node) and the node's energy go on
+    /// exactly. Without the node the T_cold input must be the same (the sensor reads it). During a cooldown the node
     /// moves by 1e-5 of itself an instant: nothing is kept.
     fn keep_operating_point(&mut self, at: &mut Inputs) {
         if *at != self.state.inputs && self.keeps(at) {
