@@ -172,7 +172,7 @@ fn the_t_cold_input_is_ignored_with_a_notice() {
 /// Settled at its set point the node and its controller move by a few ulps an instant, and a
 /// part then keeps the operating point in force (`Simulation::set_regulation_shortcuts`): every
 /// output agrees with the full evaluation, which builds each new one, to 1e-12 relative (the
-/// shortcuts' tolerance; the kept point differs by 3e-14 of itself, the rates by their slopes
+/// shortcuts' tolerance; the kept point differs by 1e-13 of itself, the rates by their slopes
 /// times that). Started at the set point on a 0.5 s grid (so that it settles within 10 000 s in a
 /// short test), 10 s steps, then a load step; both resolutions (in `crank_angle` the node moves
 /// with the cycle's ripple and nothing is kept: the comparison shows that nothing else changed).

@@ -40,11 +40,13 @@ pub(super) struct Regulation {
 }
 
 /// How close [relative] a part's cold-head temperature and speed must be to the operating point
-/// in force for it to be kept: some 135 ulps. A settled node moves by an ulp of its temperature
-/// (1.4e-14 K at 80 K) from instant to instant, and its controller's command by K_p times that,
-/// up to 2e-14 of itself. The net cooling, a difference, moves by up to 16 times the speed's
-/// relative change: 5e-13 at this bound, within the shortcuts' 1e-12 (measured: 1.0e-13).
-const KEEP_RELATIVE: f64 = 3e-14;
+/// in force for it to be kept: some 450 ulps. A settled node moves by an ulp of its temperature
+/// (1.4e-14 K at 80 K) from instant to instant, and its controller's command walks by K_p times
+/// that, 2e-14 of itself an instant. The net cooling moves by this bound times
+/// |d ln Q/d ln ω| + |d ln Q/d ln T| (1.6 + 0.9 for OMEGA lifting 0.3 W at 80 K): 2.5e-13,
+/// within the shortcuts' 1e-12 (measured 2.3e-13; at 3e-14 the command walked out of it in 39 %
+/// of the instants, at 1e-13 in 2.3 %).
+const KEEP_RELATIVE: f64 = 1e-13;
 
 /// A bus-power solve's inputs and result.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -274,10 +276,10 @@ impl Simulation {
     /// its other inputs equal, keeps that operating point instead of building a new one (a pass
     /// over the grid): what a settled node and its controller do, moving by a few ulps from
     /// instant to instant. The cycle's rates then differ from the full evaluation's by that much
-    /// times their slopes in T_cold and ω (up to 16 for the net cooling), 5e-13 at most; the
+    /// times their logarithmic slopes in T_cold and ω (2.5 for the net cooling at 80 K); the
     /// controller's command, its sensor (which reads the node) and the node's energy go on
-    /// exactly. Without the node the T_cold input must be the same (the sensor reads it). During a cooldown the node
-    /// moves by 1e-5 of itself an instant: nothing is kept.
+    /// exactly. Without the node the T_cold input must be the same (the sensor reads it).
+    /// During a cooldown the node moves by 1e-5 of itself an instant: nothing is kept.
     fn keep_operating_point(&mut self, at: &mut Inputs) {
         if *at != self.state.inputs && self.keeps(at) {
             *at = self.state.inputs;
