@@ -1,22 +1,39 @@
 //! Piston and displacer motion and the two variable volumes, eqs. (1)–(2), with analytic
 //! derivatives with respect to the crank angle θ (θ = 0: displacer at top dead centre).
 
+use super::lanes::Pair;
 use super::params::{Kinematics, Parameters};
 use std::f64::consts::PI;
 
-/// The variable volumes and the piston motion at one crank angle.
+/// The variable volumes and the piston motion at one crank angle (or, as `Volumes<Pair>`, at two
+/// grid points side by side: see [`super::lanes`]).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Volumes {
+pub struct Volumes<T = f64> {
     /// Compression-space volume V_c \[m³\].
-    pub compression: f64,
+    pub compression: T,
     /// Expansion-space volume V_e \[m³\].
-    pub expansion: f64,
+    pub expansion: T,
     /// dV_c/dθ [m³/rad].
-    pub d_compression: f64,
+    pub d_compression: T,
     /// dV_e/dθ [m³/rad].
-    pub d_expansion: f64,
+    pub d_expansion: T,
     /// dx_p/dθ, piston travel per crank angle [m/rad].
-    pub d_piston: f64,
+    pub d_piston: T,
+}
+
+impl Volumes<Pair> {
+    /// The volumes at two crank angles side by side: `a` in lane 0, `b` in lane 1.
+    #[inline(always)]
+    pub fn pair(a: &Volumes, b: &Volumes) -> Volumes<Pair> {
+        let lanes = |f: fn(&Volumes) -> f64| Pair([f(a), f(b)]);
+        Volumes {
+            compression: lanes(|v| v.compression),
+            expansion: lanes(|v| v.expansion),
+            d_compression: lanes(|v| v.d_compression),
+            d_expansion: lanes(|v| v.d_expansion),
+            d_piston: lanes(|v| v.d_piston),
+        }
+    }
 }
 
 /// Position along a stroke and its derivative, from top dead centre.

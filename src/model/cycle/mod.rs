@@ -5,6 +5,7 @@
 use super::gas::Gas;
 pub use super::geometry::Geometry;
 use super::kinematics::{Mechanism, Volumes};
+use super::lanes::{Pair, Real};
 use super::losses::{
     conduction, finite_speed, hysteresis, mechanical_friction, pump, regenerator_flow,
     regenerator_thermal, shuttle, tube_flow::TubeFlow, Loss, LossSet,
@@ -42,34 +43,45 @@ struct VolumeMeans {
     inverse_total: f64,
 }
 
-/// Pressure and interface mass flows at one crank angle.
+/// Pressure and interface mass flows at one crank angle (or two grid points: [`Pair`]).
 #[derive(Clone, Copy, Debug, Default)]
-struct Flows {
+struct Flows<T = f64> {
     /// Uniform pressure p [Pa].
-    pressure: f64,
+    pressure: T,
     /// 1/p [1/Pa]: the spaces' inverse densities r T/p follow from it by a product.
-    inverse_pressure: f64,
+    inverse_pressure: T,
     /// Interface mass flows, positive towards the cold end [kg/s]: compression→cooler,
     /// cooler→regenerator, regenerator→freezer, freezer→expansion.
-    ck: f64,
-    kr: f64,
-    rf: f64,
-    fe: f64,
+    ck: T,
+    kr: T,
+    rf: T,
+    fe: T,
     /// Representative regenerator flow (ṁ_kr + ṁ_rf)/2 [kg/s].
-    regenerator: f64,
+    regenerator: T,
 }
 
-impl Flows {
+impl<T: Real> Flows<T> {
     /// The mass flows through the passage (ṁ_ck), the cooler ((ṁ_ck + ṁ_kr)/2) and the freezer
     /// ((ṁ_rf + ṁ_fe)/2) [kg/s].
     #[inline(always)]
-    fn tubes(&self) -> [f64; 3] {
+    fn tubes(&self) -> [T; 3] {
         [
             self.ck,
-            0.5 * (self.ck + self.kr),
-            0.5 * (self.rf + self.fe),
+            (self.ck + self.kr) * 0.5,
+            (self.rf + self.fe) * 0.5,
         ]
     }
+}
+
+/// The time-resolved loss rates of one point other than the tube bundles' \[W\]: each of the
+/// modes that make it time-resolved (`None` otherwise: the constant rate holds), and the
+/// regenerator's pressure drop \[Pa\].
+#[derive(Clone, Copy, Debug)]
+struct PointLosses<T = f64> {
+    regenerator_flow: Option<T>,
+    regenerator_thermal: T,
+    finite_speed: Option<T>,
+    regenerator_drop: T,
 }
 
 /// The angle of grid point `k` of `n` a revolution \[rad\]: k (2π/n), the one definition the
@@ -243,11 +255,11 @@ impl Instant {
     }
 }
 
-fn switch(on: bool, value: f64) -> f64 {
+fn switch<T: Real>(on: bool, value: T) -> T {
     if on {
         value
     } else {
-        0.0
+        T::splat(0.0)
     }
 }
 
@@ -332,13 +344,13 @@ impl Model {
     /// Σ V_i/T_i and its θ-derivative at one crank angle [m³/K, m³/(K rad)], with the
     /// regenerator's constant term `regen_reduced` = V_r/T_r and the inverse temperatures.
     #[inline(always)]
-    fn reduced_volume(
+    fn reduced_volume<T: Real>(
         &self,
-        v: &Volumes,
+        v: &Volumes<T>,
         inverse_t_hot: f64,
         regen_reduced: f64,
         inverse_t_cold: f64,
-    ) -> (f64, f64) {
+    ) -> (T, T) {
         let p = &self.parameters;
         let s = (v.compression + p.dead_volume.cooler) * inverse_t_hot
             + regen_reduced
@@ -359,23 +371,24 @@ impl Model {
             + v.expansion
     }
 
-    /// Pressure and the interface flows at one set of volumes.
+    /// Pressure and the interface flows at one set of volumes (products written operand
+    /// by operand as for `f64`: a product of two factors is the same either way round).
     #[inline(always)]
-    fn flows(&self, c: &CycleConstants, v: &Volumes) -> Flows {
+    fn flows<T: Real>(&self, c: &CycleConstants, v: &Volumes<T>) -> Flows<T> {
         let p = &self.parameters;
         let k = &c.instant;
         let (inv_h, inv_r, inv_c) = (k.inverse_t_hot, k.inverse_t_regenerator, k.inverse_t_cold);
         let (s, ds) = self.reduced_volume(v, inv_h, k.regenerator_reduced_volume, inv_c);
         // p = m_t r/s; dp/dθ = −p s'/s = −p s' p/(m_t r) and 1/p = s/(m_t r), without
         // another division.
-        let pressure = k.mass_gas_constant / s;
+        let pressure = T::splat(k.mass_gas_constant) / s;
         let dp = -(pressure * ds) * (pressure * k.inverse_mass_gas_constant);
         // dm_i/dt = ω (p' V_i + p V_i')/(r T_i); flows follow from the compression side.
         let w = k.speed_over_gas_constant;
-        let dm_c = w * (dp * v.compression + pressure * v.d_compression) * inv_h;
-        let dm_k = w * dp * p.dead_volume.cooler * inv_h;
-        let dm_r = w * dp * self.geometry.regenerator_gas_volume * inv_r;
-        let dm_f = w * dp * p.dead_volume.freezer * inv_c;
+        let dm_c = (dp * v.compression + pressure * v.d_compression) * w * inv_h;
+        let dm_k = dp * w * p.dead_volume.cooler * inv_h;
+        let dm_r = dp * w * self.geometry.regenerator_gas_volume * inv_r;
+        let dm_f = dp * w * p.dead_volume.freezer * inv_c;
         let ck = -dm_c;
         let kr = ck - dm_k;
         let rf = kr - dm_r;
@@ -387,7 +400,7 @@ impl Model {
             kr,
             rf,
             fe,
-            regenerator: 0.5 * (kr + rf),
+            regenerator: (kr + rf) * 0.5,
         }
     }
 
@@ -452,36 +465,43 @@ impl Model {
     }
 
     /// The loss rates at one point other than the tube bundles': the regenerator's flow loss
-    /// (instant mode) and imperfection, and the finite-speed loss (instant mode), written into
-    /// `loss`; returns the regenerator's pressure drop \[Pa\].
+    /// (instant mode) and imperfection, the finite-speed loss (instant mode), and the
+    /// regenerator's pressure drop \[Pa\].
     #[inline(always)]
-    fn point_losses(&self, c: &CycleConstants, v: &Volumes, f: &Flows, loss: &mut LossSet) -> f64 {
+    fn point_losses<T: Real>(
+        &self,
+        c: &CycleConstants,
+        v: &Volumes<T>,
+        f: &Flows<T>,
+    ) -> PointLosses<T> {
         let p = &self.parameters;
         let k = &c.instant;
         let on = &p.losses;
         // Regenerator: time-resolved pressure drop at the local density, 1/ρ_r = r T_r/p.
-        let inverse_rho_r = k.rt_regenerator * f.inverse_pressure;
-        let dp_regen = switch(
+        let inverse_rho_r = f.inverse_pressure * k.rt_regenerator;
+        let regenerator_drop = switch(
             on[Loss::RegeneratorFlow],
             k.regenerator.pressure_drop(f.regenerator, inverse_rho_r),
         );
-        if p.options.regenerator_flow_mode == RegeneratorFlowMode::Instant {
-            loss[Loss::RegeneratorFlow] = dp_regen * f.regenerator * inverse_rho_r;
+        let instant = p.options.regenerator_flow_mode == RegeneratorFlowMode::Instant;
+        let finite_speed = p.options.finite_speed_mode == FiniteSpeedMode::Instant;
+        PointLosses {
+            regenerator_flow: instant.then(|| regenerator_drop * f.regenerator * inverse_rho_r),
+            regenerator_thermal: f.regenerator.abs() * c.regenerator_loss_per_mass,
+            finite_speed: finite_speed.then(|| {
+                let piston_speed = v.d_piston * c.operating_point.speed;
+                switch(
+                    on[Loss::FiniteSpeed],
+                    finite_speed::instant_power(
+                        f.pressure,
+                        c.finite_speed_a_over_c,
+                        piston_speed,
+                        self.mechanism.piston_area,
+                    ),
+                )
+            }),
+            regenerator_drop,
         }
-        loss[Loss::RegeneratorThermal] = c.regenerator_loss_per_mass * f.regenerator.abs();
-        if p.options.finite_speed_mode == FiniteSpeedMode::Instant {
-            let piston_speed = c.operating_point.speed * v.d_piston;
-            loss[Loss::FiniteSpeed] = switch(
-                on[Loss::FiniteSpeed],
-                finite_speed::instant_power(
-                    f.pressure,
-                    c.finite_speed_a_over_c,
-                    piston_speed,
-                    self.mechanism.piston_area,
-                ),
-            );
-        }
-        dp_regen
     }
 
     /// The instantaneous equations, inlined into each caller so that what a caller does not
@@ -500,7 +520,15 @@ impl Model {
             ..
         } = flows;
         let mut loss = c.constant_loss;
-        let dp_regen = self.point_losses(c, v, &flows, &mut loss);
+        let point = self.point_losses(c, v, &flows);
+        if let Some(w) = point.regenerator_flow {
+            loss[Loss::RegeneratorFlow] = w;
+        }
+        loss[Loss::RegeneratorThermal] = point.regenerator_thermal;
+        if let Some(w) = point.finite_speed {
+            loss[Loss::FiniteSpeed] = w;
+        }
+        let dp_regen = point.regenerator_drop;
         // Only the bundles that are there, at 1/ρ = r T/p of their space.
         let mut drops = [0.0; 3];
         for (((tube, drop), flow), which) in self

@@ -1,6 +1,8 @@
 //! Regenerator flow friction, eqs. (12)–(13), with the oscillating-flow wire-mesh friction
 //! factor of Tanaka et al. (1990): f = 175/Re + 1.6 (Darcy form, model reference §8.1).
 
+use crate::model::lanes::Real;
+
 /// Tanaka's laminar coefficient [1].
 const VISCOUS: f64 = 175.0;
 /// Tanaka's inertial coefficient [1].
@@ -50,9 +52,10 @@ impl Matrix {
 
     /// [`pressure_drop`] of the mass flow `mass_flow` [kg/s] at the inverse density
     /// `inverse_density` [m³/kg] \[Pa\].
+    /// For one point or two side by side ([`crate::model::lanes`]).
     #[inline]
-    pub fn pressure_drop(&self, mass_flow: f64, inverse_density: f64) -> f64 {
-        (self.viscous_coefficient + self.inertial_coefficient * mass_flow.abs())
+    pub fn pressure_drop<T: Real>(&self, mass_flow: T, inverse_density: T) -> T {
+        (mass_flow.abs() * self.inertial_coefficient + self.viscous_coefficient)
             * (mass_flow * inverse_density)
     }
 }

@@ -1,6 +1,8 @@
 //! Flow friction in smooth tubes (cooler, freezer, passage), eqs. (17)–(19): Darcy friction
 //! factor 64/Re in laminar flow (Re < 2000) and Blasius 0.3164 Re^−0.25 above.
 
+use crate::model::lanes::{Pair, Real};
+
 /// Laminar–turbulent switch of eq. (18) \[1\].
 pub const TRANSITION_REYNOLDS: f64 = 2000.0;
 
@@ -175,10 +177,8 @@ impl TubeFlow {
 
     /// [`TubeFlow::power`] of each of `mass_flows` [kg/s] at the inverse density `rt` × the
     /// matching one of `inverse_pressures` [J/kg × 1/Pa], into `powers` \[W\], bit for bit, for
-    /// a bundle that is there (flow area > 0). Two points at a time without a branch: both drops,
-    /// then the branch's, in straight-line code that the compiler puts in SIMD lane pairs
-    /// (SSE2 sqrtpd). A flow too near Re = 2000 for the shortcut bounds to decide sends the
-    /// whole slice through the exact decision again (it almost never happens).
+    /// a bundle that is there (flow area > 0): [`TubeFlow::power_pair`] two points at a time, and
+    /// a slice with a flow it leaves undecided through the exact decision again.
     pub fn powers(
         &self,
         mass_flows: &[f64],
@@ -191,40 +191,51 @@ impl TubeFlow {
             .min(mass_flows.len())
             .min(inverse_pressures.len());
         let (m, q) = (mass_flows, inverse_pressures);
-        let mut undecided = false;
+        let mut margin = Pair::splat(f64::INFINITY);
         let mut j = 0;
         while j + 2 <= n {
-            let m = [m[j], m[j + 1]];
-            let per_density = [m[0] * (rt * q[j]), m[1] * (rt * q[j + 1])];
-            let x = m.map(|m| m.abs() * self.bundle.diameter);
-            let laminar = per_density.map(|p| self.laminar_drop(p));
-            let blasius = [
-                self.blasius_drop(m[0], per_density[0]),
-                self.blasius_drop(m[1], per_density[1]),
-            ];
-            for k in 0..2 {
-                let drop = if x[k] < self.laminar_bound {
-                    laminar[k]
-                } else {
-                    blasius[k]
-                };
-                powers[j + k] = drop * per_density[k];
-                // A NaN flow is decided by neither bound (`|`, not `||`: a branch here would
-                // keep the loop from SIMD).
-                let decided = (x[k] < self.laminar_bound) | (x[k] > self.turbulent_bound);
-                undecided |= !decided;
-            }
+            let (w, both) = self.power_pair(Pair([m[j], m[j + 1]]), Pair([q[j], q[j + 1]]) * rt);
+            powers[j..j + 2].copy_from_slice(&w.0);
+            margin = margin.min(both);
             j += 2;
         }
         if j < n {
             // An odd count's last point.
             powers[j] = self.drop_and_power(m[j], rt * q[j]).1;
         }
-        if undecided {
+        if !margin.all_positive() {
             for ((w, &m), &q) in powers.iter_mut().zip(m).zip(q) {
                 *w = self.drop_and_power(m, rt * q).1;
             }
         }
+    }
+
+    /// [`TubeFlow::power`] of two mass flows side by side [kg/s] at their inverse densities
+    /// [m³/kg] \[W\], for a bundle that is there (flow area > 0), bit for bit where the shortcut
+    /// bounds decide the branch, which the second value tells: each lane's margin
+    /// (x − x_laminar)(x − x_turbulent) for x = |ṁ| d between the bounds, positive where x is
+    /// outside them (decided). Where it is not positive, the power is to be taken from
+    /// [`TubeFlow::power`] (a flow too near Re = 2000; it almost never happens; an underflowed
+    /// product only costs that evaluation). A NaN flow takes the Blasius branch here as there.
+    /// Both drops, then the branch's, in straight-line code without a branch that the compiler
+    /// puts in SIMD lane pairs (SSE2 `sqrtpd`).
+    #[inline(always)]
+    pub fn power_pair(&self, mass_flow: Pair, inverse_density: Pair) -> (Pair, Pair) {
+        let per_density = mass_flow * inverse_density;
+        let x = mass_flow.abs() * self.bundle.diameter;
+        let root = mass_flow.abs().sqrt();
+        let laminar = per_density * self.laminar_coefficient;
+        // blasius_drop's operations, lane by lane.
+        let blasius = per_density * self.blasius_coefficient * (root * root.sqrt());
+        let drop = Pair::from_fn(|k| {
+            if x.0[k] < self.laminar_bound {
+                laminar.0[k]
+            } else {
+                blasius.0[k]
+            }
+        });
+        let margin = (x - self.laminar_bound) * (x - self.turbulent_bound);
+        (drop * per_density, margin)
     }
 
     /// The signed pressure drop \[Pa\] (see [`TubeFlow::drop_and_power`]).
