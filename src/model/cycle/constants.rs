@@ -212,10 +212,15 @@ impl Model {
         InstantConstants {
             mass_gas_constant: b.gas_mass * r,
             inverse_mass_gas_constant: 1.0 / (b.gas_mass * r),
-            speed_over_gas_constant: op.speed / r,
+            speed_over_rt_hot: op.speed / r / op.T_hot,
+            flow_offsets: FlowOffsets::new(
+                op.speed / r,
+                p.dead_volume.cooler / op.T_hot,
+                g.regenerator_gas_volume / b.regenerator_temperature,
+                p.dead_volume.freezer / op.T_cold,
+            ),
             regenerator_reduced_volume: g.regenerator_gas_volume / b.regenerator_temperature,
             inverse_t_hot: 1.0 / op.T_hot,
-            inverse_t_regenerator: 1.0 / b.regenerator_temperature,
             inverse_t_cold: 1.0 / op.T_cold,
             rt_hot: r * op.T_hot,
             rt_regenerator: r * b.regenerator_temperature,

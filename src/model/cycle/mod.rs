@@ -11,9 +11,12 @@ use super::losses::{
     regenerator_thermal, shuttle, tube_flow::TubeFlow, Loss, LossSet,
 };
 use super::params::*;
+pub use flows::FlowOffsets;
+use flows::Flows;
 use std::f64::consts::PI;
 
 mod constants;
+mod flows;
 pub mod pv_loop;
 mod rate_sums;
 
@@ -41,47 +44,6 @@ struct VolumeMeans {
     compression: f64,
     /// Mean of 1/(total volume) [1/m³].
     inverse_total: f64,
-}
-
-/// Pressure and interface mass flows at one crank angle (or two grid points: [`Pair`]).
-#[derive(Clone, Copy, Debug, Default)]
-struct Flows<T = f64> {
-    /// Uniform pressure p [Pa].
-    pressure: T,
-    /// 1/p [1/Pa]: the spaces' inverse densities r T/p follow from it by a product.
-    inverse_pressure: T,
-    /// Interface mass flows, positive towards the cold end [kg/s]: compression→cooler,
-    /// cooler→regenerator, regenerator→freezer, freezer→expansion.
-    ck: T,
-    kr: T,
-    rf: T,
-    fe: T,
-    /// Representative regenerator flow (ṁ_kr + ṁ_rf)/2 [kg/s].
-    regenerator: T,
-}
-
-impl<T: Real> Flows<T> {
-    /// The mass flows through the passage (ṁ_ck), the cooler ((ṁ_ck + ṁ_kr)/2) and the freezer
-    /// ((ṁ_rf + ṁ_fe)/2) [kg/s].
-    #[inline(always)]
-    fn tubes(&self) -> [T; 3] {
-        [
-            self.ck,
-            (self.ck + self.kr) * 0.5,
-            (self.rf + self.fe) * 0.5,
-        ]
-    }
-}
-
-/// The time-resolved loss rates of one point other than the tube bundles' \[W\]: each of the
-/// modes that make it time-resolved (`None` otherwise: the constant rate holds), and the
-/// regenerator's pressure drop \[Pa\].
-#[derive(Clone, Copy, Debug)]
-struct PointLosses<T = f64> {
-    regenerator_flow: Option<T>,
-    regenerator_thermal: T,
-    finite_speed: Option<T>,
-    regenerator_drop: T,
 }
 
 /// The angle of grid point `k` of `n` a revolution \[rad\]: k (2π/n), the one definition the
@@ -164,23 +126,25 @@ pub struct CycleConstants {
 
 /// The products and quotients of the instantaneous equations that are constant at an operating
 /// point, evaluated once: the instants need fewer divisions, and the inverse temperatures turn the
-/// seven divisions by a temperature at each point into products (the same values to round-off).
-/// With 1/(m_t r), 1/p comes without a division, and from it every space's inverse density
-/// r T/p, which the flow losses are written in.
+/// divisions by a temperature at each point into products (the same values to round-off). With
+/// 1/(m_t r), 1/p comes without a division, and from it every space's inverse density r T/p,
+/// which the flow losses are written in; with the flow offsets, every flow from ṁ_ck and dp/dθ
+/// by one product and one difference.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct InstantConstants {
     /// m_t r [J/K].
     pub mass_gas_constant: f64,
     /// 1/(m_t r) [K/J].
     pub inverse_mass_gas_constant: f64,
-    /// ω/r [kg K/(J s)].
-    pub speed_over_gas_constant: f64,
+    /// ω/(r T_h): the compression space's outflow per unit p' V_c + p V_c' [kg/(J rad)].
+    pub speed_over_rt_hot: f64,
+    /// Where each flow is evaluated, from the compression side ([`FlowOffsets`]).
+    pub flow_offsets: FlowOffsets,
     /// The regenerator's term V_r/T_r of Σ V_i/T_i [m³/K].
     pub regenerator_reduced_volume: f64,
-    /// 1/T_h, 1/T_r, 1/T_c \[1/K\]: the volumes and flows multiply by them (a division fewer at
-    /// each of seven places a point; the same values to round-off).
+    /// 1/T_h, 1/T_c \[1/K\]: the volumes multiply by them (a division fewer at each of four
+    /// places a point; the same values to round-off).
     pub inverse_t_hot: f64,
-    pub inverse_t_regenerator: f64,
     pub inverse_t_cold: f64,
     /// r T_h, r T_r, r T_c: pressure over density [J/kg].
     pub rt_hot: f64,
@@ -341,24 +305,6 @@ impl Model {
         self.grid.len()
     }
 
-    /// Σ V_i/T_i and its θ-derivative at one crank angle [m³/K, m³/(K rad)], with the
-    /// regenerator's constant term `regen_reduced` = V_r/T_r and the inverse temperatures.
-    #[inline(always)]
-    fn reduced_volume<T: Real>(
-        &self,
-        v: &Volumes<T>,
-        inverse_t_hot: f64,
-        regen_reduced: f64,
-        inverse_t_cold: f64,
-    ) -> (T, T) {
-        let p = &self.parameters;
-        let s = (v.compression + p.dead_volume.cooler) * inverse_t_hot
-            + regen_reduced
-            + (v.expansion + p.dead_volume.freezer) * inverse_t_cold;
-        let ds = v.d_compression * inverse_t_hot + v.d_expansion * inverse_t_cold;
-        (s, ds)
-    }
-
     /// Total working-gas volume at one crank angle [m³].
     fn total_volume(&self, v: &Volumes) -> f64 {
         let p = &self.parameters;
@@ -369,39 +315,6 @@ impl Model {
             + gap
             + p.dead_volume.freezer
             + v.expansion
-    }
-
-    /// Pressure and the interface flows at one set of volumes (products written operand
-    /// by operand as for `f64`: a product of two factors is the same either way round).
-    #[inline(always)]
-    fn flows<T: Real>(&self, c: &CycleConstants, v: &Volumes<T>) -> Flows<T> {
-        let p = &self.parameters;
-        let k = &c.instant;
-        let (inv_h, inv_r, inv_c) = (k.inverse_t_hot, k.inverse_t_regenerator, k.inverse_t_cold);
-        let (s, ds) = self.reduced_volume(v, inv_h, k.regenerator_reduced_volume, inv_c);
-        // p = m_t r/s; dp/dθ = −p s'/s = −p s' p/(m_t r) and 1/p = s/(m_t r), without
-        // another division.
-        let pressure = T::splat(k.mass_gas_constant) / s;
-        let dp = -(pressure * ds) * (pressure * k.inverse_mass_gas_constant);
-        // dm_i/dt = ω (p' V_i + p V_i')/(r T_i); flows follow from the compression side.
-        let w = k.speed_over_gas_constant;
-        let dm_c = (dp * v.compression + pressure * v.d_compression) * w * inv_h;
-        let dm_k = dp * w * p.dead_volume.cooler * inv_h;
-        let dm_r = dp * w * self.geometry.regenerator_gas_volume * inv_r;
-        let dm_f = dp * w * p.dead_volume.freezer * inv_c;
-        let ck = -dm_c;
-        let kr = ck - dm_k;
-        let rf = kr - dm_r;
-        let fe = rf - dm_f;
-        Flows {
-            pressure,
-            inverse_pressure: s * k.inverse_mass_gas_constant,
-            ck,
-            kr,
-            rf,
-            fe,
-            regenerator: (kr + rf) * 0.5,
-        }
     }
 
     /// Everything at crank angle `theta` \[rad\] for the cycle constants `c`.
@@ -448,62 +361,6 @@ impl Model {
         self.evaluate(c, &self.mechanism.at(theta)).rates()
     }
 
-    /// The tube bundles of [`TUBE_LOSSES`] that are there and whose loss is included, each with
-    /// r T of its space (hot, hot, cold) [J/kg].
-    #[inline(always)]
-    fn tubes<'a>(&self, c: &'a CycleConstants) -> [Option<(&'a TubeFlow, f64)>; 3] {
-        let k = &c.instant;
-        let on = &self.parameters.losses;
-        let tube = |bundle: &'a TubeFlow, loss: Loss, rt: f64| {
-            (on[loss] && bundle.bundle.flow_area > 0.0).then_some((bundle, rt))
-        };
-        [
-            tube(&k.passage, Loss::PassageFlow, k.rt_hot),
-            tube(&k.cooler, Loss::CoolerFlow, k.rt_hot),
-            tube(&k.freezer, Loss::FreezerFlow, k.rt_cold),
-        ]
-    }
-
-    /// The loss rates at one point other than the tube bundles': the regenerator's flow loss
-    /// (instant mode) and imperfection, the finite-speed loss (instant mode), and the
-    /// regenerator's pressure drop \[Pa\].
-    #[inline(always)]
-    fn point_losses<T: Real>(
-        &self,
-        c: &CycleConstants,
-        v: &Volumes<T>,
-        f: &Flows<T>,
-    ) -> PointLosses<T> {
-        let p = &self.parameters;
-        let k = &c.instant;
-        let on = &p.losses;
-        // Regenerator: time-resolved pressure drop at the local density, 1/ρ_r = r T_r/p.
-        let inverse_rho_r = f.inverse_pressure * k.rt_regenerator;
-        let regenerator_drop = switch(
-            on[Loss::RegeneratorFlow],
-            k.regenerator.pressure_drop(f.regenerator, inverse_rho_r),
-        );
-        let instant = p.options.regenerator_flow_mode == RegeneratorFlowMode::Instant;
-        let finite_speed = p.options.finite_speed_mode == FiniteSpeedMode::Instant;
-        PointLosses {
-            regenerator_flow: instant.then(|| regenerator_drop * f.regenerator * inverse_rho_r),
-            regenerator_thermal: f.regenerator.abs() * c.regenerator_loss_per_mass,
-            finite_speed: finite_speed.then(|| {
-                let piston_speed = v.d_piston * c.operating_point.speed;
-                switch(
-                    on[Loss::FiniteSpeed],
-                    finite_speed::instant_power(
-                        f.pressure,
-                        c.finite_speed_a_over_c,
-                        piston_speed,
-                        self.mechanism.piston_area,
-                    ),
-                )
-            }),
-            regenerator_drop,
-        }
-    }
-
     /// The instantaneous equations, inlined into each caller so that what a caller does not
     /// use is not computed.
     #[inline(always)]
@@ -513,12 +370,11 @@ impl Model {
         let Flows {
             pressure,
             ck,
-            kr,
-            rf,
-            fe,
             regenerator: regen_flow,
             ..
         } = flows;
+        let o = &c.instant.flow_offsets;
+        let (kr, rf, fe) = (flows.at(o.kr), flows.at(o.rf), flows.at(o.fe));
         let mut loss = c.constant_loss;
         let point = self.point_losses(c, v, &flows);
         if let Some(w) = point.regenerator_flow {

@@ -75,7 +75,8 @@ pub struct TubeFlow {
     pub viscosity: f64,
     /// A μ, the denominator of the Reynolds number |ṁ| d/(A μ) [m² Pa s].
     area_viscosity: f64,
-    /// Below this, |ṁ| d is laminar without dividing for the Reynolds number [kg m/s] (0: never).
+    /// Below this, |ṁ| d is laminar without dividing for the Reynolds number [kg m/s] (−∞:
+    /// never).
     laminar_bound: f64,
     /// Above this, |ṁ| d is turbulent without dividing for the Reynolds number [kg m/s]
     /// (+∞: never).
@@ -106,8 +107,9 @@ impl TubeFlow {
         // the midpoint 2000 − 2⁻⁴³ under which the quotient rounds below 2000; and it is ≥ 2000
         // whenever x > fl(y · 2000 (1 + 1e-9)), the exact quotient being above 2000. Between the
         // two the quotient is evaluated. For a subnormal or non-positive y (no relative bound on
-        // the product's rounding) the bounds are 0 and +∞ and Re is always evaluated; a NaN x
-        // fails both comparisons and takes the exact path too.
+        // the product's rounding) the bounds are −∞ and +∞ and Re is always evaluated (and the
+        // margin of `power_pair` is −∞ or NaN at every x); a NaN x fails both comparisons and
+        // takes the exact path too.
         let (laminar_bound, turbulent_bound) = if area_viscosity.is_normal() && area_viscosity > 0.0
         {
             (
@@ -115,7 +117,7 @@ impl TubeFlow {
                 area_viscosity * (TRANSITION_REYNOLDS * (1.0 + 1e-9)),
             )
         } else {
-            (0.0, f64::INFINITY)
+            (f64::NEG_INFINITY, f64::INFINITY)
         };
         // No bundle (no area): no loss is evaluated; coefficients of 0, not the 0/0 NaN, so that
         // the constants compare equal to themselves.
@@ -216,7 +218,8 @@ impl TubeFlow {
     /// (x − x_laminar)(x − x_turbulent) for x = |ṁ| d between the bounds, positive where x is
     /// outside them (decided). Where it is not positive, the power is to be taken from
     /// [`TubeFlow::power`] (a flow too near Re = 2000; it almost never happens; an underflowed
-    /// product only costs that evaluation). A NaN flow takes the Blasius branch here as there.
+    /// product only costs that evaluation). A margin is NaN only at a NaN or infinite x, whose
+    /// branch is Blasius here as in the exact decision: a caller's minimum may drop it.
     /// Both drops, then the branch's, in straight-line code without a branch that the compiler
     /// puts in SIMD lane pairs (SSE2 `sqrtpd`).
     #[inline(always)]
