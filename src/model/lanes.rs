@@ -34,8 +34,10 @@ impl Real for f64 {
     }
 }
 
-/// Two values side by side: lane 0 and lane 1 (two grid points).
+/// Two values side by side: lane 0 and lane 1 (two grid points), aligned as an SSE2 register,
+/// so that a pair in memory is an operand of the lane-pair instructions without a load.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[repr(C, align(16))]
 pub struct Pair(pub [f64; 2]);
 
 impl Pair {
@@ -61,6 +63,12 @@ impl Pair {
                 other.0[k]
             }
         })
+    }
+
+    /// Whether each lane is < `other`'s.
+    #[inline(always)]
+    pub fn less(self, other: Pair) -> [bool; 2] {
+        [self.0[0] < other.0[0], self.0[1] < other.0[1]]
     }
 
     /// Whether both lanes are > 0.

@@ -113,6 +113,13 @@ impl Model {
     /// either way round: the pressure is bit for bit m_t r/s).
     #[inline(always)]
     pub(super) fn flows<T: Real>(&self, c: &CycleConstants, v: &Volumes<T>) -> Flows<T> {
+        self.flows_at_pressure(c, v, self.pressure(c, v))
+    }
+
+    /// The pressure p, 1/p and dp/dθ at one set of volumes (the first part of
+    /// [`Model::flows`]).
+    #[inline(always)]
+    pub(super) fn pressure<T: Real>(&self, c: &CycleConstants, v: &Volumes<T>) -> [T; 3] {
         let k = &c.instant;
         let (inv_h, inv_c) = (k.inverse_t_hot, k.inverse_t_cold);
         let (s, ds) = self.reduced_volume(v, inv_h, k.regenerator_reduced_volume, inv_c);
@@ -120,13 +127,26 @@ impl Model {
         // another division.
         let pressure = T::splat(k.mass_gas_constant) / s;
         let dp = -(pressure * ds) * (pressure * k.inverse_mass_gas_constant);
+        [pressure, s * k.inverse_mass_gas_constant, dp]
+    }
+
+    /// The mass flows at one set of volumes and its [`Model::pressure`] (the second part of
+    /// [`Model::flows`]).
+    #[inline(always)]
+    pub(super) fn flows_at_pressure<T: Real>(
+        &self,
+        c: &CycleConstants,
+        v: &Volumes<T>,
+        [pressure, inverse_pressure, dp]: [T; 3],
+    ) -> Flows<T> {
+        let k = &c.instant;
         let ck = -(dp * v.compression + pressure * v.d_compression) * k.speed_over_rt_hot;
         let o = &k.flow_offsets;
         // Flows::at, which the instants use for the interfaces.
         let at = |offset: f64| ck - dp * offset;
         Flows {
             pressure,
-            inverse_pressure: s * k.inverse_mass_gas_constant,
+            inverse_pressure,
             pressure_derivative: dp,
             ck,
             regenerator: at(o.regenerator),

@@ -31,6 +31,9 @@ pub struct Model {
     /// `parameters.substeps`: the mechanism depends on the parameters only, so the march and the
     /// cycle constants read it instead of evaluating sines at every point (40 B a point).
     grid: Vec<Volumes>,
+    /// The grid's points two by two side by side ([`Pair`]: points 2i and 2i + 1, the last
+    /// point beside itself for an odd count), for the grid sums' lane pairs.
+    grid_pairs: Vec<Volumes<Pair>>,
     /// Means over the grid that depend on the parameters only.
     volume_means: VolumeMeans,
 }
@@ -272,6 +275,10 @@ impl Model {
             geometry: Geometry::new(&parameters, &mechanism),
             mechanism,
             parameters,
+            grid_pairs: grid
+                .chunks(2)
+                .map(|two| Volumes::pair(&two[0], two.last().expect("a chunk")))
+                .collect(),
             grid,
             volume_means: VolumeMeans {
                 total: 0.0,

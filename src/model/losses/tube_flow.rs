@@ -224,23 +224,32 @@ impl TubeFlow {
     /// puts in SIMD lane pairs (SSE2 `sqrtpd`).
     #[inline(always)]
     pub fn power_pair(&self, mass_flow: Pair, inverse_density: Pair) -> (Pair, Pair) {
-        let per_density = mass_flow * inverse_density;
-        let x = mass_flow.abs() * self.bundle.diameter;
-        let root = mass_flow.abs().sqrt();
-        let laminar = per_density * self.laminar_coefficient;
-        // blasius_drop's operations, lane by lane.
-        let blasius = per_density * self.blasius_coefficient * (root * root.sqrt());
-        let drop = Pair::from_fn(|k| {
-            if x.0[k] < self.laminar_bound {
-                laminar.0[k]
-            } else {
-                blasius.0[k]
-            }
-        });
-        let margin = (x - self.laminar_bound) * (x - self.turbulent_bound);
-        (drop * per_density, margin)
+        self.power_pair_with_root(mass_flow, inverse_density, mass_flow.abs().sqrt())
     }
 
+    /// [`TubeFlow::power_pair`] with `root` = √|ṁ| evaluated before (by a caller that takes
+    /// the two square roots of |ṁ|^¾ apart, so that neither waits for the other).
+    #[inline(always)]
+    pub fn power_pair_with_root(
+        &self,
+        mass_flow: Pair,
+        inverse_density: Pair,
+        root: Pair,
+    ) -> (Pair, Pair) {
+        self.lanes().power(mass_flow, inverse_density, root)
+    }
+
+    /// The constants of [`TubeFlow::power_pair`] in both lanes, for a loop to hold.
+    #[inline(always)]
+    pub fn lanes(&self) -> TubeLanes {
+        TubeLanes {
+            diameter: Pair::splat(self.bundle.diameter),
+            laminar_coefficient: Pair::splat(self.laminar_coefficient),
+            blasius_coefficient: Pair::splat(self.blasius_coefficient),
+            laminar_bound: Pair::splat(self.laminar_bound),
+            turbulent_bound: Pair::splat(self.turbulent_bound),
+        }
+    }
     /// The signed pressure drop \[Pa\] (see [`TubeFlow::drop_and_power`]).
     #[inline]
     pub fn pressure_drop(&self, mass_flow: f64, inverse_density: f64) -> f64 {
@@ -255,6 +264,38 @@ impl TubeFlow {
             return 0.0;
         }
         self.drop_and_power(mass_flow, inverse_density).1
+    }
+}
+
+/// A [`TubeFlow`]'s constants of [`TubeFlow::power_pair`] in both lanes ([`TubeFlow::lanes`]).
+#[derive(Clone, Copy, Debug)]
+pub struct TubeLanes {
+    diameter: Pair,
+    laminar_coefficient: Pair,
+    blasius_coefficient: Pair,
+    laminar_bound: Pair,
+    turbulent_bound: Pair,
+}
+
+impl TubeLanes {
+    /// [`TubeFlow::power_pair`] with `root` = √|ṁ| evaluated before: the same operations.
+    #[inline(always)]
+    pub fn power(&self, mass_flow: Pair, inverse_density: Pair, root: Pair) -> (Pair, Pair) {
+        let per_density = mass_flow * inverse_density;
+        let x = mass_flow.abs() * self.diameter;
+        let laminar = per_density * self.laminar_coefficient;
+        // blasius_drop's operations, lane by lane.
+        let blasius = per_density * self.blasius_coefficient * (root * root.sqrt());
+        let laminar_side = x.less(self.laminar_bound);
+        let drop = Pair::from_fn(|k| {
+            if laminar_side[k] {
+                laminar.0[k]
+            } else {
+                blasius.0[k]
+            }
+        });
+        let margin = (x - self.laminar_bound) * (x - self.turbulent_bound);
+        (drop * per_density, margin)
     }
 }
 
