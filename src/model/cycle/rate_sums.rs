@@ -1,9 +1,10 @@
 //! The sums of the time-resolved integrands over the crank-angle grid (what a steady revolution
-//! and the efficiency-mode friction, eq. 25', are made of), over chunks of the grid: first every
-//! integrand of each point, two points at a time ([`Pair`]) in one loop without branches, in
-//! which the tube bundles' square roots overlap the rest; then every sum at once, in grid
-//! order. Each point's values are those of the instantaneous equations
-//! ([`Model::instant_on_grid`]) bit for bit, and each sum adds them in grid order.
+//! and the efficiency-mode friction, eq. 25', are made of), over chunks of the grid, two points
+//! at a time ([`Pair`]) in one software-pipelined loop per count of tube bundles, without a
+//! branch at a point: the division, the bundles' square roots and the sums' additions of
+//! successive pairs overlap ([`Model::chunk_sums`]). Each point's values are those of the
+//! instantaneous equations ([`Model::instant_on_grid`]) bit for bit, and each sum adds them in
+//! grid order.
 
 use super::*;
 use crate::model::losses::tube_flow::TubeLanes;
@@ -78,70 +79,91 @@ impl Model {
             tube_flows: [[0.0; CHUNK + 1]; N],
             roots: [[0.0; CHUNK + 1]; N],
             tube_rows: [[0.0; CHUNK + 1]; N],
+            sums: [0.0; TUBES],
+            tube_sums: [0.0; N],
         };
-        let (mut sums, mut tube_sums) = ([0.0; TUBES], [0.0; N]);
         let lanes = bundles.map(|(bundle, rt, t)| (bundle.lanes(), Pair::splat(rt), t));
-        for (chunk, volumes) in self
-            .grid
-            .chunks(CHUNK)
-            .zip(self.grid_pairs.chunks(CHUNK / 2))
-        {
-            let n = chunk.len().min(CHUNK);
-            // Two points at a time (an odd chunk's last point beside itself), in four stages a
-            // pair, each one pair behind the one before: the pressure; the flows and the rows
-            // before the bundles'; the bundles' first square roots; their second and the
-            // powers. Each stage's operations wait for no other's of the same iteration: the
-            // long chains of dependent operations (a division, two square roots) of successive
-            // pairs overlap.
-            let pairs = n.div_ceil(2);
-            let mut margin = Pair::splat(f64::INFINITY);
-            for i in 0..pairs + 3 {
-                let j = |behind: usize| i.wrapping_sub(behind).wrapping_mul(2);
-                if j(3) < n {
-                    margin = margin.min(st.powers(&lanes, j(3)));
-                }
-                if j(2) < n {
-                    st.roots(j(2));
-                }
-                if j(1) < n {
-                    let v = &volumes[j(1) / 2];
-                    let f = self.flows_at_pressure(c, v, st.pressure_at(j(1)));
-                    st.store_rows(j(1), &self.point_rows(c, v, &f), &bundles, &f);
-                }
-                if j(0) < n {
-                    let p = self.pressure(c, &volumes[j(0) / 2]);
-                    for (row, value) in st.pressure.iter_mut().zip(p) {
-                        store(row, j(0), value);
-                    }
-                }
-            }
+        let pairs = self.grid_pairs.chunks(CHUNK / 2);
+        for (chunk, volumes) in self.grid.chunks(CHUNK).zip(pairs) {
+            let before = st.tube_sums;
+            let margin = self.chunk_sums(c, volumes, chunk.len().min(CHUNK), &mut st, &lanes);
             if !margin.all_positive() {
-                // A flow too near Re = 2000 for the shortcut bounds: the exact decision.
-                for (k, v) in chunk.iter().enumerate() {
-                    let f = self.flows(c, v);
-                    let tubes = f.tubes();
-                    for ((bundle, rt, t), row) in bundles.iter().zip(&mut st.tube_rows) {
-                        row[k] = bundle.drop_and_power(tubes[*t], rt * f.inverse_pressure).1;
-                    }
-                }
-            }
-            // Every sum in grid order, side by side (independent chains of additions).
-            for j in 0..n {
-                for (sum, row) in sums.iter_mut().zip(&st.rows) {
-                    *sum += row[j];
-                }
-                for (sum, row) in tube_sums.iter_mut().zip(&st.tube_rows) {
-                    *sum += row[j];
-                }
+                // A flow too near Re = 2000 for the shortcut bounds: the bundles' sums of the
+                // chunk again, by the exact decision.
+                st.tube_sums = before;
+                self.exact_tube_sums(c, chunk, &bundles, &mut st.tube_sums);
             }
         }
         // Bundles that are not there or not included: 0.
-        let mut all_sums = [0.0; ROWS];
-        all_sums[..TUBES].copy_from_slice(&sums);
-        for ((_, _, t), sum) in bundles.iter().zip(tube_sums) {
-            all_sums[TUBES + t] = sum;
+        let mut sums = [0.0; ROWS];
+        sums[..TUBES].copy_from_slice(&st.sums);
+        for ((_, _, t), sum) in bundles.iter().zip(st.tube_sums) {
+            sums[TUBES + t] = sum;
         }
-        all_sums
+        sums
+    }
+
+    /// Adds the `n` points of a chunk, whose points two by two are `volumes`, to the sums of
+    /// `st`; returns the smallest margin of the bundles' shortcut decisions
+    /// ([`TubeFlow::power_pair`]). Two points at a time (an odd chunk's last point beside
+    /// itself), in five stages a pair, each one pair behind the one before: the pressure; the
+    /// flows and the rows before the bundles'; the bundles' first square roots; their second
+    /// and the powers; the sums. Each stage's operations wait for no other's of the same
+    /// iteration: the long chains of dependent operations (a division, two square roots, the
+    /// additions of each sum) of successive pairs overlap.
+    #[inline(always)]
+    fn chunk_sums<const N: usize>(
+        &self,
+        c: &CycleConstants,
+        volumes: &[Volumes<Pair>],
+        n: usize,
+        st: &mut Stages<N>,
+        bundles: &[BundleLanes; N],
+    ) -> Pair {
+        let mut margin = Pair::splat(f64::INFINITY);
+        for i in 0..n.div_ceil(2) + 4 {
+            // The first point of the pair `behind` pairs behind this iteration's first.
+            let j = |behind: usize| i.wrapping_sub(behind).wrapping_mul(2);
+            if j(4) < n {
+                st.add(j(4), n);
+            }
+            if j(3) < n {
+                margin = margin.min(st.powers(bundles, j(3)));
+            }
+            if j(2) < n {
+                st.roots(j(2));
+            }
+            if j(1) < n {
+                let v = &volumes[j(1) / 2];
+                let f = self.flows_at_pressure(c, v, st.pressure_at(j(1)));
+                st.store_rows(j(1), &self.point_rows(c, v, &f), bundles, &f);
+            }
+            if j(0) < n {
+                let p = self.pressure(c, &volumes[j(0) / 2]);
+                for (row, value) in st.pressure.iter_mut().zip(p) {
+                    store(row, j(0), value);
+                }
+            }
+        }
+        margin
+    }
+
+    /// Adds the bundles' powers at the points of `chunk` to `sums`, in grid order, as the
+    /// instants evaluate them ([`TubeFlow::power`], one point at a time).
+    fn exact_tube_sums<const N: usize>(
+        &self,
+        c: &CycleConstants,
+        chunk: &[Volumes],
+        bundles: &[Bundle; N],
+        sums: &mut [f64; N],
+    ) {
+        for v in chunk {
+            let f = self.flows(c, v);
+            let tubes = f.tubes();
+            for ((bundle, rt, t), sum) in bundles.iter().zip(sums.iter_mut()) {
+                *sum += bundle.drop_and_power(tubes[*t], rt * f.inverse_pressure).1;
+            }
+        }
     }
 
     /// The values at two points of the rows before the tube bundles' as
@@ -189,6 +211,9 @@ struct Stages<const N: usize> {
     tube_flows: [[f64; CHUNK + 1]; N],
     roots: [[f64; CHUNK + 1]; N],
     tube_rows: [[f64; CHUNK + 1]; N],
+    /// The sums so far of the rows before the bundles' and of the bundles'.
+    sums: [f64; TUBES],
+    tube_sums: [f64; N],
 }
 
 impl<const N: usize> Stages<N> {
@@ -197,13 +222,27 @@ impl<const N: usize> Stages<N> {
         self.pressure.each_ref().map(|row| load(row, j))
     }
 
+    /// Adds the rows at points `j` and `j + 1` (< `n`) to the sums, in grid order, side by side
+    /// (independent chains of additions).
+    #[inline(always)]
+    fn add(&mut self, j: usize, n: usize) {
+        for k in j..(j + 2).min(n) {
+            for (sum, row) in self.sums.iter_mut().zip(&self.rows) {
+                *sum += row[k];
+            }
+            for (sum, row) in self.tube_sums.iter_mut().zip(&self.tube_rows) {
+                *sum += row[k];
+            }
+        }
+    }
+
     /// The rows `rows` and the bundles' flows of `f` at points `j`, `j + 1`.
     #[inline(always)]
     fn store_rows(
         &mut self,
         j: usize,
         rows: &[Pair; TUBES],
-        bundles: &[Bundle; N],
+        bundles: &[BundleLanes; N],
         f: &Flows<Pair>,
     ) {
         for (row, value) in self.rows.iter_mut().zip(rows) {
@@ -236,5 +275,43 @@ impl<const N: usize> Stages<N> {
             store(&mut self.tube_rows[i], j, power);
         }
         margin
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::presets;
+
+    /// The exact decision's bundle sums, what a chunk with an undecided flow falls back to, are
+    /// the pipeline's bit for bit where the shortcut bounds decide every point (the same values
+    /// in grid order): at both machines' operating points, T_cold across the cryocooler range.
+    #[test]
+    fn the_exact_bundle_sums_are_the_pipelines() {
+        let mut bundles_seen = 0;
+        for ssv in [presets::PPG102_SSV, presets::OMEGA_SSV] {
+            let preset = presets::parse(ssv).unwrap();
+            let model = Model::new(preset.parameters).unwrap();
+            for t_cold in [40.0, 80.0, 150.0] {
+                let op = Inputs {
+                    T_cold: t_cold,
+                    ..preset.inputs
+                };
+                let c = model.cycle_constants(op).unwrap();
+                let sums = model.resolved_rate_sums(&c);
+                for (t, tube) in model.tubes(&c).into_iter().enumerate() {
+                    let Some((bundle, rt)) = tube else { continue };
+                    let mut exact = [0.0];
+                    for chunk in model.grid.chunks(CHUNK) {
+                        model.exact_tube_sums(&c, chunk, &[(bundle, rt, t)], &mut exact);
+                    }
+                    let pipeline = sums.loss[TUBE_LOSSES[t]];
+                    assert_eq!(exact[0].to_bits(), pipeline.to_bits(), "{t_cold} K: {t}");
+                    bundles_seen += 1;
+                }
+            }
+        }
+        // The PPG-102's cooler and freezer, OMEGA's bundles.
+        assert!(bundles_seen >= 6, "{bundles_seen}");
     }
 }

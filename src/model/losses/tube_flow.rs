@@ -224,19 +224,8 @@ impl TubeFlow {
     /// puts in SIMD lane pairs (SSE2 `sqrtpd`).
     #[inline(always)]
     pub fn power_pair(&self, mass_flow: Pair, inverse_density: Pair) -> (Pair, Pair) {
-        self.power_pair_with_root(mass_flow, inverse_density, mass_flow.abs().sqrt())
-    }
-
-    /// [`TubeFlow::power_pair`] with `root` = √|ṁ| evaluated before (by a caller that takes
-    /// the two square roots of |ṁ|^¾ apart, so that neither waits for the other).
-    #[inline(always)]
-    pub fn power_pair_with_root(
-        &self,
-        mass_flow: Pair,
-        inverse_density: Pair,
-        root: Pair,
-    ) -> (Pair, Pair) {
-        self.lanes().power(mass_flow, inverse_density, root)
+        self.lanes()
+            .power(mass_flow, inverse_density, mass_flow.abs().sqrt())
     }
 
     /// The constants of [`TubeFlow::power_pair`] in both lanes, for a loop to hold.
@@ -278,7 +267,9 @@ pub struct TubeLanes {
 }
 
 impl TubeLanes {
-    /// [`TubeFlow::power_pair`] with `root` = √|ṁ| evaluated before: the same operations.
+    /// [`TubeFlow::power_pair`] with `root` = √|ṁ| evaluated before (by a caller that takes
+    /// the two square roots of |ṁ|^¾ apart, so that neither waits for the other): the same
+    /// operations.
     #[inline(always)]
     pub fn power(&self, mass_flow: Pair, inverse_density: Pair, root: Pair) -> (Pair, Pair) {
         let per_density = mass_flow * inverse_density;
