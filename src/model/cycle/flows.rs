@@ -9,44 +9,6 @@
 
 use super::*;
 
-/// ω Σ V_i/(r T_i) over the dead spaces between the compression space and each place a flow is
-/// evaluated [kg rad/(Pa s)]: the flow there is ṁ_ck − (dp/dθ) × the offset. A space's middle
-/// counts half of it: the cooler's and the freezer's representative flows are the means of
-/// their interfaces' (ṁ_ck + ṁ_kr)/2 and (ṁ_rf + ṁ_fe)/2, the regenerator's (ṁ_kr + ṁ_rf)/2.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct FlowOffsets {
-    /// ½ ω V_k/(r T_h): the cooler's middle.
-    pub cooler: f64,
-    /// ω V_k/(r T_h): the cooler–regenerator interface.
-    pub kr: f64,
-    /// kr + ½ ω V_r/(r T_r): the regenerator's middle.
-    pub regenerator: f64,
-    /// kr + ω V_r/(r T_r): the regenerator–freezer interface.
-    pub rf: f64,
-    /// rf + ½ ω V_f/(r T_c): the freezer's middle.
-    pub freezer: f64,
-    /// rf + ω V_f/(r T_c): the freezer–expansion interface.
-    pub fe: f64,
-}
-
-impl FlowOffsets {
-    /// The offsets at speed over gas constant ω/r [kg K/(J s)] of the dead spaces' V_i/T_i
-    /// (cooler at T_h, regenerator at T_r, freezer at T_c) [m³/K].
-    pub fn new(speed_over_gas_constant: f64, cooler: f64, regenerator: f64, freezer: f64) -> Self {
-        let w = speed_over_gas_constant;
-        let (k, r, f) = (w * cooler, w * regenerator, w * freezer);
-        let rf = k + r;
-        FlowOffsets {
-            cooler: 0.5 * k,
-            kr: k,
-            regenerator: k + 0.5 * r,
-            rf,
-            freezer: rf + 0.5 * f,
-            fe: rf + f,
-        }
-    }
-}
-
 /// Pressure and mass flows at one crank angle (or two grid points: [`Pair`]).
 #[derive(Clone, Copy, Debug, Default)]
 pub(super) struct Flows<T = f64> {

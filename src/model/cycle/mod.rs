@@ -11,8 +11,6 @@ use super::losses::{
     regenerator_thermal, shuttle, tube_flow::TubeFlow, Loss, LossSet,
 };
 use super::params::*;
-pub use flows::FlowOffsets;
-use flows::Flows;
 use std::f64::consts::PI;
 
 mod constants;
@@ -159,6 +157,44 @@ pub struct InstantConstants {
     pub passage: TubeFlow,
     pub cooler: TubeFlow,
     pub freezer: TubeFlow,
+}
+
+/// ω Σ V_i/(r T_i) over the dead spaces between the compression space and each place a flow is
+/// evaluated [kg rad/(Pa s)]: the flow there is ṁ_ck − (dp/dθ) × the offset. A space's middle
+/// counts half of it: the cooler's and the freezer's representative flows are the means of
+/// their interfaces' (ṁ_ck + ṁ_kr)/2 and (ṁ_rf + ṁ_fe)/2, the regenerator's (ṁ_kr + ṁ_rf)/2.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct FlowOffsets {
+    /// ½ ω V_k/(r T_h): the cooler's middle.
+    pub cooler: f64,
+    /// ω V_k/(r T_h): the cooler–regenerator interface.
+    pub kr: f64,
+    /// kr + ½ ω V_r/(r T_r): the regenerator's middle.
+    pub regenerator: f64,
+    /// kr + ω V_r/(r T_r): the regenerator–freezer interface.
+    pub rf: f64,
+    /// rf + ½ ω V_f/(r T_c): the freezer's middle.
+    pub freezer: f64,
+    /// rf + ω V_f/(r T_c): the freezer–expansion interface.
+    pub fe: f64,
+}
+
+impl FlowOffsets {
+    /// The offsets at speed over gas constant ω/r [kg K/(J s)] of the dead spaces' V_i/T_i
+    /// (cooler at T_h, regenerator at T_r, freezer at T_c) [m³/K].
+    pub fn new(speed_over_gas_constant: f64, cooler: f64, regenerator: f64, freezer: f64) -> Self {
+        let w = speed_over_gas_constant;
+        let (k, r, f) = (w * cooler, w * regenerator, w * freezer);
+        let rf = k + r;
+        FlowOffsets {
+            cooler: 0.5 * k,
+            kr: k,
+            regenerator: k + 0.5 * r,
+            rf,
+            freezer: rf + 0.5 * f,
+            fe: rf + f,
+        }
+    }
 }
 
 /// The integrands of the time integration ([`super::balance::Energies`]) at one crank angle:
@@ -374,12 +410,7 @@ impl Model {
     fn evaluate(&self, c: &CycleConstants, v: &Volumes) -> Instant {
         let omega = c.operating_point.speed;
         let flows = self.flows(c, v);
-        let Flows {
-            pressure,
-            ck,
-            regenerator: regen_flow,
-            ..
-        } = flows;
+        let (pressure, ck, regen_flow) = (flows.pressure, flows.ck, flows.regenerator);
         let o = &c.instant.flow_offsets;
         let (kr, rf, fe) = (flows.at(o.kr), flows.at(o.rf), flows.at(o.fe));
         let mut loss = c.constant_loss;

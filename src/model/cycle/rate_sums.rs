@@ -6,6 +6,7 @@
 //! instantaneous equations ([`Model::instant_on_grid`]) bit for bit, and each sum adds them in
 //! grid order.
 
+use super::flows::Flows;
 use super::*;
 use crate::model::losses::tube_flow::TubeLanes;
 
