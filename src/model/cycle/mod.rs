@@ -5,6 +5,7 @@
 use super::gas::Gas;
 pub use super::geometry::Geometry;
 use super::kinematics::{Mechanism, Volumes};
+use super::lanes::{Pair, Real};
 use super::losses::{
     conduction, finite_speed, hysteresis, mechanical_friction, pump, regenerator_flow,
     regenerator_thermal, shuttle, tube_flow::TubeFlow, Loss, LossSet,
@@ -13,6 +14,7 @@ use super::params::*;
 use std::f64::consts::PI;
 
 mod constants;
+mod flows;
 pub mod pv_loop;
 mod rate_sums;
 
@@ -27,6 +29,9 @@ pub struct Model {
     /// `parameters.substeps`: the mechanism depends on the parameters only, so the march and the
     /// cycle constants read it instead of evaluating sines at every point (40 B a point).
     grid: Vec<Volumes>,
+    /// The grid's points two by two side by side ([`Pair`]: points 2i and 2i + 1, the last
+    /// point beside itself for an odd count), for the grid sums' lane pairs.
+    grid_pairs: Vec<Volumes<Pair>>,
     /// Means over the grid that depend on the parameters only.
     volume_means: VolumeMeans,
 }
@@ -40,36 +45,6 @@ struct VolumeMeans {
     compression: f64,
     /// Mean of 1/(total volume) [1/m³].
     inverse_total: f64,
-}
-
-/// Pressure and interface mass flows at one crank angle.
-#[derive(Clone, Copy, Debug, Default)]
-struct Flows {
-    /// Uniform pressure p [Pa].
-    pressure: f64,
-    /// 1/p [1/Pa]: the spaces' inverse densities r T/p follow from it by a product.
-    inverse_pressure: f64,
-    /// Interface mass flows, positive towards the cold end [kg/s]: compression→cooler,
-    /// cooler→regenerator, regenerator→freezer, freezer→expansion.
-    ck: f64,
-    kr: f64,
-    rf: f64,
-    fe: f64,
-    /// Representative regenerator flow (ṁ_kr + ṁ_rf)/2 [kg/s].
-    regenerator: f64,
-}
-
-impl Flows {
-    /// The mass flows through the passage (ṁ_ck), the cooler ((ṁ_ck + ṁ_kr)/2) and the freezer
-    /// ((ṁ_rf + ṁ_fe)/2) [kg/s].
-    #[inline(always)]
-    fn tubes(&self) -> [f64; 3] {
-        [
-            self.ck,
-            0.5 * (self.ck + self.kr),
-            0.5 * (self.rf + self.fe),
-        ]
-    }
 }
 
 /// The angle of grid point `k` of `n` a revolution \[rad\]: k (2π/n), the one definition the
@@ -152,23 +127,25 @@ pub struct CycleConstants {
 
 /// The products and quotients of the instantaneous equations that are constant at an operating
 /// point, evaluated once: the instants need fewer divisions, and the inverse temperatures turn the
-/// seven divisions by a temperature at each point into products (the same values to round-off).
-/// With 1/(m_t r), 1/p comes without a division, and from it every space's inverse density
-/// r T/p, which the flow losses are written in.
+/// divisions by a temperature at each point into products (the same values to round-off). With
+/// 1/(m_t r), 1/p comes without a division, and from it every space's inverse density r T/p,
+/// which the flow losses are written in; with the flow offsets, every flow from ṁ_ck and dp/dθ
+/// by one product and one difference.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct InstantConstants {
     /// m_t r [J/K].
     pub mass_gas_constant: f64,
     /// 1/(m_t r) [K/J].
     pub inverse_mass_gas_constant: f64,
-    /// ω/r [kg K/(J s)].
-    pub speed_over_gas_constant: f64,
+    /// ω/(r T_h): the compression space's outflow per unit p' V_c + p V_c' [kg/(J rad)].
+    pub speed_over_rt_hot: f64,
+    /// Where each flow is evaluated, from the compression side ([`FlowOffsets`]).
+    pub flow_offsets: FlowOffsets,
     /// The regenerator's term V_r/T_r of Σ V_i/T_i [m³/K].
     pub regenerator_reduced_volume: f64,
-    /// 1/T_h, 1/T_r, 1/T_c \[1/K\]: the volumes and flows multiply by them (a division fewer at
-    /// each of seven places a point; the same values to round-off).
+    /// 1/T_h, 1/T_c \[1/K\]: the volumes multiply by them (a division fewer at each of four
+    /// places a point; the same values to round-off).
     pub inverse_t_hot: f64,
-    pub inverse_t_regenerator: f64,
     pub inverse_t_cold: f64,
     /// r T_h, r T_r, r T_c: pressure over density [J/kg].
     pub rt_hot: f64,
@@ -180,6 +157,44 @@ pub struct InstantConstants {
     pub passage: TubeFlow,
     pub cooler: TubeFlow,
     pub freezer: TubeFlow,
+}
+
+/// ω Σ V_i/(r T_i) over the dead spaces between the compression space and each place a flow is
+/// evaluated [kg rad/(Pa s)]: the flow there is ṁ_ck − (dp/dθ) × the offset. A space's middle
+/// counts half of it: the cooler's and the freezer's representative flows are the means of
+/// their interfaces' (ṁ_ck + ṁ_kr)/2 and (ṁ_rf + ṁ_fe)/2, the regenerator's (ṁ_kr + ṁ_rf)/2.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct FlowOffsets {
+    /// ½ ω V_k/(r T_h): the cooler's middle.
+    pub cooler: f64,
+    /// ω V_k/(r T_h): the cooler–regenerator interface.
+    pub kr: f64,
+    /// kr + ½ ω V_r/(r T_r): the regenerator's middle.
+    pub regenerator: f64,
+    /// kr + ω V_r/(r T_r): the regenerator–freezer interface.
+    pub rf: f64,
+    /// rf + ½ ω V_f/(r T_c): the freezer's middle.
+    pub freezer: f64,
+    /// rf + ω V_f/(r T_c): the freezer–expansion interface.
+    pub fe: f64,
+}
+
+impl FlowOffsets {
+    /// The offsets at speed over gas constant ω/r [kg K/(J s)] of the dead spaces' V_i/T_i
+    /// (cooler at T_h, regenerator at T_r, freezer at T_c) [m³/K].
+    pub fn new(speed_over_gas_constant: f64, cooler: f64, regenerator: f64, freezer: f64) -> Self {
+        let w = speed_over_gas_constant;
+        let (k, r, f) = (w * cooler, w * regenerator, w * freezer);
+        let rf = k + r;
+        FlowOffsets {
+            cooler: 0.5 * k,
+            kr: k,
+            regenerator: k + 0.5 * r,
+            rf,
+            freezer: rf + 0.5 * f,
+            fe: rf + f,
+        }
+    }
 }
 
 /// The integrands of the time integration ([`super::balance::Energies`]) at one crank angle:
@@ -243,11 +258,11 @@ impl Instant {
     }
 }
 
-fn switch(on: bool, value: f64) -> f64 {
+fn switch<T: Real>(on: bool, value: T) -> T {
     if on {
         value
     } else {
-        0.0
+        T::splat(0.0)
     }
 }
 
@@ -296,6 +311,10 @@ impl Model {
             geometry: Geometry::new(&parameters, &mechanism),
             mechanism,
             parameters,
+            grid_pairs: grid
+                .chunks(2)
+                .map(|two| Volumes::pair(&two[0], two.last().expect("a chunk")))
+                .collect(),
             grid,
             volume_means: VolumeMeans {
                 total: 0.0,
@@ -329,24 +348,6 @@ impl Model {
         self.grid.len()
     }
 
-    /// Σ V_i/T_i and its θ-derivative at one crank angle [m³/K, m³/(K rad)], with the
-    /// regenerator's constant term `regen_reduced` = V_r/T_r and the inverse temperatures.
-    #[inline(always)]
-    fn reduced_volume(
-        &self,
-        v: &Volumes,
-        inverse_t_hot: f64,
-        regen_reduced: f64,
-        inverse_t_cold: f64,
-    ) -> (f64, f64) {
-        let p = &self.parameters;
-        let s = (v.compression + p.dead_volume.cooler) * inverse_t_hot
-            + regen_reduced
-            + (v.expansion + p.dead_volume.freezer) * inverse_t_cold;
-        let ds = v.d_compression * inverse_t_hot + v.d_expansion * inverse_t_cold;
-        (s, ds)
-    }
-
     /// Total working-gas volume at one crank angle [m³].
     fn total_volume(&self, v: &Volumes) -> f64 {
         let p = &self.parameters;
@@ -357,38 +358,6 @@ impl Model {
             + gap
             + p.dead_volume.freezer
             + v.expansion
-    }
-
-    /// Pressure and the interface flows at one set of volumes.
-    #[inline(always)]
-    fn flows(&self, c: &CycleConstants, v: &Volumes) -> Flows {
-        let p = &self.parameters;
-        let k = &c.instant;
-        let (inv_h, inv_r, inv_c) = (k.inverse_t_hot, k.inverse_t_regenerator, k.inverse_t_cold);
-        let (s, ds) = self.reduced_volume(v, inv_h, k.regenerator_reduced_volume, inv_c);
-        // p = m_t r/s; dp/dθ = −p s'/s = −p s' p/(m_t r) and 1/p = s/(m_t r), without
-        // another division.
-        let pressure = k.mass_gas_constant / s;
-        let dp = -(pressure * ds) * (pressure * k.inverse_mass_gas_constant);
-        // dm_i/dt = ω (p' V_i + p V_i')/(r T_i); flows follow from the compression side.
-        let w = k.speed_over_gas_constant;
-        let dm_c = w * (dp * v.compression + pressure * v.d_compression) * inv_h;
-        let dm_k = w * dp * p.dead_volume.cooler * inv_h;
-        let dm_r = w * dp * self.geometry.regenerator_gas_volume * inv_r;
-        let dm_f = w * dp * p.dead_volume.freezer * inv_c;
-        let ck = -dm_c;
-        let kr = ck - dm_k;
-        let rf = kr - dm_r;
-        let fe = rf - dm_f;
-        Flows {
-            pressure,
-            inverse_pressure: s * k.inverse_mass_gas_constant,
-            ck,
-            kr,
-            rf,
-            fe,
-            regenerator: 0.5 * (kr + rf),
-        }
     }
 
     /// Everything at crank angle `theta` \[rad\] for the cycle constants `c`.
@@ -435,72 +404,25 @@ impl Model {
         self.evaluate(c, &self.mechanism.at(theta)).rates()
     }
 
-    /// The tube bundles of [`TUBE_LOSSES`] that are there and whose loss is included, each with
-    /// r T of its space (hot, hot, cold) [J/kg].
-    #[inline(always)]
-    fn tubes<'a>(&self, c: &'a CycleConstants) -> [Option<(&'a TubeFlow, f64)>; 3] {
-        let k = &c.instant;
-        let on = &self.parameters.losses;
-        let tube = |bundle: &'a TubeFlow, loss: Loss, rt: f64| {
-            (on[loss] && bundle.bundle.flow_area > 0.0).then_some((bundle, rt))
-        };
-        [
-            tube(&k.passage, Loss::PassageFlow, k.rt_hot),
-            tube(&k.cooler, Loss::CoolerFlow, k.rt_hot),
-            tube(&k.freezer, Loss::FreezerFlow, k.rt_cold),
-        ]
-    }
-
-    /// The loss rates at one point other than the tube bundles': the regenerator's flow loss
-    /// (instant mode) and imperfection, and the finite-speed loss (instant mode), written into
-    /// `loss`; returns the regenerator's pressure drop \[Pa\].
-    #[inline(always)]
-    fn point_losses(&self, c: &CycleConstants, v: &Volumes, f: &Flows, loss: &mut LossSet) -> f64 {
-        let p = &self.parameters;
-        let k = &c.instant;
-        let on = &p.losses;
-        // Regenerator: time-resolved pressure drop at the local density, 1/ρ_r = r T_r/p.
-        let inverse_rho_r = k.rt_regenerator * f.inverse_pressure;
-        let dp_regen = switch(
-            on[Loss::RegeneratorFlow],
-            k.regenerator.pressure_drop(f.regenerator, inverse_rho_r),
-        );
-        if p.options.regenerator_flow_mode == RegeneratorFlowMode::Instant {
-            loss[Loss::RegeneratorFlow] = dp_regen * f.regenerator * inverse_rho_r;
-        }
-        loss[Loss::RegeneratorThermal] = c.regenerator_loss_per_mass * f.regenerator.abs();
-        if p.options.finite_speed_mode == FiniteSpeedMode::Instant {
-            let piston_speed = c.operating_point.speed * v.d_piston;
-            loss[Loss::FiniteSpeed] = switch(
-                on[Loss::FiniteSpeed],
-                finite_speed::instant_power(
-                    f.pressure,
-                    c.finite_speed_a_over_c,
-                    piston_speed,
-                    self.mechanism.piston_area,
-                ),
-            );
-        }
-        dp_regen
-    }
-
     /// The instantaneous equations, inlined into each caller so that what a caller does not
     /// use is not computed.
     #[inline(always)]
     fn evaluate(&self, c: &CycleConstants, v: &Volumes) -> Instant {
         let omega = c.operating_point.speed;
         let flows = self.flows(c, v);
-        let Flows {
-            pressure,
-            ck,
-            kr,
-            rf,
-            fe,
-            regenerator: regen_flow,
-            ..
-        } = flows;
+        let (pressure, ck, regen_flow) = (flows.pressure, flows.ck, flows.regenerator);
+        let o = &c.instant.flow_offsets;
+        let (kr, rf, fe) = (flows.at(o.kr), flows.at(o.rf), flows.at(o.fe));
         let mut loss = c.constant_loss;
-        let dp_regen = self.point_losses(c, v, &flows, &mut loss);
+        let point = self.point_losses(c, v, &flows);
+        if let Some(w) = point.regenerator_flow {
+            loss[Loss::RegeneratorFlow] = w;
+        }
+        loss[Loss::RegeneratorThermal] = point.regenerator_thermal;
+        if let Some(w) = point.finite_speed {
+            loss[Loss::FiniteSpeed] = w;
+        }
+        let dp_regen = point.regenerator_drop;
         // Only the bundles that are there, at 1/ρ = r T/p of their space.
         let mut drops = [0.0; 3];
         for (((tube, drop), flow), which) in self

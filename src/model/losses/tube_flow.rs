@@ -1,6 +1,8 @@
 //! Flow friction in smooth tubes (cooler, freezer, passage), eqs. (17)–(19): Darcy friction
 //! factor 64/Re in laminar flow (Re < 2000) and Blasius 0.3164 Re^−0.25 above.
 
+use crate::model::lanes::{Pair, Real};
+
 /// Laminar–turbulent switch of eq. (18) \[1\].
 pub const TRANSITION_REYNOLDS: f64 = 2000.0;
 
@@ -73,7 +75,8 @@ pub struct TubeFlow {
     pub viscosity: f64,
     /// A μ, the denominator of the Reynolds number |ṁ| d/(A μ) [m² Pa s].
     area_viscosity: f64,
-    /// Below this, |ṁ| d is laminar without dividing for the Reynolds number [kg m/s] (0: never).
+    /// Below this, |ṁ| d is laminar without dividing for the Reynolds number [kg m/s] (−∞:
+    /// never).
     laminar_bound: f64,
     /// Above this, |ṁ| d is turbulent without dividing for the Reynolds number [kg m/s]
     /// (+∞: never).
@@ -104,8 +107,9 @@ impl TubeFlow {
         // the midpoint 2000 − 2⁻⁴³ under which the quotient rounds below 2000; and it is ≥ 2000
         // whenever x > fl(y · 2000 (1 + 1e-9)), the exact quotient being above 2000. Between the
         // two the quotient is evaluated. For a subnormal or non-positive y (no relative bound on
-        // the product's rounding) the bounds are 0 and +∞ and Re is always evaluated; a NaN x
-        // fails both comparisons and takes the exact path too.
+        // the product's rounding) the bounds are −∞ and +∞ and Re is always evaluated (and the
+        // margin of `power_pair` is −∞ or NaN at every x); a NaN x fails both comparisons and
+        // takes the exact path too.
         let (laminar_bound, turbulent_bound) = if area_viscosity.is_normal() && area_viscosity > 0.0
         {
             (
@@ -113,7 +117,7 @@ impl TubeFlow {
                 area_viscosity * (TRANSITION_REYNOLDS * (1.0 + 1e-9)),
             )
         } else {
-            (0.0, f64::INFINITY)
+            (f64::NEG_INFINITY, f64::INFINITY)
         };
         // No bundle (no area): no loss is evaluated; coefficients of 0, not the 0/0 NaN, so that
         // the constants compare equal to themselves.
@@ -175,10 +179,8 @@ impl TubeFlow {
 
     /// [`TubeFlow::power`] of each of `mass_flows` [kg/s] at the inverse density `rt` × the
     /// matching one of `inverse_pressures` [J/kg × 1/Pa], into `powers` \[W\], bit for bit, for
-    /// a bundle that is there (flow area > 0). Two points at a time without a branch: both drops,
-    /// then the branch's, in straight-line code that the compiler puts in SIMD lane pairs
-    /// (SSE2 sqrtpd). A flow too near Re = 2000 for the shortcut bounds to decide sends the
-    /// whole slice through the exact decision again (it almost never happens).
+    /// a bundle that is there (flow area > 0): [`TubeFlow::power_pair`] two points at a time, and
+    /// a slice with a flow it leaves undecided through the exact decision again.
     pub fn powers(
         &self,
         mass_flows: &[f64],
@@ -191,42 +193,52 @@ impl TubeFlow {
             .min(mass_flows.len())
             .min(inverse_pressures.len());
         let (m, q) = (mass_flows, inverse_pressures);
-        let mut undecided = false;
+        let mut margin = Pair::splat(f64::INFINITY);
         let mut j = 0;
         while j + 2 <= n {
-            let m = [m[j], m[j + 1]];
-            let per_density = [m[0] * (rt * q[j]), m[1] * (rt * q[j + 1])];
-            let x = m.map(|m| m.abs() * self.bundle.diameter);
-            let laminar = per_density.map(|p| self.laminar_drop(p));
-            let blasius = [
-                self.blasius_drop(m[0], per_density[0]),
-                self.blasius_drop(m[1], per_density[1]),
-            ];
-            for k in 0..2 {
-                let drop = if x[k] < self.laminar_bound {
-                    laminar[k]
-                } else {
-                    blasius[k]
-                };
-                powers[j + k] = drop * per_density[k];
-                // A NaN flow is decided by neither bound (`|`, not `||`: a branch here would
-                // keep the loop from SIMD).
-                let decided = (x[k] < self.laminar_bound) | (x[k] > self.turbulent_bound);
-                undecided |= !decided;
-            }
+            let (w, both) = self.power_pair(Pair([m[j], m[j + 1]]), Pair([q[j], q[j + 1]]) * rt);
+            powers[j..j + 2].copy_from_slice(&w.0);
+            margin = margin.min(both);
             j += 2;
         }
         if j < n {
             // An odd count's last point.
             powers[j] = self.drop_and_power(m[j], rt * q[j]).1;
         }
-        if undecided {
+        if !margin.all_positive() {
             for ((w, &m), &q) in powers.iter_mut().zip(m).zip(q) {
                 *w = self.drop_and_power(m, rt * q).1;
             }
         }
     }
 
+    /// [`TubeFlow::power`] of two mass flows side by side [kg/s] at their inverse densities
+    /// [m³/kg] \[W\], for a bundle that is there (flow area > 0), bit for bit where the shortcut
+    /// bounds decide the branch, which the second value tells: each lane's margin
+    /// (x − x_laminar)(x − x_turbulent) for x = |ṁ| d between the bounds, positive where x is
+    /// outside them (decided). Where it is not positive, the power is to be taken from
+    /// [`TubeFlow::power`] (a flow too near Re = 2000; it almost never happens; an underflowed
+    /// product only costs that evaluation). A margin is NaN only at a NaN or infinite x, whose
+    /// branch is Blasius here as in the exact decision: a caller's minimum may drop it.
+    /// Both drops, then the branch's, in straight-line code without a branch that the compiler
+    /// puts in SIMD lane pairs (SSE2 `sqrtpd`).
+    #[inline(always)]
+    pub fn power_pair(&self, mass_flow: Pair, inverse_density: Pair) -> (Pair, Pair) {
+        self.lanes()
+            .power(mass_flow, inverse_density, mass_flow.abs().sqrt())
+    }
+
+    /// The constants of [`TubeFlow::power_pair`] in both lanes, for a loop to hold.
+    #[inline(always)]
+    pub fn lanes(&self) -> TubeLanes {
+        TubeLanes {
+            diameter: Pair::splat(self.bundle.diameter),
+            laminar_coefficient: Pair::splat(self.laminar_coefficient),
+            blasius_coefficient: Pair::splat(self.blasius_coefficient),
+            laminar_bound: Pair::splat(self.laminar_bound),
+            turbulent_bound: Pair::splat(self.turbulent_bound),
+        }
+    }
     /// The signed pressure drop \[Pa\] (see [`TubeFlow::drop_and_power`]).
     #[inline]
     pub fn pressure_drop(&self, mass_flow: f64, inverse_density: f64) -> f64 {
@@ -241,6 +253,40 @@ impl TubeFlow {
             return 0.0;
         }
         self.drop_and_power(mass_flow, inverse_density).1
+    }
+}
+
+/// A [`TubeFlow`]'s constants of [`TubeFlow::power_pair`] in both lanes ([`TubeFlow::lanes`]).
+#[derive(Clone, Copy, Debug)]
+pub struct TubeLanes {
+    diameter: Pair,
+    laminar_coefficient: Pair,
+    blasius_coefficient: Pair,
+    laminar_bound: Pair,
+    turbulent_bound: Pair,
+}
+
+impl TubeLanes {
+    /// [`TubeFlow::power_pair`] with `root` = √|ṁ| evaluated before (by a caller that takes
+    /// the two square roots of |ṁ|^¾ apart, so that neither waits for the other): the same
+    /// operations.
+    #[inline(always)]
+    pub fn power(&self, mass_flow: Pair, inverse_density: Pair, root: Pair) -> (Pair, Pair) {
+        let per_density = mass_flow * inverse_density;
+        let x = mass_flow.abs() * self.diameter;
+        let laminar = per_density * self.laminar_coefficient;
+        // blasius_drop's operations, lane by lane.
+        let blasius = per_density * self.blasius_coefficient * (root * root.sqrt());
+        let laminar_side = x.less(self.laminar_bound);
+        let drop = Pair::from_fn(|k| {
+            if laminar_side[k] {
+                laminar.0[k]
+            } else {
+                blasius.0[k]
+            }
+        });
+        let margin = (x - self.laminar_bound) * (x - self.turbulent_bound);
+        (drop * per_density, margin)
     }
 }
 
