@@ -34,7 +34,7 @@ impl RootTrend {
     }
 
     /// The root expected at `t_cold` \[K\] [rad/s]: Newton's interpolation through the roots
-    /// (newest first), ω*₀ + f[T₀,T₁](T − T₀) + f[T₀,T₁,T₂](T − T₀)(T − T₁) + …, with its
+    /// (newest first), ω*₀ + f\[T₀,T₁\](T − T₀) + f\[T₀,T₁,T₂\](T − T₀)(T − T₁) + …, with its
     /// terms while each is smaller than the one before (the series converges; with roots close
     /// together the higher differences are round-off). None with fewer than two roots.
     pub fn root_at(&self, t_cold: f64) -> Option<f64> {

@@ -20,7 +20,7 @@ impl Simulation {
     /// Grid segments a step of `h` \[s\] marches at the inputs in force, about 55 ns each: the
     /// work a [`Simulation::step`] does, and what a caller that bounds its work per call counts
     /// (infinite or NaN for an invalid `h`). Only the segments actually evaluated count: the
-    /// partial revolutions at the step's ends (at most [`SUMMED_SPAN_SEGMENTS`] each where a
+    /// partial revolutions at the step's ends (at most 10 segments each where a
     /// span table sums them), plus one revolution when the revolution cache must be built for
     /// new inputs; whole revolutions from the cache are free, and in `cycle_average` nothing is
     /// marched but that one revolution. An upper bound of the work.
