@@ -12,8 +12,7 @@
 
 use serde::{Deserialize, Serialize};
 
-mod trend;
-pub use trend::RootTrend;
+pub mod trend;
 
 /// What sets the speed (FMU parameter `control.mode`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]

@@ -7,7 +7,8 @@
 use super::electrical::{DriveTable, SteadyPoint};
 use super::work::{Work, WorkBound};
 use super::{ModelError, Simulation};
-use crate::model::control::{self, Control, ControlLimit, ControlMode, Controller, RootTrend};
+use crate::model::control::trend::RootTrend;
+use crate::model::control::{self, Control, ControlLimit, ControlMode, Controller};
 use crate::model::cycle::{CycleConstants, Rates};
 use crate::model::envelope::NoticeKind;
 use crate::model::params::{Inputs, TimeResolution};
