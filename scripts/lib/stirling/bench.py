@@ -352,13 +352,18 @@ def week_fmu(path: Path | None) -> None:
     for resolution in RESOLUTIONS:
         for mode in MODES:
             for kind, bound in (("steady", 2.0), ("cooldown", 10.0)):
-                name = f"week_fmu_s_{mode}_{resolution}_{kind}"
-                r = records[name]
-                how = ("a whole week" if r["steps"] == r["week_steps"]
-                       else f"extrapolated from its first {r['steps']} steps")
-                out(name, f"{r['seconds']:.3f} ({how}; CPU time {r['cpu_seconds']:.3f} s; "
-                          f"{goal(r['seconds'], bound, ' s')})")
+                week_line(records, f"week_fmu_s_{mode}_{resolution}_{kind}", bound)
     lumped_weeks(records)
+
+
+def week_line(records: dict, name: str, bound: float) -> dict:
+    """Prints the week `name` of `records` with its CPU time and the goal `bound` [s]; its record."""
+    r = records[name]
+    how = ("a whole week" if r["steps"] == r["week_steps"]
+           else f"extrapolated from its first {r['steps']} steps")
+    out(name, f"{r['seconds']:.3f} ({how}; CPU time {r['cpu_seconds']:.3f} s; "
+              f"{goal(r['seconds'], bound, ' s')})")
+    return r
 
 
 def lumped_weeks(records: dict) -> None:
@@ -369,12 +374,7 @@ def lumped_weeks(records: dict) -> None:
     for resolution in RESOLUTIONS:
         for mode in ("speed", "cold_temperature"):
             for kind, bound, ratio_bound in (("steady", 2.0, 1.5), ("cooldown", 10.0, 3.0)):
-                name = f"week_fmu_s_{mode}_{resolution}_lumped_{kind}"
-                r = records[name]
-                how = ("a whole week" if r["steps"] == r["week_steps"]
-                       else f"extrapolated from its first {r['steps']} steps")
-                out(name, f"{r['seconds']:.3f} ({how}; CPU time {r['cpu_seconds']:.3f} s; "
-                          f"{goal(r['seconds'], bound, ' s')})")
+                r = week_line(records, f"week_fmu_s_{mode}_{resolution}_lumped_{kind}", bound)
                 base = records[f"week_fmu_s_speed_{resolution}_{kind}"]["seconds"]
                 ratio = r["seconds"] / base
                 out(f"ratio_week_{mode}_{resolution}_lumped_{kind}_speed",
