@@ -81,8 +81,7 @@ impl Simulation {
         if self.on_grid() {
             return self.advance_on_grid(inputs, h, bound);
         }
-        let (run, stopped) = self.part_within(&inputs, h, bound.substeps);
-        let substeps = self.substeps_for(&inputs, run);
+        let (run, stopped, substeps) = self.part_within(&inputs, h, bound.substeps);
         self.advance(inputs, run)?;
         Ok(Work {
             substeps,
@@ -93,32 +92,35 @@ impl Simulation {
     }
 
     /// The part of a step of `h` \[s\] at `inputs` that marches at most `substeps` grid substeps
-    /// (the whole step when it fits), and whether that is short of `h`. Counted as if every
-    /// substep were marched, so the part never needs more than the budget.
-    pub(super) fn part_within(&self, inputs: &Inputs, h: f64, substeps: f64) -> (f64, bool) {
-        if self.substeps_for(inputs, h) <= substeps {
-            return (h, false);
+    /// (the whole step when it fits), whether that is short of `h`, and its substeps. Counted as
+    /// if every substep were marched, so the part never needs more than the budget.
+    pub(super) fn part_within(&self, inputs: &Inputs, h: f64, substeps: f64) -> (f64, bool, f64) {
+        let needed = self.substeps_for(inputs, h);
+        if needed <= substeps {
+            return (h, false, needed);
         }
         let run = (substeps - 1.0).max(0.0) * self.substep_angle() / inputs.speed.abs();
-        (run.min(h), true)
+        let run = run.min(h);
+        (run, true, self.substeps_for(inputs, run))
     }
 
     /// A part of the internal grid of `h` \[s\] at `inputs` after `work` in this call: the
     /// whole part when its substeps fit in what is left of `bound`; None when they do not and
     /// the call has done work (it stops at the part's start, an instant of the grid); the part's
-    /// share of the bound when it is the call's first (so that a call always moves on).
+    /// share of the bound when it is the call's first (so that a call always moves on); with
+    /// its substeps.
     pub(super) fn part_fits(
         &self,
         inputs: &Inputs,
         h: f64,
         work: &Work,
         bound: &WorkBound,
-    ) -> Option<(f64, bool)> {
+    ) -> Option<(f64, bool, f64)> {
         let left = bound.substeps - work.substeps;
         let first = work.parts == 0;
         match self.part_within(inputs, h, left) {
-            (_, true) if !first => None,
-            (run, short) if run > 0.0 => Some((run, short)),
+            (_, true, _) if !first => None,
+            part if part.0 > 0.0 => Some(part),
             _ => None,
         }
     }

@@ -151,12 +151,13 @@ impl Simulation {
             self.keep_operating_point(&mut at);
             let next = self.state.control.next_update(&c);
             let until = if next < end - slack { next } else { end };
-            let Some((dt, short)) = self.part_fits(&at, until - self.state.time, &work, &bound)
+            let Some((dt, short, substeps)) =
+                self.part_fits(&at, until - self.state.time, &work, &bound)
             else {
                 work.stopped_at = Some(self.state.time);
                 return Ok(work);
             };
-            work.substeps += self.substeps_for(&at, dt);
+            work.substeps += substeps;
             work.parts += 1;
             self.set_inputs(at)?;
             let before = self.state.net_cooling_total().value();
